@@ -1,0 +1,1 @@
+# bench: see issue tracker; targets added by the bench module

@@ -1,0 +1,1 @@
+# render: see issue tracker; targets added by the render module

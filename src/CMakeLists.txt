@@ -1,0 +1,1 @@
+# core library and CLI: filled in by the simulation core

@@ -1,0 +1,84 @@
+// The column: a fixed model (built once) and a dynamic state (advanced by step()).
+//
+// Grains are stored as structure of arrays, indexed  grain = row * width + col,
+// row 0 at the bottom (fixed), row rows−1 at the surface (depth 0). In 1D
+// width = 1. Positions are kept as *displacements from the ground state*:
+// a weak pulse moves grains by ~1e-6 while their heights reach 1e4, and the
+// displacement form keeps those motions (and the ground state's force
+// balance) at full precision.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "model/force_law.hpp"
+
+namespace gp {
+
+struct ColumnModel {
+  int dimension = 1;
+  int width = 1;   // grains per row (1 in 1D)
+  int rows = 0;    // grains (1D) or rows (2D), including the fixed bottom
+  double r_c = 1.0;
+  double g = 0.01;
+  ForceLawParams law;
+
+  // Per grain (size rows·width).
+  std::vector<double> mass;
+  std::vector<double> inv_mass;   // 0 for fixed grains and voids: they never move
+  std::vector<std::uint8_t> present;  // 0 = void (removed grain); 1 = grain
+  std::vector<double> x0, z0;     // ground-state position (x0 all zero in 1D)
+  double box_width = 1.0;         // periodic box width in x (2D: width·r_c)
+
+  // Contacts, fixed topology. Grain b is above a (or to its right, in-row).
+  // Sorted by the row of a, with contact_row_begin[row] the first contact whose a is in row.
+  std::vector<std::int32_t> ca, cb;
+  std::vector<double> d0x, d0z;   // ground-state bond vector x_b − x_a (periodic image resolved)
+  std::vector<double> r0;         // |d0|
+  std::vector<double> delta0;     // ground-state overlap r_c − r0 (may be ≤ 0: touching, no force)
+  std::vector<double> f0;         // contact_force(delta0), evaluated by the same law as the kernel
+  std::vector<double> f0x, f0z;   // static force vector on b: f0 · d0 / r0
+  std::vector<std::int32_t> contact_row_begin;  // size rows + 1
+
+  // Net static force per grain left by a relaxed (not exact) ground state;
+  // empty for the exact ground states (the integrated equations then have the
+  // prepared state as their exact rest state; see builder/ground_state.hpp).
+  std::vector<double> residual_fx, residual_fz;
+
+  std::size_t grain_count() const { return mass.size(); }
+  std::size_t contact_count() const { return ca.size(); }
+  int depth_of_row(int row) const { return rows - 1 - row; }
+  int row_of_depth(int depth) const { return rows - 1 - depth; }
+  int free_grain_count() const;
+};
+
+struct ColumnState {
+  double time = 0.0;
+  std::int64_t step = 0;
+  // Displacements, velocities and accelerations per grain (x parts empty in 1D).
+  std::vector<double> ux, uz, vx, vz, ax, az;
+  // Gear predictor–corrector: third time derivative of position (empty for other methods).
+  std::vector<double> bx, bz;
+  // Rows below active_from are exactly at rest in the ground state and are not integrated.
+  int active_from = 1;
+};
+
+// A state at rest in the ground state, sized for the model.
+ColumnState make_rest_state(const ColumnModel& m);
+
+// Current position of grain i.
+inline double grain_z(const ColumnModel& m, const ColumnState& s, std::size_t i) { return m.z0[i] + s.uz[i]; }
+inline double grain_x(const ColumnModel& m, const ColumnState& s, std::size_t i) {
+  return m.dimension == 1 ? 0.0 : m.x0[i] + s.ux[i];
+}
+
+// Overlap of contact c in the current state, computed without cancellation
+// against the large ground-state geometry.
+double contact_overlap(const ColumnModel& m, const ColumnState& s, std::size_t c);
+
+// FNV-1a hash of the dynamic state's bits (time, step, displacements, velocities):
+// equal hashes ⇔ bit-identical trajectories, as in Box2D's determinism test.
+std::uint64_t state_hash(const ColumnState& s);
+
+}  // namespace gp

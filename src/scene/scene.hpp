@@ -1,0 +1,122 @@
+// A scene: everything a run needs, with documented defaults and units.
+//
+// Units: grain mass m = 1, contact distance (grain diameter) r_c = 1, time in
+// units where g = 0.01 is the paper's gravity. Depths count grains (1D) or
+// rows (2D) below the surface; the top grain/row has depth 0.
+//
+// Scenes are TOML files whose dotted keys map one-to-one onto the fields
+// below (see scene_keys() for the registry, types, ranges and docs).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace gp {
+
+enum class Method { Verlet, Gear3, Yoshida4, DormandPrince };
+enum class Colouring { Kinetic, ForceTotal, ForceDynamic };
+
+const char* method_name(Method m);
+const char* colouring_name(Colouring c);
+
+struct ColumnDef {
+  int dimension = 1;  // 1: vertical chain; 2: triangular lattice, periodic in x
+  int grains = 10000; // 1D: number of grains; 2D: number of rows H (incl. fixed bottom)
+  int width = 8;      // 2D: grains per row W (≥ 3); ignored in 1D
+};
+
+struct PhysicsDef {
+  double n = 2.5;     // exponent of V(δ) = a δ^n, n ≥ 2 (5/2 Hertz spheres, 3 cones)
+  double a = 1e4;     // prefactor of V (energy / length^n), > 0
+  double g = 0.01;    // gravity (length / time²), ≥ 0
+  double mass = 1.0;  // mass of a pristine grain, > 0
+};
+
+struct ImpulseDef {
+  double velocity = 0.01;  // downward speed given to the top grain / top row at t = 0 (> 0)
+};
+
+struct IntegratorDef {
+  Method method = Method::Verlet;
+  std::optional<double> dt;  // time step; empty = "auto" (from the stiffest contact)
+  double tolerance = 1e-3;   // auto dt: target relative error of the fastest oscillation's phase per period
+};
+
+struct RunDef {
+  double until_depth = 9000;  // stop when the pulse front reaches this depth (grains/rows)
+  double max_time = 1e9;      // stop at this simulation time regardless
+  int sample_every = 0;       // front sampling interval in steps; 0 = auto (≤ 0.2 grain of travel)
+  bool active_region = true;  // integrate only grains the disturbance has reached (bitwise identical)
+  double energy_every = 0.0;  // time between energy samples; 0 = auto (~400 samples per run)
+  double checkpoint_every = 0.0;  // time between checkpoints in run.h5 (0 = none)
+};
+
+struct AnalysisDef {
+  double fit_from = 100;  // depth range of the log–log fit of c(z)
+  double fit_to = 8000;
+  double window = 0.05;   // c(z): least-squares slope of front position vs time over z·(1 ± window)
+  int track_window = 0;   // front search half-width in rows around the last front (0 = whole column)
+  std::vector<double> spectra_depths;     // record these grains' velocities for power spectra
+  std::vector<double> ke_profile_times;   // kinetic energy vs depth profiles at these times
+};
+
+struct RenderDef {
+  std::string movie;            // MP4 path ("" = no movie)
+  std::string frames;           // folder for PNG frames ("" = none)
+  double fps = 30;              // movie frame rate
+  int width = 1280, height = 720;  // render.size = [width, height] (pixels, even for MP4)
+  Colouring colour = Colouring::Kinetic;
+  double every = 0.0;           // simulation time between frames (0 = auto: 300 frames per run)
+  int window_rows = 120;        // rows shown by the camera following the front
+  bool snapshots = false;       // store position/velocity snapshots in run.h5 at the frame interval
+};
+
+struct DefectsDef {
+  double void_fraction = 0.0;   // 2D: fraction of grains removed ("semirandom", one per void_every_rows rows)
+  int void_every_rows = 0;      // alternative to void_fraction: one void every i rows (0 = use fraction)
+  std::uint64_t seed = 1;       // random seed for void sites and mass defects
+  double mass_fraction = 0.0;   // fraction of grains replaced by grains of mass mass_ratio·m
+  double mass_ratio = 1.0;      // mass of a defect grain in units of the pristine mass
+};
+
+struct Scene {
+  ColumnDef column;
+  PhysicsDef physics;
+  ImpulseDef impulse;
+  IntegratorDef integrator;
+  RunDef run;
+  AnalysisDef analysis;
+  RenderDef render;
+  DefectsDef defects;
+
+  std::string source_name = "<default>";  // file name (for messages)
+  std::string source_text;                // full TOML text after overrides (stored in run.h5)
+};
+
+// Thrown for any bad scene input; what() names the file, the key (or line) and the reason.
+struct SceneError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// The embedded default scene (1D, n = 5/2, a = 1e4, 10 000 grains, v = 0.01, to depth 9000).
+const std::string& default_scene_text();
+
+// Parses TOML text, applies "key=value" overrides, validates. Throws SceneError.
+Scene parse_scene(const std::string& text, const std::string& source_name,
+                  const std::vector<std::string>& overrides = {});
+// Reads and parses a scene file (or the default when path is empty).
+Scene load_scene(const std::string& path, const std::vector<std::string>& overrides = {});
+
+// Registry of scene keys, for docs (`grainpulse keys`) and "did you mean".
+struct SceneKeyInfo {
+  std::string key, type, default_value, doc;
+};
+const std::vector<SceneKeyInfo>& scene_keys();
+
+// Re-serialises a scene to TOML (canonical, every key), so stored scenes are complete.
+std::string scene_to_toml(const Scene& s);
+
+}  // namespace gp

@@ -1,0 +1,1 @@
+# ui: see issue tracker; targets added by the ui module
