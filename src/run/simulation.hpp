@@ -1,0 +1,120 @@
+// Simulation: one scene, built into a column and advanced on demand.
+//
+// This is the single code path behind `grainpulse run`, the UI's Run button
+// and the figure generator: build (scene → ground state), then advance in
+// chunks while the observers sample. Callers read results through the
+// accessors; they never touch the stepper.
+#pragma once
+
+#include <chrono>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "model/column.hpp"
+#include "observers/snapshot.hpp"
+#include "scene/scene.hpp"
+
+namespace gp {
+
+struct FrontSample {
+  std::int64_t step;
+  double time;
+  double depth;     // front depth in rows below the surface (sub-row, parabolic refinement)
+  int row;          // row index of the fastest grain/row
+  double speed;     // speed of the fastest grain/row
+};
+
+struct SpeedPoint {
+  double depth;   // rows below the surface
+  double c;       // measured local speed (rows per unit time)
+  double c0;      // analytic long-wave speed at that depth
+  double arrival; // first time the front reached this depth
+};
+
+struct EnergySample {
+  std::int64_t step;
+  double time;
+  double kinetic;        // Σ ½ m v²
+  double contact;        // Σ [V(δ) − V(δ0)]
+  double gravitational;  // Σ m g u_z (relative to the ground state)
+  double total;          // kinetic + contact + gravitational, computed without cancellation
+  double sideways_kinetic;  // 2D: Σ ½ m vx² (lattice symmetry watch); 0 in 1D
+};
+
+struct PowerLawFit {
+  double slope = 0, slope_err = 0, intercept = 0;  // log c = intercept + slope log z
+  int points = 0;
+  double from = 0, to = 0;
+};
+
+enum class RunStatus { Running, Completed, Interrupted, Failed };
+const char* status_name(RunStatus s);
+
+// Why dt is what it is: the summary reports this.
+struct TimeStepChoice {
+  double dt = 0;
+  bool automatic = false;
+  double k_static_max = 0;   // stiffest ground-state contact
+  double k_impulse_max = 0;  // stiffest contact expected inside the impulse's compression
+  double omega_max = 0;      // highest normal-mode frequency bound (Gershgorin)
+  double stability_dt = 0;   // 2 / omega_max (Verlet limit)
+  std::string reason;
+};
+
+struct SimulationStats {
+  double wall_build_s = 0, wall_step_s = 0;
+  std::int64_t grain_steps = 0;           // grains actually integrated × steps
+  std::int64_t grain_steps_effective = 0; // free grains × steps (as if all were integrated)
+  double energy_drift_max = 0;            // max |E(t) − E(0)| / E_injected
+  double energy_drift_final = 0;
+  double ground_state_residual = 0;       // max |net force| / max contact force on the prepared state
+  double sideways_ke_max = 0;             // 2D symmetry watch
+  double symmetry_broken_time = -1;       // first time sideways KE exceeded its threshold (−1: never)
+};
+
+class Simulation {
+ public:
+  explicit Simulation(const Scene& scene);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  // Advances at most max_steps steps (stops early at the run's end condition).
+  // Returns the number of steps taken. Throws NumericalFailure on NaN/overlap/energy blow-up.
+  std::int64_t advance(std::int64_t max_steps);
+  // Advances by simulation time dt_sim (rounded to whole steps).
+  std::int64_t advance_time(double dt_sim);
+  bool finished() const;       // until_depth reached or max_time passed
+  RunStatus status() const;
+  void mark_interrupted();
+
+  const Scene& scene() const;
+  const ColumnModel& model() const;
+  const ColumnState& state() const;
+  ColumnSnapshot snapshot() const;
+
+  const TimeStepChoice& time_step() const;
+  const std::vector<FrontSample>& front_track() const;
+  const std::vector<EnergySample>& energies() const;
+  double injected_energy() const;
+  double front_depth() const;          // latest front depth (rows)
+  double current_speed() const;        // latest local c estimate (rows/time), 0 if unknown
+  double c0_at_depth(double depth) const;  // analytic long-wave speed (rows/time)
+  // Local speed c(z) at log-spaced depths inside the travelled range (computed on demand).
+  std::vector<SpeedPoint> speed_profile() const;
+  PowerLawFit fit() const;             // log–log fit over [fit_from, fit_to] ∩ travelled range
+  double predicted_slope() const;      // [1 − 1/(n−1)]/2
+  SimulationStats stats() const;
+  std::string failure_reason() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+struct NumericalFailure : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace gp
