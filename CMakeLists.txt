@@ -32,9 +32,10 @@ find_package(OpenMP)
 
 enable_testing()
 
-add_subdirectory(src)
-add_subdirectory(render)
-add_subdirectory(ui)
+add_subdirectory(src)        # simulation core library
+add_subdirectory(render)     # headless renderer (reads snapshots)
+add_subdirectory(ui)         # ImGui explorer panel
+add_subdirectory(src/cli)    # the grainpulse program, links whatever of the above exists
 add_subdirectory(tests)
 if(GRAINPULSE_BENCH)
   add_subdirectory(bench)

@@ -85,6 +85,8 @@ class Simulation {
   std::int64_t advance(std::int64_t max_steps);
   // Advances by simulation time dt_sim (rounded to whole steps).
   std::int64_t advance_time(double dt_sim);
+  // Expected simulation time for the run (front at until_depth, from c0(z)); for progress and frame intervals.
+  double expected_duration() const;
   bool finished() const;       // until_depth reached or max_time passed
   RunStatus status() const;
   void mark_interrupted();
@@ -103,6 +105,10 @@ class Simulation {
   double c0_at_depth(double depth) const;  // analytic long-wave speed (rows/time)
   // Local speed c(z) at log-spaced depths inside the travelled range (computed on demand).
   std::vector<SpeedPoint> speed_profile() const;
+  // Local speed at one depth (c = NaN when the front has not covered its window).
+  SpeedPoint speed_at(double depth) const;
+  // Arrival time of the front at each integer depth 0..deepest (NaN = not reached).
+  std::vector<double> arrival_times() const;
   PowerLawFit fit() const;             // log–log fit over [fit_from, fit_to] ∩ travelled range
   double predicted_slope() const;      // [1 − 1/(n−1)]/2
   SimulationStats stats() const;

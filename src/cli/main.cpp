@@ -1,0 +1,58 @@
+// grainpulse: sound and shock pulses in gravity-compacted granular columns.
+#include <cstdio>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "cli/run_command.hpp"
+#include "run/simulation.hpp"
+#include "scene/scene.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"grainpulse — pulses in deep, gravity-compacted granular columns (Sen, Sinkovits et al., PRE 1996)"};
+  app.require_subcommand(1);
+
+  gp::RunOptions run;
+  auto* run_cmd = app.add_subcommand("run", "simulate a scene (default: the embedded 1D Hertz column) and write DIR/run.h5 + DIR/summary.json");
+  run_cmd->add_option("scene", run.scene_path, "scene TOML file (omit for the embedded default)");
+  run_cmd->add_option("--set", run.overrides, "override a scene key: --set physics.n=6 (repeatable)")->take_all();
+  run_cmd->add_option("--out", run.out_dir, "output folder")->capture_default_str();
+  run_cmd->add_option("--movie", run.movie, "write an MP4 movie (shortcut for render.movie)");
+  run_cmd->add_option("--frames", run.frames, "write PNG frames into this folder (shortcut for render.frames)");
+  run_cmd->add_flag("--quiet", run.quiet, "print nothing on success");
+
+  auto* keys_cmd = app.add_subcommand("keys", "list every scene key with its type, default and meaning");
+  auto* scene_cmd = app.add_subcommand("scene", "print the embedded default scene (a starting point for your own)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    if (*keys_cmd) {
+      for (const auto& k : gp::scene_keys())
+        std::cout << fmt::format("{:<26} {:<28} default {:<10} {}\n", k.key, k.type, k.default_value, k.doc);
+      return 0;
+    }
+    if (*scene_cmd) {
+      std::cout << gp::default_scene_text();
+      return 0;
+    }
+    if (*run_cmd) {
+      gp::install_stop_handlers();
+      return gp::run_command(run);
+    }
+  } catch (const gp::SceneError& e) {
+    std::fprintf(stderr, "grainpulse: bad scene: %s\n", e.what());
+    return 2;
+  } catch (const gp::NumericalFailure& e) {
+    std::fprintf(stderr, "grainpulse: refused: %s\n", e.what());
+    return 3;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "grainpulse: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

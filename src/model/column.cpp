@@ -1,0 +1,56 @@
+#include "model/column.hpp"
+
+#include <cmath>
+#include <cstring>
+
+namespace gp {
+
+ColumnState make_rest_state(const ColumnModel& m) {
+  ColumnState s;
+  const std::size_t N = m.grain_count();
+  s.uz.assign(N, 0.0);
+  s.vz.assign(N, 0.0);
+  s.az.assign(N, 0.0);
+  if (m.dimension == 2) {
+    s.ux.assign(N, 0.0);
+    s.vx.assign(N, 0.0);
+    s.ax.assign(N, 0.0);
+  }
+  s.active_from = 1;
+  return s;
+}
+
+double contact_overlap(const ColumnModel& m, const ColumnState& s, std::size_t c) {
+  const int a = m.ca[c], b = m.cb[c];
+  if (m.dimension == 1) return m.delta0[c] - (s.uz[b] - s.uz[a]);
+  const double dx = s.ux[b] - s.ux[a], dz = s.uz[b] - s.uz[a];
+  const double sq = 2.0 * (m.d0x[c] * dx + m.d0z[c] * dz) + dx * dx + dz * dz;
+  const double r0 = m.r0[c];
+  const double r = std::sqrt(r0 * r0 + sq);
+  return m.delta0[c] - sq / (r + r0);
+}
+
+namespace {
+void fnv(std::uint64_t& h, const void* p, std::size_t n) {
+  const auto* b = static_cast<const unsigned char*>(p);
+  for (std::size_t i = 0; i < n; ++i) {
+    h ^= b[i];
+    h *= 1099511628211ull;
+  }
+}
+void fnv_vec(std::uint64_t& h, const std::vector<double>& v) {
+  std::uint64_t n = v.size();
+  fnv(h, &n, sizeof n);
+  if (!v.empty()) fnv(h, v.data(), v.size() * sizeof(double));
+}
+}  // namespace
+
+std::uint64_t state_hash(const ColumnState& s) {
+  std::uint64_t h = 1469598103934665603ull;
+  fnv(h, &s.time, sizeof s.time);
+  fnv(h, &s.step, sizeof s.step);
+  for (const auto* v : {&s.ux, &s.uz, &s.vx, &s.vz, &s.ax, &s.az, &s.bx, &s.bz}) fnv_vec(h, *v);
+  return h;
+}
+
+}  // namespace gp

@@ -1,0 +1,45 @@
+#include "observers/snapshot.hpp"
+
+#include "model/column.hpp"
+
+namespace gp {
+
+ColumnSnapshot make_snapshot(const ColumnModel& m, const ColumnState& s) {
+  ColumnSnapshot out;
+  out.dimension = m.dimension;
+  out.width = m.width;
+  out.rows = m.rows;
+  out.r_c = m.r_c;
+  out.box_width = m.box_width;
+  out.time = s.time;
+  const std::size_t N = m.grain_count();
+  out.x.resize(N);
+  out.z.resize(N);
+  out.vx.assign(N, 0.0);
+  out.vz = s.vz;
+  out.mass = m.mass;
+  out.present = m.present;
+  for (std::size_t i = 0; i < N; ++i) {
+    out.x[i] = grain_x(m, s, i);
+    out.z[i] = grain_z(m, s, i);
+    if (m.dimension == 2) out.vx[i] = s.vx[i];
+  }
+  out.ca = m.ca;
+  out.cb = m.cb;
+  out.bond_dx = m.d0x;
+  out.bond_dz = m.d0z;
+  const std::size_t nc = m.contact_count();
+  out.force_total.resize(nc);
+  out.force_dynamic.resize(nc);
+  dispatch_force_law(m.law, [&](const auto& law) {
+    for (std::size_t c = 0; c < nc; ++c) {
+      const double f = law.contact_force(contact_overlap(m, s, c));
+      out.force_total[c] = f;
+      out.force_dynamic[c] = f - m.f0[c];
+    }
+    return 0;
+  });
+  return out;
+}
+
+}  // namespace gp

@@ -1,0 +1,284 @@
+#include "run/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#if defined(__SSE__)
+#include <pmmintrin.h>
+#include <xmmintrin.h>
+#endif
+
+#include "builder/ground_state.hpp"
+#include "observers/energy.hpp"
+#include "observers/pulse_tracker.hpp"
+#include "observers/speed_profile.hpp"
+#include "run/time_step.hpp"
+#include "stepper/stepper.hpp"
+
+namespace gp {
+
+const char* status_name(RunStatus s) {
+  switch (s) {
+    case RunStatus::Running: return "running";
+    case RunStatus::Completed: return "completed";
+    case RunStatus::Interrupted: return "interrupted";
+    case RunStatus::Failed: return "failed";
+  }
+  return "?";
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// Flush denormals to zero while stepping: the numerical precursor ahead of the
+// pulse decays super-exponentially through the denormal range, where x86
+// arithmetic is ~100× slower; flushing also makes "exactly at rest" reachable.
+struct FlushDenormals {
+#if defined(__SSE__)
+  unsigned saved = _mm_getcsr();
+  FlushDenormals() { _mm_setcsr(saved | 0x8040); }  // FTZ | DAZ
+  ~FlushDenormals() { _mm_setcsr(saved); }
+#endif
+};
+
+ColumnModel build_model(const Scene& s) {
+  if (s.column.dimension == 1) return build_chain_1d(s);
+  return build_lattice_2d(s);
+}
+
+}  // namespace
+
+struct Simulation::Impl {
+  Scene scene;
+  ColumnModel model;
+  ColumnState state;
+  TimeStepChoice dt_choice;
+  std::unique_ptr<Stepper> stepper;
+  std::unique_ptr<PulseTracker> tracker;
+  std::vector<EnergySample> energies;
+  ContactLaw law;
+  double injected = 0.0;
+  double e0 = 0.0;
+  int sample_every = 1;
+  std::int64_t energy_every = 1;
+  RunStatus status = RunStatus::Running;
+  std::string failure;
+  SimulationStats stats;
+  double t_expected = 0.0;
+
+  void check_sample(const FrontSample& f) {
+    if (!std::isfinite(f.speed))
+      fail(fmt::format("non-finite grain speed at t = {:.6g} (row {}): the integration blew up; lower integrator.dt", f.time,
+                       f.row));
+  }
+
+  void fail(const std::string& why) {
+    status = RunStatus::Failed;
+    failure = why;
+    throw NumericalFailure(why);
+  }
+
+  void sample_energy() {
+    EnergySample e = measure_energy(model, state);
+    energies.push_back(e);
+    if (!std::isfinite(e.total))
+      fail(fmt::format("non-finite energy at t = {:.6g}: the integration blew up; lower integrator.dt", e.time));
+    const double drift = std::fabs(e.total - e0) / injected;
+    stats.energy_drift_max = std::max(stats.energy_drift_max, drift);
+    stats.energy_drift_final = drift;
+    if (drift > 0.5)
+      fail(fmt::format("energy error {:.3g} of the injected energy at t = {:.6g} exceeds 0.5; lower integrator.dt "
+                       "(or use integrator.method = \"verlet\")",
+                       drift, e.time));
+    const double dmax = max_overlap(model, state, state.active_from);
+    if (!(dmax < 0.5 * model.r_c))
+      fail(fmt::format("overlap {:.3g} reached r_c/2 at t = {:.6g}: the impact is too strong for physics.a "
+                       "(lower impulse.velocity or raise physics.a)",
+                       dmax, e.time));
+    if (model.dimension == 2) {
+      stats.sideways_ke_max = std::max(stats.sideways_ke_max, e.sideways_kinetic);
+      if (stats.symmetry_broken_time < 0 && e.sideways_kinetic > 1e-3 * injected) stats.symmetry_broken_time = e.time;
+    }
+  }
+
+  // Rough time for the front to reach a depth, from the analytic c0(z).
+  double travel_time_estimate(double depth) const {
+    double t = 0.0, z_prev = 0.0;
+    for (double z : log_spaced_depths(1.0, std::max(2.0, depth), 32)) {
+      double c = std::max(c0_pristine(model.dimension, law, model.g, scene.physics.mass, z), 1e-12);
+      t += (z - z_prev) / c;
+      z_prev = z;
+    }
+    return t;
+  }
+
+  bool done() const {
+    return tracker->deepest() >= scene.run.until_depth || state.time >= scene.run.max_time;
+  }
+};
+
+Simulation::Simulation(const Scene& scene) : impl_(std::make_unique<Impl>()) {
+  auto t0 = Clock::now();
+  Impl& I = *impl_;
+  I.scene = scene;
+  I.law = {scene.physics.n, scene.physics.a};
+  I.model = build_model(scene);
+  I.stats.ground_state_residual = ground_state_residual(I.model);
+  I.dt_choice = choose_time_step(I.model, scene);
+  if (I.dt_choice.dt >= I.dt_choice.stability_dt)
+    throw NumericalFailure(fmt::format(
+        "integrator.dt = {:g} is beyond the stability limit 2/ω_max = {:.4g} of the stiffest contact "
+        "(ω_max = {:.4g}); use a smaller dt or \"auto\"",
+        I.dt_choice.dt, I.dt_choice.stability_dt, I.dt_choice.omega_max));
+
+  I.state = make_rest_state(I.model);
+  // The impulse: the top grain (1D) or top row (2D) moves down at v_impact.
+  const int W = I.model.width, top = I.model.rows - 1;
+  int kicked = 0;
+  for (int j = 0; j < W; ++j) {
+    const std::size_t i = std::size_t(top) * W + j;
+    if (!I.model.present[i]) continue;
+    I.state.vz[i] = -scene.impulse.velocity;
+    I.injected += 0.5 * I.model.mass[i] * scene.impulse.velocity * scene.impulse.velocity;
+    ++kicked;
+  }
+  StepConfig cfg{scene.integrator.method, I.dt_choice.dt, scene.run.active_region, 32};
+  I.stepper = std::make_unique<Stepper>(I.model, cfg);
+  I.stepper->prepare(I.state);
+  I.tracker = std::make_unique<PulseTracker>(I.model, scene.analysis.track_window);
+
+  const double c_max = c0_pristine(I.model.dimension, I.law, I.model.g, scene.physics.mass, I.model.rows - 1);
+  I.sample_every = scene.run.sample_every > 0 ? scene.run.sample_every
+                                              : std::max(1, int(std::floor(0.2 / (c_max * I.dt_choice.dt))));
+  const double t_est = std::min(scene.run.max_time, I.travel_time_estimate(scene.run.until_depth));
+  I.t_expected = t_est;
+  const double e_every = scene.run.energy_every > 0 ? scene.run.energy_every : t_est / 400.0;
+  I.energy_every = std::max<std::int64_t>(1, std::llround(e_every / I.dt_choice.dt));
+
+  I.e0 = measure_energy(I.model, I.state).total;
+  I.sample_energy();
+  I.check_sample(I.tracker->sample(I.state));
+  I.stats.wall_build_s = seconds_since(t0);
+}
+
+Simulation::~Simulation() = default;
+
+std::int64_t Simulation::advance(std::int64_t max_steps) {
+  Impl& I = *impl_;
+  if (I.status != RunStatus::Running) return 0;
+  FlushDenormals ftz;
+  auto t0 = Clock::now();
+  std::int64_t taken = 0;
+  const std::int64_t effective = I.model.free_grain_count();
+  try {
+    while (taken < max_steps && !I.done()) {
+      I.stepper->step(I.state);
+      ++taken;
+      I.stats.grain_steps += I.stepper->integrated_grains();
+      I.stats.grain_steps_effective += effective;
+      if (I.state.step % I.sample_every == 0) I.check_sample(I.tracker->sample(I.state));
+      if (I.state.step % I.energy_every == 0) I.sample_energy();
+    }
+  } catch (...) {
+    I.stats.wall_step_s += seconds_since(t0);
+    throw;
+  }
+  if (I.done()) {
+    if (I.energies.empty() || I.energies.back().step != I.state.step) I.sample_energy();
+    I.status = RunStatus::Completed;
+  }
+  I.stats.wall_step_s += seconds_since(t0);
+  return taken;
+}
+
+std::int64_t Simulation::advance_time(double dt_sim) {
+  return advance(std::max<std::int64_t>(1, std::llround(dt_sim / impl_->dt_choice.dt)));
+}
+
+double Simulation::expected_duration() const { return impl_->t_expected; }
+bool Simulation::finished() const { return impl_->status != RunStatus::Running; }
+RunStatus Simulation::status() const { return impl_->status; }
+void Simulation::mark_interrupted() {
+  if (impl_->status == RunStatus::Running) impl_->status = RunStatus::Interrupted;
+}
+const Scene& Simulation::scene() const { return impl_->scene; }
+const ColumnModel& Simulation::model() const { return impl_->model; }
+const ColumnState& Simulation::state() const { return impl_->state; }
+const TimeStepChoice& Simulation::time_step() const { return impl_->dt_choice; }
+const std::vector<FrontSample>& Simulation::front_track() const { return impl_->tracker->track(); }
+const std::vector<EnergySample>& Simulation::energies() const { return impl_->energies; }
+double Simulation::injected_energy() const { return impl_->injected; }
+double Simulation::front_depth() const {
+  const auto& t = impl_->tracker->track();
+  return t.empty() ? 0.0 : t.back().depth;
+}
+double Simulation::predicted_slope() const { return (1.0 - 1.0 / (impl_->scene.physics.n - 1.0)) / 2.0; }
+double Simulation::c0_at_depth(double depth) const {
+  return c0_pristine(impl_->model.dimension, impl_->law, impl_->model.g, impl_->scene.physics.mass, depth);
+}
+std::string Simulation::failure_reason() const { return impl_->failure; }
+SimulationStats Simulation::stats() const { return impl_->stats; }
+
+double Simulation::current_speed() const {
+  const auto& tr = impl_->tracker->track();
+  const double deepest = impl_->tracker->deepest();
+  const double w = impl_->scene.analysis.window;
+  const double z = deepest / (1.0 + w) - 4.0;  // newest depth whose window is covered
+  if (z < 5) return 0.0;
+  auto T = gp::arrival_times(tr, int(deepest));
+  double c = local_speed(T, z, w);
+  return std::isfinite(c) ? c : 0.0;
+}
+
+std::vector<SpeedPoint> Simulation::speed_profile() const {
+  const double deepest = impl_->tracker->deepest();
+  const double w = impl_->scene.analysis.window;
+  std::vector<SpeedPoint> out;
+  auto T = gp::arrival_times(impl_->tracker->track(), int(deepest));
+  const double z_hi = deepest / (1.0 + w) - 4.0;
+  for (double z : log_spaced_depths(10.0, z_hi, 16)) {
+    double c = local_speed(T, z, w);
+    if (!std::isfinite(c)) continue;
+    int zi = int(std::lround(z));
+    out.push_back({z, c, c0_at_depth(z), zi < int(T.size()) ? T[zi] : std::numeric_limits<double>::quiet_NaN()});
+  }
+  return out;
+}
+
+SpeedPoint Simulation::speed_at(double depth) const {
+  auto T = arrival_times();
+  const double c = local_speed(T, depth, impl_->scene.analysis.window);
+  const int zi = int(std::lround(depth));
+  return {depth, c, c0_at_depth(depth), zi < int(T.size()) ? T[zi] : std::numeric_limits<double>::quiet_NaN()};
+}
+
+std::vector<double> Simulation::arrival_times() const {
+  return gp::arrival_times(impl_->tracker->track(), int(impl_->tracker->deepest()));
+}
+
+PowerLawFit Simulation::fit() const {
+  const auto& a = impl_->scene.analysis;
+  const double deepest = impl_->tracker->deepest();
+  const double hi = std::min(a.fit_to, deepest / (1.0 + a.window) - 4.0);
+  auto T = gp::arrival_times(impl_->tracker->track(), int(deepest));
+  std::vector<double> z = log_spaced_depths(a.fit_from, hi, 16), c;
+  for (double zz : z) c.push_back(local_speed(T, zz, a.window));
+  return fit_power_law(z, c);
+}
+
+ColumnSnapshot Simulation::snapshot() const {
+  ColumnSnapshot s = make_snapshot(impl_->model, impl_->state);
+  s.front_depth = front_depth();
+  s.c = current_speed();
+  s.c0 = c0_at_depth(s.front_depth);
+  s.pristine_mass = impl_->scene.physics.mass;
+  return s;
+}
+
+}  // namespace gp

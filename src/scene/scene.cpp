@@ -1,0 +1,522 @@
+// Scene parsing: TOML text → validated Scene, with every error naming the
+// file (and line), the key and the reason.
+//
+// Each key is declared once in the registry below with its type, default,
+// docs and setter; parsing walks the TOML tree and dispatches leaves to it, so
+// unknown keys, wrong types and out-of-range values are caught in one place.
+#include "scene/scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <sstream>
+#include <cstring>
+#include <cerrno>
+
+#include <fmt/format.h>
+
+#define TOML11_PRESERVE_COMMENTS_BY_DEFAULT 0
+#include <toml.hpp>
+
+namespace gp {
+
+const char* method_name(Method m) {
+  switch (m) {
+    case Method::Verlet: return "verlet";
+    case Method::Gear3: return "gear3";
+    case Method::Yoshida4: return "yoshida4";
+    case Method::DormandPrince: return "dopri5";
+  }
+  return "?";
+}
+
+const char* colouring_name(Colouring c) {
+  switch (c) {
+    case Colouring::Kinetic: return "kinetic";
+    case Colouring::ForceTotal: return "force_total";
+    case Colouring::ForceDynamic: return "force_dynamic";
+  }
+  return "?";
+}
+
+namespace {
+
+// Where a value came from, for messages: "scenes/x.toml:12" or "--set physics.n=1".
+struct Origin {
+  std::string where;
+};
+
+[[noreturn]] void fail(const Origin& o, const std::string& key, const std::string& why) {
+  throw SceneError(fmt::format("{}: key '{}': {}", o.where, key, why));
+}
+
+std::string show(const toml::value& v) {
+  std::ostringstream ss;
+  ss << v;
+  return ss.str();
+}
+
+double as_number(const toml::value& v, const Origin& o, const std::string& key) {
+  if (v.is_integer()) return double(v.as_integer());
+  if (v.is_floating()) {
+    double x = v.as_floating();
+    if (!std::isfinite(x)) fail(o, key, fmt::format("must be a finite number (got {})", show(v)));
+    return x;
+  }
+  fail(o, key, fmt::format("must be a number (got {} '{}')", toml::stringize(v.type()), show(v)));
+}
+
+long long as_int(const toml::value& v, const Origin& o, const std::string& key) {
+  if (v.is_integer()) return v.as_integer();
+  if (v.is_floating() && std::isfinite(v.as_floating()) && v.as_floating() == std::floor(v.as_floating()) &&
+      std::fabs(v.as_floating()) < 9e15)
+    return (long long)v.as_floating();
+  fail(o, key, fmt::format("must be an integer (got {} '{}')", toml::stringize(v.type()), show(v)));
+}
+
+bool as_bool(const toml::value& v, const Origin& o, const std::string& key) {
+  if (v.is_boolean()) return v.as_boolean();
+  fail(o, key, fmt::format("must be true or false (got '{}')", show(v)));
+}
+
+std::string as_string(const toml::value& v, const Origin& o, const std::string& key) {
+  if (v.is_string()) return v.as_string().str;
+  fail(o, key, fmt::format("must be a string (got {} '{}')", toml::stringize(v.type()), show(v)));
+}
+
+std::vector<double> as_number_array(const toml::value& v, const Origin& o, const std::string& key) {
+  if (!v.is_array()) fail(o, key, fmt::format("must be an array of numbers (got '{}')", show(v)));
+  std::vector<double> out;
+  for (const auto& e : v.as_array()) out.push_back(as_number(e, o, key));
+  return out;
+}
+
+void require(bool ok, const Origin& o, const std::string& key, const std::string& why) {
+  if (!ok) fail(o, key, why);
+}
+
+struct KeyDef {
+  SceneKeyInfo info;
+  std::function<void(Scene&, const toml::value&, const Origin&)> set;
+};
+
+// Typed setter builders: each validates its range and names the rule broken.
+using NumRule = std::function<std::string(double)>;  // "" = fine, else the reason
+
+NumRule positive() {
+  return [](double x) { return x > 0 ? "" : std::string("must be > 0"); };
+}
+NumRule non_negative() {
+  return [](double x) { return x >= 0 ? "" : std::string("must be ≥ 0"); };
+}
+NumRule in_range(double lo, double hi) {
+  return [lo, hi](double x) {
+    return (x >= lo && x <= hi) ? std::string() : fmt::format("must be in [{}, {}]", lo, hi);
+  };
+}
+
+KeyDef num(std::string key, std::string def, std::string doc, NumRule rule, std::function<double&(Scene&)> field) {
+  KeyDef k{{key, "number", def, doc}, nullptr};
+  k.set = [key, rule, field](Scene& s, const toml::value& v, const Origin& o) {
+    double x = as_number(v, o, key);
+    if (rule) {
+      std::string why = rule(x);
+      if (!why.empty()) fail(o, key, fmt::format("{} (got {})", why, show(v)));
+    }
+    field(s) = x;
+  };
+  return k;
+}
+
+KeyDef integer(std::string key, std::string def, std::string doc, long long lo, long long hi,
+               std::function<void(Scene&, long long)> f) {
+  KeyDef k{{key, "integer", def, doc}, nullptr};
+  k.set = [key, lo, hi, f](Scene& s, const toml::value& v, const Origin& o) {
+    long long x = as_int(v, o, key);
+    if (x < lo || x > hi) fail(o, key, fmt::format("must be in [{}, {}] (got {})", lo, hi, x));
+    f(s, x);
+  };
+  return k;
+}
+
+KeyDef boolean(std::string key, std::string def, std::string doc, std::function<bool&(Scene&)> f) {
+  KeyDef k{{key, "boolean", def, doc}, nullptr};
+  k.set = [key, f](Scene& s, const toml::value& v, const Origin& o) { f(s) = as_bool(v, o, key); };
+  return k;
+}
+
+KeyDef string_key(std::string key, std::string def, std::string doc, std::function<std::string&(Scene&)> f) {
+  KeyDef k{{key, "string", def, doc}, nullptr};
+  k.set = [key, f](Scene& s, const toml::value& v, const Origin& o) { f(s) = as_string(v, o, key); };
+  return k;
+}
+
+template <class E>
+KeyDef choice(std::string key, std::string def, std::string doc, std::vector<std::pair<std::string, E>> options,
+              std::function<E&(Scene&)> f) {
+  std::string names;
+  for (auto& [n, e] : options) names += (names.empty() ? "" : "|") + n;
+  KeyDef k{{key, "string (" + names + ")", def, doc}, nullptr};
+  k.set = [key, options, names, f](Scene& s, const toml::value& v, const Origin& o) {
+    std::string x = as_string(v, o, key);
+    for (auto& [n, e] : options)
+      if (n == x) {
+        f(s) = e;
+        return;
+      }
+    fail(o, key, fmt::format("must be one of {} (got '{}')", names, x));
+  };
+  return k;
+}
+
+KeyDef number_list(std::string key, std::string doc, std::function<std::vector<double>&(Scene&)> f) {
+  KeyDef k{{key, "array of numbers", "[]", doc}, nullptr};
+  k.set = [key, f](Scene& s, const toml::value& v, const Origin& o) {
+    auto xs = as_number_array(v, o, key);
+    for (double x : xs) require(x >= 0, o, key, fmt::format("entries must be ≥ 0 (got {})", x));
+    f(s) = xs;
+  };
+  return k;
+}
+
+const std::vector<KeyDef>& registry() {
+  static const std::vector<KeyDef> keys = [] {
+    std::vector<KeyDef> k;
+    // column
+    k.push_back(integer("column.dimension", "1", "1: vertical chain; 2: triangular lattice, periodic in x", 1, 2,
+                        [](Scene& s, long long x) { s.column.dimension = int(x); }));
+    k.push_back(integer("column.grains", "10000", "1D: grains in the chain; 2D: rows H (both include the fixed bottom)",
+                        3, 2000000, [](Scene& s, long long x) { s.column.grains = int(x); }));
+    k.push_back(integer("column.width", "8", "2D: grains per row W (≥ 3, periodic in x)", 1, 4096,
+                        [](Scene& s, long long x) { s.column.width = int(x); }));
+    // physics
+    k.push_back(num("physics.n", "2.5", "exponent of V(δ) = a δ^n; n ≥ 2 (2.5 Hertz spheres, 3 cones)",
+                    [](double x) { return (x >= 2 && x <= 64) ? "" : std::string("must be in [2, 64]"); },
+                    [](Scene& s) -> double& { return s.physics.n; }));
+    k.push_back(num("physics.a", "1e4", "prefactor a of V(δ) = a δ^n (> 0)", positive(),
+                    [](Scene& s) -> double& { return s.physics.a; }));
+    k.push_back(num("physics.g", "0.01", "gravity (≥ 0)", non_negative(), [](Scene& s) -> double& { return s.physics.g; }));
+    k.push_back(num("physics.mass", "1", "mass of a pristine grain (> 0)", positive(),
+                    [](Scene& s) -> double& { return s.physics.mass; }));
+    // impulse
+    k.push_back(num("impulse.velocity", "0.01", "downward speed of the top grain/row at t = 0 (weak ≪ 0.1, strong ≥ 0.1)",
+                    [](double x) { return (x > 0 && x <= 1e3) ? "" : std::string("must be in (0, 1000]"); },
+                    [](Scene& s) -> double& { return s.impulse.velocity; }));
+    // integrator
+    k.push_back(choice<Method>("integrator.method", "verlet", "time integrator",
+                               {{"verlet", Method::Verlet}, {"gear3", Method::Gear3}},
+                               [](Scene& s) -> Method& { return s.integrator.method; }));
+    {
+      KeyDef d{{"integrator.dt", "number or \"auto\"", "\"auto\"",
+                "time step; \"auto\" picks it from the stiffest contact (static and inside the impulse)"},
+               nullptr};
+      d.set = [](Scene& s, const toml::value& v, const Origin& o) {
+        const std::string key = "integrator.dt";
+        if (v.is_string()) {
+          require(v.as_string().str == "auto", o, key, fmt::format("must be a number > 0 or \"auto\" (got '{}')", show(v)));
+          s.integrator.dt.reset();
+          return;
+        }
+        double x = as_number(v, o, key);
+        require(x > 0, o, key, fmt::format("must be > 0 or \"auto\" (got {})", x));
+        s.integrator.dt = x;
+      };
+      k.push_back(d);
+    }
+    k.push_back(num("integrator.tolerance", "1e-3",
+                    "auto dt: target phase error per period of the fastest mode, (ω_max dt)²/24", in_range(1e-10, 0.1),
+                    [](Scene& s) -> double& { return s.integrator.tolerance; }));
+    // run
+    k.push_back(num("run.until_depth", "9000", "stop when the pulse front reaches this depth (grains/rows)", positive(),
+                    [](Scene& s) -> double& { return s.run.until_depth; }));
+    k.push_back(num("run.max_time", "1e9", "stop at this simulation time", positive(),
+                    [](Scene& s) -> double& { return s.run.max_time; }));
+    k.push_back(integer("run.sample_every", "0", "front sampling interval in steps (0 = auto)", 0, 1000000,
+                        [](Scene& s, long long x) { s.run.sample_every = int(x); }));
+    k.push_back(boolean("run.active_region", "true", "integrate only the region the disturbance has reached (bitwise identical result)",
+                        [](Scene& s) -> bool& { return s.run.active_region; }));
+    k.push_back(num("run.energy_every", "0", "time between energy samples (0 = auto, ~400 per run)", non_negative(),
+                    [](Scene& s) -> double& { return s.run.energy_every; }));
+    k.push_back(num("run.checkpoint_every", "0", "time between checkpoints in run.h5 (0 = none)", non_negative(),
+                    [](Scene& s) -> double& { return s.run.checkpoint_every; }));
+    // analysis
+    k.push_back(num("analysis.fit_from", "100", "lower depth of the log–log fit of c(z)", positive(),
+                    [](Scene& s) -> double& { return s.analysis.fit_from; }));
+    k.push_back(num("analysis.fit_to", "8000", "upper depth of the log–log fit of c(z)", positive(),
+                    [](Scene& s) -> double& { return s.analysis.fit_to; }));
+    k.push_back(num("analysis.window", "0.05", "c(z) = slope of front depth vs time over z·(1 ± window)",
+                    in_range(0.005, 0.5), [](Scene& s) -> double& { return s.analysis.window; }));
+    k.push_back(integer("analysis.track_window", "256", "front search half-width (rows) around the last front; 0 = whole column",
+                        0, 1000000, [](Scene& s, long long x) { s.analysis.track_window = int(x); }));
+    k.push_back(number_list("analysis.spectra_depths", "record these depths' velocities for power spectra",
+                            [](Scene& s) -> std::vector<double>& { return s.analysis.spectra_depths; }));
+    k.push_back(number_list("analysis.ke_profile_times", "kinetic-energy-vs-depth profiles at these times",
+                            [](Scene& s) -> std::vector<double>& { return s.analysis.ke_profile_times; }));
+    // render
+    k.push_back(string_key("render.movie", "\"\"", "MP4 file to write (\"\" = none)",
+                           [](Scene& s) -> std::string& { return s.render.movie; }));
+    k.push_back(string_key("render.frames", "\"\"", "folder for PNG frames (\"\" = none)",
+                           [](Scene& s) -> std::string& { return s.render.frames; }));
+    k.push_back(num("render.fps", "30", "movie frame rate", in_range(1, 240), [](Scene& s) -> double& { return s.render.fps; }));
+    {
+      KeyDef d{{"render.size", "[width, height]", "[1280, 720]", "frame size in pixels"}, nullptr};
+      d.set = [](Scene& s, const toml::value& v, const Origin& o) {
+        const std::string key = "render.size";
+        auto xs = as_number_array(v, o, key);
+        require(xs.size() == 2, o, key, fmt::format("must be [width, height] (got '{}')", show(v)));
+        for (double x : xs)
+          require(x >= 16 && x <= 8192 && x == std::floor(x), o, key,
+                  fmt::format("width and height must be integers in [16, 8192] (got '{}')", show(v)));
+        s.render.width = int(xs[0]);
+        s.render.height = int(xs[1]);
+      };
+      k.push_back(d);
+    }
+    k.push_back(choice<Colouring>("render.colour", "kinetic", "what colours the picture",
+                                  {{"kinetic", Colouring::Kinetic},
+                                   {"force_total", Colouring::ForceTotal},
+                                   {"force_dynamic", Colouring::ForceDynamic}},
+                                  [](Scene& s) -> Colouring& { return s.render.colour; }));
+    k.push_back(num("render.every", "0", "simulation time between frames (0 = auto, 300 frames per run)", non_negative(),
+                    [](Scene& s) -> double& { return s.render.every; }));
+    k.push_back(integer("render.window_rows", "120", "rows shown by the camera that follows the front", 4, 100000,
+                        [](Scene& s, long long x) { s.render.window_rows = int(x); }));
+    k.push_back(boolean("render.snapshots", "false", "store position/velocity snapshots in run.h5 at the frame interval",
+                        [](Scene& s) -> bool& { return s.render.snapshots; }));
+    // defects
+    k.push_back(num("defects.void_fraction", "0", "2D: fraction ε of grains removed (semirandom), ≤ 0.125", in_range(0, 0.125),
+                    [](Scene& s) -> double& { return s.defects.void_fraction; }));
+    k.push_back(integer("defects.void_every_rows", "0", "2D: one void every i rows (alternative to void_fraction; 0 = off)", 0,
+                        1000000, [](Scene& s, long long x) { s.defects.void_every_rows = int(x); }));
+    k.push_back(integer("defects.seed", "1", "random seed for void sites and mass defects", 0, (1LL << 62),
+                        [](Scene& s, long long x) { s.defects.seed = std::uint64_t(x); }));
+    k.push_back(num("defects.mass_fraction", "0", "fraction of grains replaced by grains of mass mass_ratio·m", in_range(0, 1),
+                    [](Scene& s) -> double& { return s.defects.mass_fraction; }));
+    k.push_back(num("defects.mass_ratio", "1", "mass of a defect grain / pristine mass", in_range(1e-6, 1e6),
+                    [](Scene& s) -> double& { return s.defects.mass_ratio; }));
+    return k;
+  }();
+  return keys;
+}
+
+const KeyDef* find_key(const std::string& key) {
+  for (const auto& k : registry())
+    if (k.info.key == key) return &k;
+  return nullptr;
+}
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j)
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] != b[j - 1] ? 1 : 0)});
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+std::string did_you_mean(const std::string& key) {
+  std::string best;
+  std::size_t best_d = 1000;
+  for (const auto& k : registry()) {
+    std::size_t d = edit_distance(key, k.info.key);
+    // Also match on the last component ("n" → "physics.n").
+    auto dot = k.info.key.rfind('.');
+    if (dot != std::string::npos && key == k.info.key.substr(dot + 1)) d = 1;
+    if (d < best_d) best_d = d, best = k.info.key;
+  }
+  return best_d <= std::max<std::size_t>(3, key.size() / 3) ? fmt::format(" (did you mean '{}'?)", best) : "";
+}
+
+std::string origin_of(const std::string& file, const toml::value& v) {
+  auto loc = v.location();
+  if (loc.line() > 0) return fmt::format("{}:{}", file, loc.line());
+  return file;
+}
+
+void apply_table(Scene& s, const toml::value& table, const std::string& prefix, const std::string& file) {
+  for (const auto& [name, v] : table.as_table()) {
+    std::string key = prefix.empty() ? name : prefix + "." + name;
+    if (v.is_table()) {
+      apply_table(s, v, key, file);
+      continue;
+    }
+    const KeyDef* def = find_key(key);
+    Origin o{origin_of(file, v)};
+    if (!def) fail(o, key, "unknown key" + did_you_mean(key) + "; `grainpulse keys` lists them all");
+    def->set(s, v, o);
+  }
+}
+
+// Parses the right-hand side of --set as a TOML value; a bare word is a string.
+toml::value parse_override_value(const std::string& text, const std::string& where) {
+  std::istringstream ss("v = " + text);
+  try {
+    auto t = toml::parse(ss, where);
+    return toml::find(t, "v");
+  } catch (const std::exception&) {
+    return toml::value(text);
+  }
+}
+
+double compaction_limit_overlap(const Scene& s) {
+  // Largest ground-state overlap: the bottom contact carries every grain above.
+  double weight = s.physics.mass * s.physics.g * double(s.column.grains - 1);
+  double per_contact = s.column.dimension == 1 ? weight : weight / 2.0;  // two bonds per grain in 2D (cos θ ≈ √3/2)
+  if (s.column.dimension == 2) per_contact /= std::sqrt(3.0) / 2.0;
+  return std::pow(per_contact / (s.physics.a * s.physics.n), 1.0 / (s.physics.n - 1.0));
+}
+
+void validate(Scene& s) {
+  Origin o{s.source_name};
+  auto& c = s.column;
+  if (c.dimension == 2) require(c.width >= 3, o, "column.width", fmt::format("must be ≥ 3 in 2D (got {})", c.width));
+  require(s.run.until_depth <= c.grains - 1, o, "run.until_depth",
+          fmt::format("is deeper than the column ({} > {} = column.grains − 1)", s.run.until_depth, c.grains - 1));
+  require(s.analysis.fit_from < s.analysis.fit_to, o, "analysis.fit_from",
+          fmt::format("must be below analysis.fit_to ({} ≥ {})", s.analysis.fit_from, s.analysis.fit_to));
+  double dmax = compaction_limit_overlap(s);
+  require(dmax < 0.5, o, "physics.a",
+          fmt::format("compaction beyond r_c/2: the bottom contact's overlap would be {:.3g} ≥ 0.5 "
+                      "(δ_max = (m g N / (a n))^(1/(n−1))); raise physics.a or lower column.grains",
+                      dmax));
+  // Peak overlap of the first collision: ½ m v² = a δ^n against the (nearly free) grain below.
+  double dimp = std::pow(s.physics.mass * s.impulse.velocity * s.impulse.velocity / (2 * s.physics.a), 1.0 / s.physics.n);
+  require(dimp + dmax < 0.5, o, "impulse.velocity",
+          fmt::format("the impact would push overlaps to ≈ {:.3g} ≥ r_c/2 (½ m v² = a δ^n); lower it or raise physics.a",
+                      dimp + dmax));
+  if (c.dimension == 1) {
+    require(s.defects.void_fraction == 0 && s.defects.void_every_rows == 0, o, "defects.void_fraction",
+            "voids need a 2D column (column.dimension = 2)");
+  }
+  require(!(s.defects.void_fraction > 0 && s.defects.void_every_rows > 0), o, "defects.void_every_rows",
+          "give either defects.void_fraction or defects.void_every_rows, not both");
+  if (!s.render.movie.empty())
+    require(s.render.width % 2 == 0 && s.render.height % 2 == 0, o, "render.size",
+            fmt::format("MP4 (yuv420p) needs even width and height (got {}x{})", s.render.width, s.render.height));
+  if (s.integrator.dt)
+    require(*s.integrator.dt < 1.0, o, "integrator.dt", fmt::format("is implausibly large ({})", *s.integrator.dt));
+}
+
+}  // namespace
+
+const std::string& default_scene_text() {
+  static const std::string text = R"(# grainpulse default scene: the paper's 1D Hertzian column, weak impulse.
+[column]
+dimension = 1
+grains = 10000
+
+[physics]
+n = 2.5
+a = 1e4
+g = 0.01
+mass = 1.0
+
+[impulse]
+velocity = 0.01
+
+[integrator]
+method = "verlet"
+dt = "auto"
+
+[run]
+until_depth = 9000
+
+[analysis]
+fit_from = 100
+fit_to = 8000
+)";
+  return text;
+}
+
+Scene parse_scene(const std::string& text, const std::string& source_name, const std::vector<std::string>& overrides) {
+  Scene s;
+  s.source_name = source_name;
+  toml::value root;
+  try {
+    std::istringstream ss(text);
+    root = toml::parse(ss, source_name);
+  } catch (const toml::syntax_error& e) {
+    throw SceneError(fmt::format("{}:{}: malformed TOML:\n{}", source_name, e.location().line(), e.what()));
+  } catch (const std::exception& e) {
+    throw SceneError(fmt::format("{}: malformed TOML: {}", source_name, e.what()));
+  }
+  if (!root.is_table()) throw SceneError(source_name + ": not a TOML table");
+  apply_table(s, root, "", source_name);
+  for (const auto& ov : overrides) {
+    auto eq = ov.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw SceneError(fmt::format("--set '{}': expected key=value", ov));
+    std::string key = ov.substr(0, eq), value = ov.substr(eq + 1);
+    key.erase(0, key.find_first_not_of(" \t"));
+    key.erase(key.find_last_not_of(" \t") + 1);
+    Origin o{fmt::format("--set {}", ov)};
+    const KeyDef* def = find_key(key);
+    if (!def) fail(o, key, "unknown key" + did_you_mean(key) + "; `grainpulse keys` lists them all");
+    def->set(s, parse_override_value(value, "--set"), o);
+  }
+  validate(s);
+  s.source_text = text;
+  return s;
+}
+
+Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
+  if (path.empty()) return parse_scene(default_scene_text(), "<default scene>", overrides);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw SceneError(fmt::format("{}: cannot read scene file: {}", path, std::strerror(errno)));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) throw SceneError(fmt::format("{}: read error", path));
+  return parse_scene(ss.str(), path, overrides);
+}
+
+const std::vector<SceneKeyInfo>& scene_keys() {
+  static const std::vector<SceneKeyInfo> infos = [] {
+    std::vector<SceneKeyInfo> v;
+    for (const auto& k : registry()) v.push_back(k.info);
+    return v;
+  }();
+  return infos;
+}
+
+std::string scene_to_toml(const Scene& s) {
+  auto q = [](const std::string& x) {
+    std::string out = "\"";
+    for (char ch : x) {
+      if (ch == '"' || ch == '\\') out += '\\';
+      out += ch;
+    }
+    return out + "\"";
+  };
+  auto list = [](const std::vector<double>& xs) {
+    std::string out = "[";
+    for (std::size_t i = 0; i < xs.size(); ++i) out += (i ? ", " : "") + fmt::format("{}", xs[i]);
+    return out + "]";
+  };
+  std::string t;
+  t += fmt::format("[column]\ndimension = {}\ngrains = {}\nwidth = {}\n\n", s.column.dimension, s.column.grains, s.column.width);
+  t += fmt::format("[physics]\nn = {}\na = {}\ng = {}\nmass = {}\n\n", s.physics.n, s.physics.a, s.physics.g, s.physics.mass);
+  t += fmt::format("[impulse]\nvelocity = {}\n\n", s.impulse.velocity);
+  t += fmt::format("[integrator]\nmethod = {}\ndt = {}\ntolerance = {}\n\n", q(method_name(s.integrator.method)),
+                   s.integrator.dt ? fmt::format("{}", *s.integrator.dt) : q("auto"), s.integrator.tolerance);
+  t += fmt::format("[run]\nuntil_depth = {}\nmax_time = {}\nsample_every = {}\nactive_region = {}\nenergy_every = {}\ncheckpoint_every = {}\n\n",
+                   s.run.until_depth, s.run.max_time, s.run.sample_every, s.run.active_region ? "true" : "false",
+                   s.run.energy_every, s.run.checkpoint_every);
+  t += fmt::format("[analysis]\nfit_from = {}\nfit_to = {}\nwindow = {}\ntrack_window = {}\nspectra_depths = {}\nke_profile_times = {}\n\n",
+                   s.analysis.fit_from, s.analysis.fit_to, s.analysis.window, s.analysis.track_window,
+                   list(s.analysis.spectra_depths), list(s.analysis.ke_profile_times));
+  t += fmt::format("[render]\nmovie = {}\nframes = {}\nfps = {}\nsize = [{}, {}]\ncolour = {}\nevery = {}\nwindow_rows = {}\nsnapshots = {}\n\n",
+                   q(s.render.movie), q(s.render.frames), s.render.fps, s.render.width, s.render.height,
+                   q(colouring_name(s.render.colour)), s.render.every, s.render.window_rows,
+                   s.render.snapshots ? "true" : "false");
+  t += fmt::format("[defects]\nvoid_fraction = {}\nvoid_every_rows = {}\nseed = {}\nmass_fraction = {}\nmass_ratio = {}\n",
+                   s.defects.void_fraction, s.defects.void_every_rows, s.defects.seed, s.defects.mass_fraction,
+                   s.defects.mass_ratio);
+  return t;
+}
+
+}  // namespace gp

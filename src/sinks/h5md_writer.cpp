@@ -1,0 +1,338 @@
+#include "sinks/h5md_writer.hpp"
+
+#include <stdexcept>
+#include <vector>
+
+#include <fmt/format.h>
+#include <hdf5.h>
+
+#include "run/simulation.hpp"
+#include "sinks/atomic_file.hpp"
+
+namespace gp {
+
+namespace {
+
+void check(herr_t rc, const std::string& what) {
+  if (rc < 0) throw std::runtime_error("HDF5: " + what + " failed");
+}
+
+hid_t checked(hid_t id, const std::string& what) {
+  if (id < 0) throw std::runtime_error("HDF5: " + what + " failed");
+  return id;
+}
+
+// Closes an HDF5 handle at scope exit.
+struct Handle {
+  hid_t id = -1;
+  herr_t (*closer)(hid_t) = nullptr;
+  Handle(hid_t i, herr_t (*c)(hid_t)) : id(i), closer(c) {}
+  ~Handle() {
+    if (id >= 0 && closer) closer(id);
+  }
+  Handle(const Handle&) = delete;
+  operator hid_t() const { return id; }
+};
+
+Handle group(hid_t parent, const std::string& name) {
+  htri_t exists = H5Lexists(parent, name.c_str(), H5P_DEFAULT);
+  if (exists > 0) return Handle(checked(H5Gopen2(parent, name.c_str(), H5P_DEFAULT), "open group " + name), H5Gclose);
+  Handle lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose);
+  H5Pset_create_intermediate_group(lcpl, 1);
+  return Handle(checked(H5Gcreate2(parent, name.c_str(), lcpl, H5P_DEFAULT, H5P_DEFAULT), "create group " + name), H5Gclose);
+}
+
+void attr_string(hid_t obj, const std::string& name, const std::string& value) {
+  Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+  H5Tset_size(type, value.empty() ? 1 : value.size());
+  H5Tset_strpad(type, H5T_STR_NULLTERM);
+  H5Tset_cset(type, H5T_CSET_UTF8);
+  Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+  Handle a(checked(H5Acreate2(obj, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT), "attribute " + name), H5Aclose);
+  check(H5Awrite(a, type, value.empty() ? "" : value.c_str()), "write attribute " + name);
+}
+
+void attr_strings(hid_t obj, const std::string& name, const std::vector<std::string>& values) {
+  std::size_t len = 1;
+  for (auto& v : values) len = std::max(len, v.size() + 1);
+  std::vector<char> buf(len * values.size(), '\0');
+  for (std::size_t i = 0; i < values.size(); ++i) std::copy(values[i].begin(), values[i].end(), buf.begin() + i * len);
+  Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+  H5Tset_size(type, len);
+  hsize_t n = values.size();
+  Handle space(H5Screate_simple(1, &n, nullptr), H5Sclose);
+  Handle a(checked(H5Acreate2(obj, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT), "attribute " + name), H5Aclose);
+  check(H5Awrite(a, type, buf.data()), "write attribute " + name);
+}
+
+template <class T>
+hid_t native_type();
+template <>
+hid_t native_type<double>() { return H5T_NATIVE_DOUBLE; }
+template <>
+hid_t native_type<int>() { return H5T_NATIVE_INT; }
+template <>
+hid_t native_type<std::int64_t>() { return H5T_NATIVE_INT64; }
+template <>
+hid_t native_type<std::uint8_t>() { return H5T_NATIVE_UINT8; }
+
+void attr_ints(hid_t obj, const std::string& name, const std::vector<int>& values) {
+  hsize_t n = values.size();
+  Handle space(H5Screate_simple(1, &n, nullptr), H5Sclose);
+  Handle a(checked(H5Acreate2(obj, name.c_str(), H5T_NATIVE_INT, space, H5P_DEFAULT, H5P_DEFAULT), "attribute " + name),
+           H5Aclose);
+  check(H5Awrite(a, H5T_NATIVE_INT, values.data()), "write attribute " + name);
+}
+
+template <class T>
+void dataset(hid_t parent, const std::string& name, const std::vector<T>& data, std::vector<hsize_t> dims = {}) {
+  if (dims.empty()) dims = {hsize_t(data.size())};
+  Handle space(H5Screate_simple(int(dims.size()), dims.data(), nullptr), H5Sclose);
+  Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+  hsize_t total = 1;
+  for (auto d : dims) total *= d;
+  if (total > 4096) {
+    std::vector<hsize_t> chunk = dims;
+    chunk[0] = std::min<hsize_t>(dims[0], std::max<hsize_t>(1, (1 << 16) / std::max<hsize_t>(1, total / dims[0])));
+    H5Pset_chunk(dcpl, int(chunk.size()), chunk.data());
+    H5Pset_deflate(dcpl, 4);
+  }
+  Handle ds(checked(H5Dcreate2(parent, name.c_str(), native_type<T>(), space, H5P_DEFAULT, dcpl, H5P_DEFAULT),
+                    "create dataset " + name),
+            H5Dclose);
+  if (total > 0) check(H5Dwrite(ds, native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), "write " + name);
+}
+
+// An H5MD time-series element: group with step, time and value datasets.
+template <class T>
+void element(hid_t parent, const std::string& name, const std::vector<std::int64_t>& step, const std::vector<double>& time,
+             const std::vector<T>& value) {
+  Handle g = group(parent, name);
+  dataset(g, "step", step);
+  dataset(g, "time", time);
+  dataset(g, "value", value);
+}
+
+// An extendable [T][N][dim] element for snapshots, appended one frame at a time.
+struct SnapshotElement {
+  hid_t group = -1, step = -1, time = -1, value = -1;
+  hsize_t frames = 0, n = 0, dim = 0;
+
+  void create(hid_t parent, const std::string& name, hsize_t n_, hsize_t dim_) {
+    n = n_;
+    dim = dim_;
+    Handle lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose);
+    H5Pset_create_intermediate_group(lcpl, 1);
+    group = checked(H5Gcreate2(parent, name.c_str(), lcpl, H5P_DEFAULT, H5P_DEFAULT), "create " + name);
+    step = make(group, "step", {0}, {H5S_UNLIMITED}, {1024}, H5T_NATIVE_INT64);
+    time = make(group, "time", {0}, {H5S_UNLIMITED}, {1024}, H5T_NATIVE_DOUBLE);
+    value = make(group, "value", {0, n, dim}, {H5S_UNLIMITED, n, dim}, {1, n, dim}, H5T_NATIVE_DOUBLE);
+  }
+  static hid_t make(hid_t g, const char* nm, std::vector<hsize_t> dims, std::vector<hsize_t> maxd, std::vector<hsize_t> chunk,
+                    hid_t type) {
+    Handle space(H5Screate_simple(int(dims.size()), dims.data(), maxd.data()), H5Sclose);
+    Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+    H5Pset_chunk(dcpl, int(chunk.size()), chunk.data());
+    if (dims.size() > 1) H5Pset_deflate(dcpl, 3);
+    return checked(H5Dcreate2(g, nm, type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT), std::string("create ") + nm);
+  }
+  static void append(hid_t ds, hid_t type, const void* data, hsize_t index, std::vector<hsize_t> shape_one) {
+    std::vector<hsize_t> dims = shape_one;
+    dims[0] = index + 1;
+    check(H5Dset_extent(ds, dims.data()), "extend snapshot");
+    Handle fspace(H5Dget_space(ds), H5Sclose);
+    std::vector<hsize_t> start(dims.size(), 0);
+    start[0] = index;
+    check(H5Sselect_hyperslab(fspace, H5S_SELECT_SET, start.data(), nullptr, shape_one.data(), nullptr), "select");
+    Handle mspace(H5Screate_simple(int(shape_one.size()), shape_one.data(), nullptr), H5Sclose);
+    check(H5Dwrite(ds, type, mspace, fspace, H5P_DEFAULT, data), "write snapshot");
+  }
+  void append(std::int64_t st, double t, const std::vector<double>& v) {
+    append(step, H5T_NATIVE_INT64, &st, frames, {1});
+    append(time, H5T_NATIVE_DOUBLE, &t, frames, {1});
+    append(value, H5T_NATIVE_DOUBLE, v.data(), frames, {1, n, dim});
+    ++frames;
+  }
+  void close() {
+    for (hid_t* h : {&step, &time, &value})
+      if (*h >= 0) H5Dclose(*h), *h = -1;
+    if (group >= 0) H5Gclose(group), group = -1;
+  }
+};
+
+}  // namespace
+
+struct H5mdWriter::Impl {
+  std::filesystem::path final_path, tmp_path;
+  hid_t file = -1;
+  SnapshotElement position, velocity;
+  bool snapshots_open = false;
+};
+
+H5mdWriter::H5mdWriter(const std::filesystem::path& final_path) : impl_(std::make_unique<Impl>()) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported by our exceptions
+  impl_->final_path = final_path;
+  impl_->tmp_path = temp_path_for(final_path);
+  impl_->file = H5Fcreate(impl_->tmp_path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (impl_->file < 0) throw std::runtime_error(fmt::format("{}: cannot create HDF5 file", impl_->tmp_path.string()));
+}
+
+H5mdWriter::~H5mdWriter() {
+  if (impl_ && impl_->file >= 0) {
+    impl_->position.close();
+    impl_->velocity.close();
+    H5Fclose(impl_->file);
+    std::error_code ec;
+    std::filesystem::remove(impl_->tmp_path, ec);
+  }
+}
+
+void H5mdWriter::write_static(const Simulation& sim) {
+  const hid_t f = impl_->file;
+  const auto& m = sim.model();
+  {
+    Handle h5md = group(f, "h5md");
+    attr_ints(h5md, "version", {1, 1});
+    Handle author = group(h5md, "author");
+    attr_string(author, "name", "grainpulse user");
+    Handle creator = group(h5md, "creator");
+    attr_string(creator, "name", "grainpulse");
+    attr_string(creator, "version", "0.1.0");
+  }
+  {
+    Handle params = group(f, "parameters");
+    attr_string(params, "scene", scene_to_toml(sim.scene()));
+    attr_string(params, "scene_source", sim.scene().source_text);
+    attr_string(params, "scene_name", sim.scene().source_name);
+  }
+  Handle col = group(f, "particles/column");
+  {
+    Handle box = group(col, "box");
+    attr_ints(box, "dimension", {m.dimension});
+    if (m.dimension == 1) {
+      attr_strings(box, "boundary", {"none"});
+    } else {
+      attr_strings(box, "boundary", {"periodic", "none"});
+      dataset(box, "edges", std::vector<double>{m.box_width, 0.0});
+    }
+  }
+  const std::size_t N = m.grain_count();
+  const hsize_t dim = hsize_t(m.dimension);
+  std::vector<double> pos(N * dim);
+  for (std::size_t i = 0; i < N; ++i) {
+    if (dim == 2) pos[2 * i] = m.x0[i], pos[2 * i + 1] = m.z0[i];
+    else pos[i] = m.z0[i];
+  }
+  {
+    Handle gs = group(col, "ground_state");
+    dataset(gs, "position", pos, {hsize_t(N), dim});
+  }
+  dataset(col, "mass", m.mass);
+  dataset(col, "present", m.present);
+  {
+    Handle gs = group(f, "observables/ground_state");
+    std::vector<int> pairs(2 * m.contact_count());
+    for (std::size_t c = 0; c < m.contact_count(); ++c) pairs[2 * c] = m.ca[c], pairs[2 * c + 1] = m.cb[c];
+    dataset(gs, "contacts", pairs, {hsize_t(m.contact_count()), 2});
+    dataset(gs, "overlap", m.delta0);
+    dataset(gs, "force", m.f0);
+    attr_string(gs, "note", "contact c joins grains contacts[c][0] (below/left) and contacts[c][1]; overlap = r_c - |r_b - r_a|");
+  }
+  if (sim.scene().render.snapshots) {
+    impl_->position.create(col, "position", N, dim);
+    impl_->velocity.create(col, "velocity", N, dim);
+    impl_->snapshots_open = true;
+  }
+}
+
+void H5mdWriter::append_snapshot(const Simulation& sim) {
+  if (!impl_->snapshots_open) return;
+  const auto& m = sim.model();
+  const auto& s = sim.state();
+  const std::size_t N = m.grain_count(), dim = m.dimension;
+  std::vector<double> pos(N * dim), vel(N * dim);
+  for (std::size_t i = 0; i < N; ++i) {
+    if (dim == 2) {
+      pos[2 * i] = m.x0[i] + s.ux[i], pos[2 * i + 1] = m.z0[i] + s.uz[i];
+      vel[2 * i] = s.vx[i], vel[2 * i + 1] = s.vz[i];
+    } else {
+      pos[i] = m.z0[i] + s.uz[i];
+      vel[i] = s.vz[i];
+    }
+  }
+  impl_->position.append(s.step, s.time, pos);
+  impl_->velocity.append(s.step, s.time, vel);
+}
+
+void H5mdWriter::close(const Simulation& sim, const std::string& status, const std::string& summary_json) {
+  const hid_t f = impl_->file;
+  {
+    const auto& tr = sim.front_track();
+    std::vector<std::int64_t> step;
+    std::vector<double> time, depth, speed;
+    std::vector<int> row;
+    for (const auto& s : tr) {
+      step.push_back(s.step);
+      time.push_back(s.time);
+      depth.push_back(s.depth);
+      row.push_back(s.row);
+      speed.push_back(s.speed);
+    }
+    Handle pf = group(f, "observables/pulse_front");
+    element(pf, "depth", step, time, depth);
+    element(pf, "row", step, time, row);
+    element(pf, "speed", step, time, speed);
+  }
+  {
+    const auto& es = sim.energies();
+    std::vector<std::int64_t> step;
+    std::vector<double> time, ke, ct, gr, tot, side;
+    for (const auto& e : es) {
+      step.push_back(e.step);
+      time.push_back(e.time);
+      ke.push_back(e.kinetic);
+      ct.push_back(e.contact);
+      gr.push_back(e.gravitational);
+      tot.push_back(e.total);
+      side.push_back(e.sideways_kinetic);
+    }
+    Handle eg = group(f, "observables/energy");
+    element(eg, "kinetic", step, time, ke);
+    element(eg, "contact", step, time, ct);
+    element(eg, "gravitational", step, time, gr);
+    element(eg, "total", step, time, tot);
+    element(eg, "sideways_kinetic", step, time, side);
+    attr_string(eg, "note", "energies relative to the ground state; injected energy in attribute 'injected'");
+    hsize_t one = 1;
+    Handle space(H5Screate_simple(1, &one, nullptr), H5Sclose);
+    Handle a(H5Acreate2(eg, "injected", H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+    double inj = sim.injected_energy();
+    H5Awrite(a, H5T_NATIVE_DOUBLE, &inj);
+  }
+  {
+    auto prof = sim.speed_profile();
+    std::vector<double> z, c, c0, arr;
+    for (const auto& p : prof) z.push_back(p.depth), c.push_back(p.c), c0.push_back(p.c0), arr.push_back(p.arrival);
+    Handle cz = group(f, "observables/c_of_z");
+    dataset(cz, "depth", z);
+    dataset(cz, "c", c);
+    dataset(cz, "c0", c0);
+    dataset(cz, "arrival", arr);
+    attr_string(cz, "units", "depth in grains (1D) or rows (2D) below the surface; c, c0 in the same per unit time");
+    dataset(f, "observables/arrival_time", sim.arrival_times());
+  }
+  {
+    Handle root(H5Gopen2(f, "/", H5P_DEFAULT), H5Gclose);
+    attr_string(root, "status", status);
+    attr_ints(root, "interrupted", {status == "interrupted" ? 1 : 0});
+    Handle params = group(f, "parameters");
+    attr_string(params, "summary", summary_json);
+  }
+  impl_->position.close();
+  impl_->velocity.close();
+  check(H5Fclose(f), "close " + impl_->tmp_path.string());
+  impl_->file = -1;
+  commit_temp(impl_->tmp_path, impl_->final_path);
+}
+
+}  // namespace gp

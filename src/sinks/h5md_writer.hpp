@@ -1,0 +1,48 @@
+// run.h5 in the H5MD 1.1 layout (https://www.nongnu.org/h5md/h5md.html):
+//
+//   /h5md                      version = [1, 1]; author/, creator/ (name, version)
+//   /parameters                attrs scene (canonical TOML), scene_source (as given), summary (JSON)
+//   /particles/column/box      attrs dimension, boundary; dataset edges (2D)
+//   /particles/column/ground_state/position   [N][dim]  ground-state centres (x, z)
+//   /particles/column/mass, present           [N]
+//   /particles/column/position, velocity      step/time/value[T][N][dim]  (only with render.snapshots)
+//   /observables/ground_state/{contacts [C][2], overlap [C], force [C]}
+//   /observables/pulse_front/{depth,row,speed}            step/time/value
+//   /observables/energy/{kinetic,contact,gravitational,total,sideways_kinetic}  step/time/value
+//   /observables/c_of_z/{depth,c,c0,arrival}              time-independent
+//   /observables/arrival_time                              [deepest+1] arrival at each depth
+//
+// The file is written under a temporary name and renamed by close(), so a
+// run.h5 that exists is always complete; status says completed/interrupted/failed.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+namespace gp {
+
+class Simulation;
+struct ColumnSnapshot;
+
+class H5mdWriter {
+ public:
+  explicit H5mdWriter(const std::filesystem::path& final_path);
+  ~H5mdWriter();  // discards the temporary file if close() was not called
+  H5mdWriter(const H5mdWriter&) = delete;
+  H5mdWriter& operator=(const H5mdWriter&) = delete;
+
+  // Model, ground state and scene: written once at the start.
+  void write_static(const Simulation& sim);
+  // Appends a position/velocity snapshot (time-dependent H5MD elements).
+  void append_snapshot(const Simulation& sim);
+  // Observables and status; then close and rename into place.
+  void close(const Simulation& sim, const std::string& status, const std::string& summary_json);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace gp

@@ -1,0 +1,113 @@
+#include "sinks/summary.hpp"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "builder/ground_state.hpp"
+#include "run/simulation.hpp"
+
+namespace gp {
+
+namespace {
+// JSON has no NaN: unknown numbers are written as null.
+nlohmann::json num(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
+}  // namespace
+
+nlohmann::json make_summary(const Simulation& sim, const std::string& status, double wall_s,
+                            const std::vector<FrameSinkReport>& frames) {
+  const auto& sc = sim.scene();
+  const auto& m = sim.model();
+  const auto st = sim.stats();
+  const auto fit = sim.fit();
+  const auto& dt = sim.time_step();
+  nlohmann::json j;
+  j["status"] = status;
+  if (!sim.failure_reason().empty()) j["failure"] = sim.failure_reason();
+  j["dimension"] = m.dimension;
+  j["grains"] = m.grain_count();
+  j["rows"] = m.rows;
+  j["width"] = m.width;
+  j["n"] = sc.physics.n;
+  j["a"] = sc.physics.a;
+  j["force_law"] = law_kind_name(law_kind_for(sc.physics.n));
+  j["v_impact"] = sc.impulse.velocity;
+  j["integrator"] = method_name(sc.integrator.method);
+  j["dt"] = dt.dt;
+  j["dt_auto"] = dt.automatic;
+  j["dt_reason"] = dt.reason;
+  j["dt_stability_limit"] = dt.stability_dt;
+  j["steps"] = sim.state().step;
+  j["time"] = sim.state().time;
+  j["front_depth"] = sim.front_depth();
+  // Cost.
+  j["wall_s"] = wall_s;
+  j["wall_build_s"] = st.wall_build_s;
+  j["wall_step_s"] = st.wall_step_s;
+  j["grain_steps"] = st.grain_steps;
+  j["grain_steps_effective"] = st.grain_steps_effective;
+  j["grain_steps_per_s"] = st.wall_step_s > 0 ? st.grain_steps / st.wall_step_s : 0.0;
+  j["grain_steps_per_s_effective"] = st.wall_step_s > 0 ? st.grain_steps_effective / st.wall_step_s : 0.0;
+  // Accuracy.
+  j["injected_energy"] = sim.injected_energy();
+  j["energy_drift_rel"] = st.energy_drift_final;
+  j["energy_drift_rel_max"] = st.energy_drift_max;
+  j["ground_state_residual"] = st.ground_state_residual;
+  if (m.dimension == 2) {
+    j["sideways_kinetic_max"] = st.sideways_ke_max;
+    j["symmetry_broken_time"] = st.symmetry_broken_time >= 0 ? nlohmann::json(st.symmetry_broken_time) : nlohmann::json(nullptr);
+  }
+  // Physics.
+  j["slope"] = num(fit.points >= 3 ? fit.slope : NAN);
+  j["slope_err"] = num(fit.points >= 3 ? fit.slope_err : NAN);
+  j["slope_predicted"] = sim.predicted_slope();
+  j["fit_points"] = fit.points;
+  j["fit_range"] = {num(fit.from), num(fit.to)};
+  nlohmann::json table = nlohmann::json::array();
+  for (double z : kSpeedTableDepths) {
+    if (z > sim.front_depth()) continue;
+    auto p = sim.speed_at(z);
+    if (!std::isfinite(p.c)) continue;
+    table.push_back({{"depth", z}, {"c", p.c}, {"c0", p.c0}, {"ratio", p.c / p.c0}, {"arrival", num(p.arrival)}});
+  }
+  j["c_table"] = table;
+  nlohmann::json arrivals = nlohmann::json::array();
+  auto T = sim.arrival_times();
+  for (double z : {100.0, 300.0, 1000.0, 3000.0, 10000.0})
+    if (z < T.size() && std::isfinite(T[std::size_t(z)])) arrivals.push_back({{"depth", z}, {"t", T[std::size_t(z)]}});
+  j["arrival_times"] = arrivals;
+  nlohmann::json fr = nlohmann::json::array();
+  for (const auto& r : frames)
+    fr.push_back({{"kind", r.kind}, {"path", r.path}, {"frames", r.frames}, {"render_s", r.render_s},
+                  {"encode_s", r.encode_s}, {"render_ms_per_frame", r.frames ? 1e3 * r.render_s / r.frames : 0.0},
+                  {"encode_ms_per_frame", r.frames ? 1e3 * r.encode_s / r.frames : 0.0}});
+  j["outputs"] = fr;
+  return j;
+}
+
+std::string human_summary(const nlohmann::json& j) {
+  std::string s;
+  auto d = [&](const char* k) { return j.contains(k) && j[k].is_number() ? j[k].get<double>() : NAN; };
+  s += fmt::format("grainpulse: {} — {}D column, {} grains ({} rows), n = {}, a = {:g}, v_impact = {:g}\n",
+                   j["status"].get<std::string>(), j["dimension"].get<int>(), j["grains"].get<long>(), j["rows"].get<int>(),
+                   d("n"), d("a"), d("v_impact"));
+  if (j.contains("failure")) s += fmt::format("  FAILED: {}\n", j["failure"].get<std::string>());
+  s += fmt::format("  integrator {}  dt = {:.4g} ({})  steps = {}  t = {:.4g}  front depth = {:.1f}\n",
+                   j["integrator"].get<std::string>(), d("dt"), j["dt_auto"].get<bool>() ? "auto" : "given",
+                   j["steps"].get<long>(), d("time"), d("front_depth"));
+  s += fmt::format("  slope of c(z): {:.4f} ± {:.4f}   predicted {:.4f}\n", d("slope"), d("slope_err"), d("slope_predicted"));
+  for (const auto& row : j["c_table"])
+    s += fmt::format("    z = {:>6g}: c = {:.4f}  c0 = {:.4f}  c/c0 = {:.4f}\n", row["depth"].get<double>(),
+                     row["c"].get<double>(), row["c0"].get<double>(), row["ratio"].get<double>());
+  s += fmt::format("  accuracy: energy drift {:.2e} (max {:.2e}) of injected energy; ground-state residual {:.1e}\n",
+                   d("energy_drift_rel"), d("energy_drift_rel_max"), d("ground_state_residual"));
+  s += fmt::format("  cost: {:.2f} s wall ({:.2f} s stepping), {:.3g} grain-steps/s ({:.3g} effective, as if all grains were integrated)\n",
+                   d("wall_s"), d("wall_step_s"), d("grain_steps_per_s"), d("grain_steps_per_s_effective"));
+  for (const auto& o : j["outputs"])
+    s += fmt::format("  {}: {} frames → {}  (render {:.1f} ms/frame, encode {:.1f} ms/frame)\n", o["kind"].get<std::string>(),
+                     o["frames"].get<long>(), o["path"].get<std::string>(), o["render_ms_per_frame"].get<double>(),
+                     o["encode_ms_per_frame"].get<double>());
+  return s;
+}
+
+}  // namespace gp
