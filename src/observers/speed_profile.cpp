@@ -29,25 +29,37 @@ std::vector<double> arrival_times(const std::vector<FrontSample>& track, int max
   return T;
 }
 
-double local_speed(const std::vector<double>& T, double z, double window) {
+double local_speed(const std::vector<FrontSample>& track, double z, double window) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
   const double half = std::max(3.0, z * window);
-  const int lo = int(std::ceil(z - half)), hi = int(std::floor(z + half));
-  if (lo < 0 || hi >= int(T.size())) return std::numeric_limits<double>::quiet_NaN();
-  double st = 0, sz = 0, stt = 0, stz = 0;
-  int n = 0;
-  for (int d = lo; d <= hi; ++d) {
-    if (std::isnan(T[d])) return std::numeric_limits<double>::quiet_NaN();
-    st += T[d];
-    sz += d;
-    ++n;
+  const double lo = z - half, hi = z + half;
+  if (lo < 0 || track.empty()) return nan;
+  // Samples inside the depth window, in time order; the track must have passed the far end.
+  std::vector<const FrontSample*> in;
+  bool beyond = false;
+  for (const auto& s : track) {
+    if (s.depth > hi) beyond = true;
+    if (s.depth >= lo && s.depth <= hi) in.push_back(&s);
   }
-  const double tm = st / n, zm = sz / n;
-  for (int d = lo; d <= hi; ++d) {
-    stt += (T[d] - tm) * (T[d] - tm);
-    stz += (T[d] - tm) * (d - zm);
+  if (!beyond || in.size() < 8) return nan;
+  const double span = in.back()->time - in.front()->time;
+  if (!(span > 0)) return nan;
+  // Median of secant slopes over a lag of a quarter of the window's duration:
+  // a hop of the fastest grain to another lobe spoils only the secants that straddle it.
+  const double lag = 0.25 * span;
+  std::vector<double> slopes;
+  slopes.reserve(in.size());
+  std::size_t j = 0;
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    if (j < i) j = i;
+    while (j < in.size() && in[j]->time < in[i]->time + lag) ++j;
+    if (j == in.size()) break;
+    slopes.push_back((in[j]->depth - in[i]->depth) / (in[j]->time - in[i]->time));
   }
-  if (!(stt > 0)) return std::numeric_limits<double>::quiet_NaN();
-  return stz / stt;
+  if (slopes.size() < 4) return nan;
+  auto mid = slopes.begin() + slopes.size() / 2;
+  std::nth_element(slopes.begin(), mid, slopes.end());
+  return *mid;
 }
 
 std::vector<double> log_spaced_depths(double from, double to, int per_decade) {

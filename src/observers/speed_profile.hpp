@@ -1,12 +1,17 @@
 // Local pulse speed c(z) from the front track, and the log–log power-law fit.
 //
-// Derivative used (stated in the README): the arrival time T(z) of the front
-// at each integer depth is the first time the (monotone envelope of the)
-// refined front depth reaches z, interpolated linearly between samples; c(z)
-// is the least-squares slope of depth against T over the depths z(1 ± w),
-// at least ±3 rows. The fit of log c against log z uses depths spaced 16 per
-// decade; its standard error is the ordinary least-squares one (neighbouring
-// points share arrivals, so it is a nominal figure, not an independent one).
+// Derivative used (stated in the README): c(z) is the median of secant
+// slopes Δdepth/Δt of the sampled front track, over pairs of samples a lag τ
+// apart (τ = a quarter of the time the front spends in z(1 ± w), w = 0.05),
+// both inside that depth window. Deep in the column the pulse is a wave
+// packet whose leading lobes have nearly equal speed, so the fastest grain
+// now and then hops to a lobe ~30 grains behind or ahead; a plain regression
+// (or the derivative of the arrival curve) turns each hop into a 5 % error,
+// while the median ignores the minority of secants that straddle a hop.
+// The fit of log c against log z uses depths spaced 16 per decade; its
+// standard error is the ordinary least-squares one (neighbouring windows
+// overlap, so it is a nominal figure). T(z), the first time the refined
+// front reached z, is reported separately as the arrival time.
 #pragma once
 
 #include <vector>
@@ -18,8 +23,8 @@ namespace gp {
 // T(z) for z = 0..max_depth (NaN where the front has not arrived).
 std::vector<double> arrival_times(const std::vector<FrontSample>& track, int max_depth);
 
-// Local speed at depth z, NaN if the window is not covered.
-double local_speed(const std::vector<double>& arrival, double z, double window);
+// Local speed at depth z, NaN if the window is not covered by the track.
+double local_speed(const std::vector<FrontSample>& track, double z, double window);
 
 // Depths spaced `per_decade` per decade in [from, to].
 std::vector<double> log_spaced_depths(double from, double to, int per_decade = 16);

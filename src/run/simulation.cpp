@@ -231,8 +231,7 @@ double Simulation::current_speed() const {
   const double w = impl_->scene.analysis.window;
   const double z = deepest / (1.0 + w) - 4.0;  // newest depth whose window is covered
   if (z < 5) return 0.0;
-  auto T = gp::arrival_times(tr, int(deepest));
-  double c = local_speed(T, z, w);
+  double c = local_speed(tr, z, w);
   return std::isfinite(c) ? c : 0.0;
 }
 
@@ -243,7 +242,7 @@ std::vector<SpeedPoint> Simulation::speed_profile() const {
   auto T = gp::arrival_times(impl_->tracker->track(), int(deepest));
   const double z_hi = deepest / (1.0 + w) - 4.0;
   for (double z : log_spaced_depths(10.0, z_hi, 16)) {
-    double c = local_speed(T, z, w);
+    double c = local_speed(impl_->tracker->track(), z, w);
     if (!std::isfinite(c)) continue;
     int zi = int(std::lround(z));
     out.push_back({z, c, c0_at_depth(z), zi < int(T.size()) ? T[zi] : std::numeric_limits<double>::quiet_NaN()});
@@ -253,7 +252,7 @@ std::vector<SpeedPoint> Simulation::speed_profile() const {
 
 SpeedPoint Simulation::speed_at(double depth) const {
   auto T = arrival_times();
-  const double c = local_speed(T, depth, impl_->scene.analysis.window);
+  const double c = local_speed(impl_->tracker->track(), depth, impl_->scene.analysis.window);
   const int zi = int(std::lround(depth));
   return {depth, c, c0_at_depth(depth), zi < int(T.size()) ? T[zi] : std::numeric_limits<double>::quiet_NaN()};
 }
@@ -266,9 +265,8 @@ PowerLawFit Simulation::fit() const {
   const auto& a = impl_->scene.analysis;
   const double deepest = impl_->tracker->deepest();
   const double hi = std::min(a.fit_to, deepest / (1.0 + a.window) - 4.0);
-  auto T = gp::arrival_times(impl_->tracker->track(), int(deepest));
   std::vector<double> z = log_spaced_depths(a.fit_from, hi, 16), c;
-  for (double zz : z) c.push_back(local_speed(T, zz, a.window));
+  for (double zz : z) c.push_back(local_speed(impl_->tracker->track(), zz, a.window));
   return fit_power_law(z, c);
 }
 

@@ -1,0 +1,24 @@
+#!/bin/sh
+# Installs exactly the Debian 12 packages grainpulse needs to build and test.
+# Non-interactive and idempotent: packages already present are left alone.
+set -eu
+PACKAGES="
+  cmake g++ make pkg-config
+  libhdf5-dev libeigen3-dev libfmt-dev nlohmann-json3-dev libtoml11-dev libcli11-dev
+  libosmesa6-dev libimgui-dev libstb-dev libglfw3-dev
+  libavcodec-dev libavformat-dev libswscale-dev libavutil-dev
+  libfftw3-dev libplplot-dev libboost-dev
+  catch2 libbenchmark-dev
+  xvfb xauth
+"
+missing=""
+for p in $PACKAGES; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
+done
+if [ -n "$missing" ]; then
+  SUDO=""
+  [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+  $SUDO env DEBIAN_FRONTEND=noninteractive apt-get update -qq
+  # shellcheck disable=SC2086
+  $SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $missing
+fi

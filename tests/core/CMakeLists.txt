@@ -1,0 +1,10 @@
+add_executable(core_tests
+  test_ground_state.cpp
+  test_integrators.cpp
+  test_pulse_speed.cpp
+  test_scene.cpp
+  test_outputs.cpp
+)
+target_link_libraries(core_tests PRIVATE grainpulse_core gp_catch_main)
+target_compile_definitions(core_tests PRIVATE GP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GP_BINARY="$<TARGET_FILE:grainpulse>")
+catch_discover_tests(core_tests TEST_PREFIX "core: " PROPERTIES TIMEOUT 600)

@@ -1,0 +1,96 @@
+#include <catch2/catch.hpp>
+
+#include <fstream>
+
+#include "helpers.hpp"
+#include "scene/scene.hpp"
+
+using namespace gp;
+using Catch::Matchers::Contains;
+
+namespace {
+std::string error_of(const std::string& text, std::vector<std::string> overrides = {}) {
+  try {
+    parse_scene(text, "bad.toml", overrides);
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST_CASE("The embedded default scene is the paper's 1D Hertz column") {
+  Scene s = parse_scene(default_scene_text(), "<default>");
+  CHECK(s.column.dimension == 1);
+  CHECK(s.column.grains == 10000);
+  CHECK(s.physics.n == 2.5);
+  CHECK(s.physics.a == 1e4);
+  CHECK(s.impulse.velocity == 0.01);
+  CHECK(s.run.until_depth == 9000);
+  CHECK_FALSE(s.integrator.dt.has_value());
+}
+
+TEST_CASE("Command-line overrides set every documented key type") {
+  Scene s = test::scene_with({"column.dimension=2", "column.width=6", "column.grains=900", "physics.n=6", "physics.a=1e8",
+                              "impulse.velocity=0.3", "integrator.method=gear3", "integrator.dt=5e-4", "run.until_depth=800",
+                              "run.max_time=50", "analysis.fit_from=50", "analysis.fit_to=700", "physics.g=0.02",
+                              "physics.mass=2"});
+  CHECK(s.column.dimension == 2);
+  CHECK(s.column.width == 6);
+  CHECK(s.physics.n == 6);
+  CHECK(s.integrator.method == Method::Gear3);
+  CHECK(*s.integrator.dt == 5e-4);
+  CHECK(s.physics.mass == 2);
+  Scene a = test::scene_with({"integrator.dt=auto"});
+  CHECK_FALSE(a.integrator.dt.has_value());
+}
+
+TEST_CASE("Bad scenes are rejected with the file, the key and the reason") {
+  const std::string base = default_scene_text();
+  CHECK_THAT(error_of(base + "\n[physics2]\nn = 3\n"), Contains("bad.toml") && Contains("physics2.n") && Contains("unknown key"));
+  CHECK_THAT(error_of("[physics]\nexponent = 3\n"), Contains("physics.exponent") && Contains("unknown key"));
+  CHECK_THAT(error_of("[column]\ngrians = 10\n"), Contains("did you mean 'column.grains'"));
+  CHECK_THAT(error_of("[physics]\nn = \"three\"\n"), Contains("physics.n") && Contains("must be a number"));
+  CHECK_THAT(error_of("[physics]\nn = 1.5\n"), Contains("physics.n") && Contains("[2, 64]"));
+  CHECK_THAT(error_of("[physics]\na = 0\n"), Contains("physics.a") && Contains("> 0"));
+  CHECK_THAT(error_of("[column]\ndimension = 2\nwidth = 2\ngrains = 100\n[run]\nuntil_depth = 50\n[analysis]\nfit_to = 40\n"),
+             Contains("column.width") && Contains("≥ 3"));
+  CHECK_THAT(error_of("[physics]\na = 1\n"), Contains("physics.a") && Contains("r_c/2"));
+  CHECK_THAT(error_of("[impulse]\nvelocity = 0\n"), Contains("impulse.velocity"));
+  CHECK_THAT(error_of("[integrator]\nmethod = \"rk4\"\n"), Contains("integrator.method") && Contains("verlet|gear3"));
+  CHECK_THAT(error_of("[integrator]\ndt = \"fast\"\n"), Contains("integrator.dt"));
+  CHECK_THAT(error_of("[integrator]\ndt = -1\n"), Contains("integrator.dt"));
+  CHECK_THAT(error_of("[run]\nuntil_depth = 20000\n"), Contains("run.until_depth") && Contains("deeper than the column"));
+  CHECK_THAT(error_of("[column]\ngrains = 10.5\n"), Contains("column.grains") && Contains("integer"));
+  CHECK_THAT(error_of("[column\ngrains = 10\n"), Contains("bad.toml:1") && Contains("malformed TOML"));
+  CHECK_THAT(error_of(base, {"physics.q=3"}), Contains("--set physics.q=3") && Contains("unknown key"));
+  CHECK_THAT(error_of(base, {"physics.n=1"}), Contains("--set physics.n=1") && Contains("physics.n"));
+  CHECK_THAT(error_of(base, {"defects.void_fraction=0.05"}), Contains("defects.void_fraction") && Contains("2D"));
+}
+
+TEST_CASE("Every shipped scene in assets/scenes parses") {
+  for (const char* name : {"1d_hertz_weak", "1d_hertz_strong", "1d_n6_weak", "1d_n6_strong", "2d_hertz_weak",
+                           "2d_hertz_strong", "2d_n6_weak", "2d_n6_strong"}) {
+    INFO(name);
+    CHECK_NOTHROW(load_scene(std::string(GP_SOURCE_DIR "/assets/scenes/") + name + ".toml"));
+  }
+}
+
+TEST_CASE("An unreadable scene file is named in the error") {
+  try {
+    load_scene("/nonexistent/scene.toml");
+    FAIL("no error");
+  } catch (const SceneError& e) {
+    CHECK_THAT(std::string(e.what()), Contains("/nonexistent/scene.toml") && Contains("cannot read"));
+  }
+}
+
+TEST_CASE("scene_to_toml round-trips a scene") {
+  Scene s = test::scene_with({"column.dimension=2", "column.grains=900", "run.until_depth=800", "analysis.fit_to=700",
+                              "impulse.velocity=0.25", "integrator.dt=7e-4"});
+  Scene t = parse_scene(scene_to_toml(s), "roundtrip");
+  CHECK(t.column.dimension == 2);
+  CHECK(t.impulse.velocity == 0.25);
+  CHECK(*t.integrator.dt == 7e-4);
+  CHECK(scene_to_toml(t) == scene_to_toml(s));
+}
