@@ -3,19 +3,31 @@ add_library(grainpulse_core STATIC
   scene/scene.cpp
   model/column.cpp
   builder/ground_state.cpp
+  builder/defects.cpp
+  builder/relaxation.cpp
   stepper/stepper.cpp
   observers/pulse_tracker.cpp
   observers/energy.cpp
   observers/speed_profile.cpp
   observers/snapshot.cpp
+  observers/grain_recorders.cpp
   run/time_step.cpp
   run/simulation.cpp
   sinks/h5md_writer.cpp
   sinks/summary.cpp
   sinks/atomic_file.cpp
+  analysis/exponential_fit.cpp
+  analysis/shock.cpp
+  analysis/spectrum.cpp
+  analysis/scaling_fits.cpp
+  analysis/harmonic_chain.cpp
 )
 target_include_directories(grainpulse_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(grainpulse_core SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(grainpulse_core PUBLIC ${HDF5_C_LIBRARIES} fmt::fmt nlohmann_json::nlohmann_json Eigen3::Eigen)
+# Power spectra (analysis/spectrum.cpp).
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+target_link_libraries(grainpulse_core PUBLIC PkgConfig::FFTW3)
 target_compile_options(grainpulse_core PRIVATE -ffp-contract=off)
 
+add_subdirectory(figures)   # the figure generator (PLplot), linked by the CLI

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "cli/run_command.hpp"
+#include "figures/figures.hpp"
 #include "run/simulation.hpp"
 #include "scene/scene.hpp"
 
@@ -21,6 +22,13 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--movie", run.movie, "write an MP4 movie (shortcut for render.movie)");
   run_cmd->add_option("--frames", run.frames, "write PNG frames into this folder (shortcut for render.frames)");
   run_cmd->add_flag("--quiet", run.quiet, "print nothing on success");
+
+  gp::figures::FiguresOptions figs;
+  auto* figures_cmd = app.add_subcommand("figures", "regenerate the paper's Figs. 1–11 from fresh runs: DIR/fig*.png + DIR/figures.json");
+  figures_cmd->add_option("--out", figs.out, "output folder")->capture_default_str();
+  figures_cmd->add_flag("--quick", figs.quick, "small columns (about a minute; for tests)");
+  figures_cmd->add_option("--jobs", figs.jobs, "runs in parallel")->capture_default_str();
+  figures_cmd->add_flag("--quiet", figs.quiet, "print nothing on success");
 
   auto* keys_cmd = app.add_subcommand("keys", "list every scene key with its type, default and meaning");
   auto* scene_cmd = app.add_subcommand("scene", "print the embedded default scene (a starting point for your own)");
@@ -40,6 +48,7 @@ int main(int argc, char** argv) {
       std::cout << gp::default_scene_text();
       return 0;
     }
+    if (*figures_cmd) return gp::figures::figures_command(figs);
     if (*run_cmd) {
       gp::install_stop_handlers();
       return gp::run_command(run);

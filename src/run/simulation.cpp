@@ -11,8 +11,10 @@
 #include <xmmintrin.h>
 #endif
 
+#include "builder/defects.hpp"
 #include "builder/ground_state.hpp"
 #include "observers/energy.hpp"
+#include "observers/grain_recorders.hpp"
 #include "observers/pulse_tracker.hpp"
 #include "observers/speed_profile.hpp"
 #include "run/time_step.hpp"
@@ -47,10 +49,9 @@ struct FlushDenormals {
 #endif
 };
 
-ColumnModel build_model(const Scene& s) {
-  if (s.column.dimension == 1) return build_chain_1d(s);
-  return build_lattice_2d(s);
-}
+// Pristine columns come straight from the ground-state builder; voids and
+// mass defects go through builder/defects.hpp (exact in 1D, relaxed in 2D).
+DefectiveColumn build_model(const Scene& s) { return build_defective_column(s); }
 
 }  // namespace
 
@@ -71,6 +72,10 @@ struct Simulation::Impl {
   std::string failure;
   SimulationStats stats;
   double t_expected = 0.0;
+  DefectReport defects;
+  std::unique_ptr<VelocityRecorder> velocities;       // only if analysis.spectra_depths is set
+  std::unique_ptr<KineticProfileRecorder> ke_profiles;  // only if analysis.ke_profile_times is set
+  double c0_mass = 1.0;  // mass in c0(z): the pristine m, or m̄ with mass defects (Eq. 18)
 
   void check_sample(const FrontSample& f) {
     if (!std::isfinite(f.speed))
@@ -111,7 +116,7 @@ struct Simulation::Impl {
   double travel_time_estimate(double depth) const {
     double t = 0.0, z_prev = 0.0;
     for (double z : log_spaced_depths(1.0, std::max(2.0, depth), 32)) {
-      double c = std::max(c0_pristine(model.dimension, law, model.g, scene.physics.mass, z), 1e-12);
+      double c = std::max(c0_pristine(model.dimension, law, model.g, c0_mass, z), 1e-12);
       t += (z - z_prev) / c;
       z_prev = z;
     }
@@ -128,7 +133,12 @@ Simulation::Simulation(const Scene& scene) : impl_(std::make_unique<Impl>()) {
   Impl& I = *impl_;
   I.scene = scene;
   I.law = {scene.physics.n, scene.physics.a};
-  I.model = build_model(scene);
+  {
+    DefectiveColumn built = build_model(scene);
+    I.model = std::move(built.model);
+    I.defects = std::move(built.report);
+  }
+  I.c0_mass = I.defects.mass_defects > 0 ? I.defects.mean_mass : scene.physics.mass;
   I.stats.ground_state_residual = ground_state_residual(I.model);
   I.dt_choice = choose_time_step(I.model, scene);
   if (I.dt_choice.dt >= I.dt_choice.stability_dt)
@@ -153,7 +163,7 @@ Simulation::Simulation(const Scene& scene) : impl_(std::make_unique<Impl>()) {
   I.stepper->prepare(I.state);
   I.tracker = std::make_unique<PulseTracker>(I.model, scene.analysis.track_window);
 
-  const double c_max = c0_pristine(I.model.dimension, I.law, I.model.g, scene.physics.mass, I.model.rows - 1);
+  const double c_max = c0_pristine(I.model.dimension, I.law, I.model.g, I.c0_mass, I.model.rows - 1);
   I.sample_every = scene.run.sample_every > 0 ? scene.run.sample_every
                                               : std::max(1, int(std::floor(0.2 / (c_max * I.dt_choice.dt))));
   const double t_est = std::min(scene.run.max_time, I.travel_time_estimate(scene.run.until_depth));
@@ -161,6 +171,19 @@ Simulation::Simulation(const Scene& scene) : impl_(std::make_unique<Impl>()) {
   const double e_every = scene.run.energy_every > 0 ? scene.run.energy_every : t_est / 400.0;
   I.energy_every = std::max<std::int64_t>(1, std::llround(e_every / I.dt_choice.dt));
 
+  if (!scene.analysis.spectra_depths.empty()) {
+    // Sample often enough that the Nyquist frequency is ≥ 4 × 2ω0 of the deepest recorded grain
+    // (in 1D ω0 = sqrt(k/m) equals c0 in grains per unit time).
+    double zmax = *std::max_element(scene.analysis.spectra_depths.begin(), scene.analysis.spectra_depths.end());
+    const double w0 = std::max(1e-12, c0_pristine(1, I.law, I.model.g, I.c0_mass, std::max(1.0, zmax)));
+    const int every = std::max(1, int(std::floor(M_PI / (8.0 * w0 * I.dt_choice.dt))));
+    I.velocities = std::make_unique<VelocityRecorder>(I.model, scene.analysis.spectra_depths, I.dt_choice.dt, every);
+    I.velocities->sample(I.state);
+  }
+  if (!scene.analysis.ke_profile_times.empty()) {
+    I.ke_profiles = std::make_unique<KineticProfileRecorder>(I.model, scene.analysis.ke_profile_times);
+    I.ke_profiles->sample(I.state);
+  }
   I.e0 = measure_energy(I.model, I.state).total;
   I.sample_energy();
   I.check_sample(I.tracker->sample(I.state));
@@ -183,6 +206,8 @@ std::int64_t Simulation::advance(std::int64_t max_steps) {
       I.stats.grain_steps += I.stepper->integrated_grains();
       I.stats.grain_steps_effective += effective;
       if (I.state.step % I.sample_every == 0) I.check_sample(I.tracker->sample(I.state));
+      if (I.velocities) I.velocities->sample(I.state);
+      if (I.ke_profiles) I.ke_profiles->sample(I.state);
       if (I.state.step % I.energy_every == 0) I.sample_energy();
     }
   } catch (...) {
@@ -220,7 +245,16 @@ double Simulation::front_depth() const {
 }
 double Simulation::predicted_slope() const { return (1.0 - 1.0 / (impl_->scene.physics.n - 1.0)) / 2.0; }
 double Simulation::c0_at_depth(double depth) const {
-  return c0_pristine(impl_->model.dimension, impl_->law, impl_->model.g, impl_->scene.physics.mass, depth);
+  return c0_pristine(impl_->model.dimension, impl_->law, impl_->model.g, impl_->c0_mass, depth);
+}
+const DefectReport& Simulation::defects() const { return impl_->defects; }
+const std::vector<VelocityTrace>& Simulation::velocity_traces() const {
+  static const std::vector<VelocityTrace> none;
+  return impl_->velocities ? impl_->velocities->traces() : none;
+}
+const std::vector<KineticProfile>& Simulation::kinetic_profiles() const {
+  static const std::vector<KineticProfile> none;
+  return impl_->ke_profiles ? impl_->ke_profiles->profiles() : none;
 }
 std::string Simulation::failure_reason() const { return impl_->failure; }
 SimulationStats Simulation::stats() const { return impl_->stats; }

@@ -17,6 +17,8 @@
 
 namespace gp {
 
+struct DefectReport;  // builder/defects.hpp
+
 struct FrontSample {
   std::int64_t step;
   double time;
@@ -40,6 +42,22 @@ struct EnergySample {
   double gravitational;  // Σ m g u_z (relative to the ground state)
   double total;          // kinetic + contact + gravitational, computed without cancellation
   double sideways_kinetic;  // 2D: Σ ½ m vx² (lattice symmetry watch); 0 in 1D
+};
+
+// Vertical velocity of one grain, sampled every `interval` from t = 0
+// (recorded only when the scene sets analysis.spectra_depths).
+struct VelocityTrace {
+  double depth = 0;      // rows below the surface
+  int grain = 0;         // grain index (2D: column 0 of the row)
+  double interval = 0;   // time between samples
+  std::vector<double> vz;
+};
+
+// Mean kinetic energy per grain of each row at one time (analysis.ke_profile_times).
+struct KineticProfile {
+  double requested_time = 0;
+  double time = 0;                 // first step at or after the requested time
+  std::vector<double> ke_by_depth; // index = depth (0 = surface)
 };
 
 struct PowerLawFit {
@@ -102,7 +120,11 @@ class Simulation {
   double injected_energy() const;
   double front_depth() const;          // latest front depth (rows)
   double current_speed() const;        // latest local c estimate (rows/time), 0 if unknown
-  double c0_at_depth(double depth) const;  // analytic long-wave speed (rows/time)
+  // Analytic long-wave speed (rows/time) of the pristine column; with mass
+  // defects, of a pristine column of grains of the mean mass m̄ (Eq. 18).
+  double c0_at_depth(double depth) const;
+  // Voids / mass defects: what was built and how it relaxed (report.any = false for pristine columns).
+  const DefectReport& defects() const;
   // Local speed c(z) at log-spaced depths inside the travelled range (computed on demand).
   std::vector<SpeedPoint> speed_profile() const;
   // Local speed at one depth (c = NaN when the front has not covered its window).
@@ -113,6 +135,9 @@ class Simulation {
   double predicted_slope() const;      // [1 − 1/(n−1)]/2
   SimulationStats stats() const;
   std::string failure_reason() const;
+  // Recorders (empty unless the scene asks: analysis.spectra_depths, analysis.ke_profile_times).
+  const std::vector<VelocityTrace>& velocity_traces() const;
+  const std::vector<KineticProfile>& kinetic_profiles() const;
 
  private:
   struct Impl;

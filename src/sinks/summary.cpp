@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "builder/defects.hpp"
 #include "builder/ground_state.hpp"
 #include "run/simulation.hpp"
 
@@ -57,6 +58,22 @@ nlohmann::json make_summary(const Simulation& sim, const std::string& status, do
     j["sideways_kinetic_max"] = st.sideways_ke_max;
     j["symmetry_broken_time"] = st.symmetry_broken_time >= 0 ? nlohmann::json(st.symmetry_broken_time) : nlohmann::json(nullptr);
   }
+  if (const auto& d = sim.defects(); d.any) {
+    nlohmann::json dj{{"voids", d.voids}, {"void_fraction", d.void_fraction}, {"void_spacing_rows", d.void_spacing_rows},
+                      {"mass_defects", d.mass_defects}, {"mass_fraction", d.mass_fraction}, {"mass_ratio", d.mass_ratio},
+                      {"mean_mass", d.mean_mass}, {"c0_uses_mean_mass", d.mass_defects > 0}};
+    if (d.relaxed) {
+      const auto& r = d.relaxation;
+      dj["relaxation"] = {{"b0", r.b0}, {"hold_time", r.hold_time}, {"ramp_time", r.ramp_time}, {"dt", r.dt},
+                          {"row_corrections", r.row_corrections}, {"converged", r.converged},
+                          {"net_force_before", r.force_before}, {"net_force_after", r.force_residual},
+                          {"ke_peak", r.ke_peak}, {"ke_at_damping_off", r.ke_at_damping_off},
+                          {"watch_time", r.watch_time}, {"residual_ke", r.ke_watch_max},
+                          {"max_bond_change", r.max_bond_change}, {"min_void_gap", num(r.min_void_gap < 1e299 ? r.min_void_gap : NAN)},
+                          {"void_closed", r.void_closed}, {"reorganised", r.reorganised}, {"text", r.summary()}};
+    }
+    j["defects"] = dj;
+  }
   // Physics.
   j["slope"] = num(fit.points >= 3 ? fit.slope : NAN);
   j["slope_err"] = num(fit.points >= 3 ? fit.slope_err : NAN);
@@ -99,6 +116,14 @@ std::string human_summary(const nlohmann::json& j) {
   for (const auto& row : j["c_table"])
     s += fmt::format("    z = {:>6g}: c = {:.4f}  c0 = {:.4f}  c/c0 = {:.4f}\n", row["depth"].get<double>(),
                      row["c"].get<double>(), row["c0"].get<double>(), row["ratio"].get<double>());
+  if (j.contains("defects")) {
+    const auto& dj = j["defects"];
+    s += fmt::format("  defects: {} voids (ε = {:.4f}), {} mass defects (fraction {:.4f}, ratio {:g}), m̄ = {:.4f}{}\n",
+                     dj["voids"].get<int>(), dj["void_fraction"].get<double>(), dj["mass_defects"].get<int>(),
+                     dj["mass_fraction"].get<double>(), dj["mass_ratio"].get<double>(), dj["mean_mass"].get<double>(),
+                     dj["c0_uses_mean_mass"].get<bool>() ? " (c0 uses m̄, Eq. 18)" : "");
+    if (dj.contains("relaxation")) s += "  relaxation: " + dj["relaxation"]["text"].get<std::string>() + "\n";
+  }
   s += fmt::format("  accuracy: energy drift {:.2e} (max {:.2e}) of injected energy; ground-state residual {:.1e}\n",
                    d("energy_drift_rel"), d("energy_drift_rel_max"), d("ground_state_residual"));
   s += fmt::format("  cost: {:.2f} s wall ({:.2f} s stepping), {:.3g} grain-steps/s ({:.3g} effective, as if all grains were integrated)\n",

@@ -1,0 +1,20 @@
+# `grainpulse figures`: the paper's Figs. 1–11 from fresh runs, drawn with PLplot (pngcairo).
+pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
+add_library(grainpulse_figures STATIC
+  plot.cpp
+  config.cpp
+  catalogue.cpp
+  runs.cpp
+  common.cpp
+  column_picture.cpp
+  fig_speed.cpp
+  fig_shock.cpp
+  fig_spectra.cpp
+  fig_voids.cpp
+  fig_mass.cpp
+  figures_command.cpp
+)
+target_include_directories(grainpulse_figures PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(grainpulse_figures PUBLIC grainpulse_core PkgConfig::PLPLOT)
+find_package(Threads REQUIRED)
+target_link_libraries(grainpulse_figures PUBLIC Threads::Threads)

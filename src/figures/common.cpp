@@ -1,0 +1,52 @@
+#include "figures/common.hpp"
+
+#include <cmath>
+
+namespace gp::figures {
+
+json num(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
+
+std::string marker(int i) {
+  static const char* glyphs[] = {"●", "■", "▲", "◆", "▼", "○", "□", "△"};
+  return glyphs[((i % 8) + 8) % 8];
+}
+
+plot::Series speed_points(const Simulation& sim, const std::string& label, plot::Colour colour, const std::string& glyph,
+                          double scale) {
+  plot::Series s;
+  s.label = label;
+  s.style = plot::Style::Markers;
+  s.colour = colour;
+  s.marker = glyph;
+  for (const auto& p : sim.speed_profile()) {
+    s.x.push_back(p.depth);
+    s.y.push_back(scale * p.c);
+  }
+  return s;
+}
+
+plot::Series power_line(double A, double p, double z0, double z1, const std::string& label, plot::Colour colour,
+                        int line_style) {
+  plot::Series s;
+  s.label = label;
+  s.colour = colour;
+  s.line_style = line_style;
+  for (int i = 0; i <= 50; ++i) {
+    const double z = z0 * std::pow(z1 / z0, i / 50.0);
+    s.x.push_back(z);
+    s.y.push_back(A * std::pow(z, p));
+  }
+  return s;
+}
+
+void profile_in_range(const Simulation& sim, double from, double to, std::vector<double>& z, std::vector<double>& c) {
+  z.clear(), c.clear();
+  for (const auto& p : sim.speed_profile())
+    if (p.depth >= from * 0.999 && p.depth <= to * 1.001 && std::isfinite(p.c)) z.push_back(p.depth), c.push_back(p.c);
+}
+
+void write_png(const plot::Figure& f, const std::filesystem::path& dir, const std::string& file) {
+  plot::save_png(f, dir / file);
+}
+
+}  // namespace gp::figures

@@ -1,0 +1,90 @@
+#include <chrono>
+#include <cstdio>
+#include <functional>
+
+#include <fmt/format.h>
+
+#include "figures/catalogue.hpp"
+#include "figures/figures.hpp"
+#include "sinks/atomic_file.hpp"
+
+namespace gp::figures {
+
+int figures_command(const FiguresOptions& opt) {
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  FigureConfig cfg = make_config(opt.quick);
+  cfg.jobs = std::max(1, opt.jobs);
+  ensure_writable_dir(opt.out);
+  auto say = [&](const std::string& s) {
+    if (!opt.quiet) std::fprintf(stderr, "%s\n", s.c_str());
+  };
+  const auto specs = all_runs(cfg);
+  say(fmt::format("grainpulse figures{}: {} runs on {} threads", opt.quick ? " --quick" : "", specs.size(), cfg.jobs));
+  const RunSet runs(specs, cfg.jobs, say);
+
+  json j;
+  j["quick"] = opt.quick;
+  json figs = json::object(), errors = json::object();
+  using Maker = std::function<FigureResult()>;
+  const std::vector<std::pair<std::string, Maker>> makers = {
+      {"fig1", [&] { return figure_void_picture(cfg, runs, opt.out); }},
+      {"fig2", [&] { return figure_ke_profile(cfg, runs, opt.out); }},
+      {"fig3", [&] { return figure_speed(3, 1, 2.5, cfg, runs, opt.out); }},
+      {"fig4", [&] { return figure_speed(4, 1, 6.0, cfg, runs, opt.out); }},
+      {"fig5", [&] { return figure_speed(5, 2, 2.5, cfg, runs, opt.out); }},
+      {"fig6", [&] { return figure_speed(6, 2, 6.0, cfg, runs, opt.out); }},
+      {"fig7", [&] { return figure_shock(cfg, runs, opt.out); }},
+      {"fig8", [&] { return figure_spectra(cfg, runs, opt.out); }},
+      {"fig9", [&] { return figure_voids(cfg, runs, opt.out); }},
+      {"fig10", [&] { return figure_mass_picture(cfg, runs, opt.out); }},
+      {"fig11", [&] { return figure_mass_collapse(cfg, runs, opt.out); }},
+  };
+  for (const auto& [key, make] : makers) {
+    try {
+      FigureResult r = make();
+      figs[key] = r.numbers;
+      say(fmt::format("  wrote {}", (opt.out / r.file).string()));
+    } catch (const std::exception& e) {
+      errors[key] = e.what();
+      say(fmt::format("  {} FAILED: {}", key, e.what()));
+    }
+  }
+  // The headline numbers, beside the paper's.
+  auto pick = [&](const char* fig, const char* field) -> json {
+    return figs.contains(fig) && figs[fig].contains(field) ? figs[fig][field] : json(nullptr);
+  };
+  j["slope_1d_n2.5"] = pick("fig3", "slope");
+  j["slope_1d_n6"] = pick("fig4", "slope");
+  j["slope_2d_n2.5"] = pick("fig5", "slope");
+  j["slope_2d_n6"] = pick("fig6", "slope");
+  j["void_prefactor"] = pick("fig9", "void_prefactor");
+  if (figs.contains("fig11")) {
+    const auto& m = figs["fig11"];
+    j["mass_collapse"] = {{"spread_rel", m["2d"]["spread_rel"]}, {"spread_rel_rms", m["2d"]["spread_rel_rms"]},
+                          {"spread_rel_unscaled", m["2d"]["spread_rel_unscaled"]}, {"fractions", m["2d"]["fractions"]},
+                          {"mean_mass", m["2d"]["mean_mass"]}, {"mass_ratio", m["mass_ratio"]},
+                          {"spread_rel_1d", m["1d"]["spread_rel"]}, {"definition", "max over depths of (max − min)/mean of m̄^(1/3) c(z)"}};
+  } else {
+    j["mass_collapse"] = nullptr;
+  }
+  j["xi_fit"] = pick("fig7", "xi_fit");
+  j["spectra"] = pick("fig8", "depths");
+  j["figures"] = figs;
+  if (!errors.empty()) j["errors"] = errors;
+  json run_list = json::array();
+  for (const auto& s : specs) {
+    const auto& r = runs.at(s.name);
+    run_list.push_back({{"name", s.name}, {"overrides", s.overrides}, {"wall_s", r.wall_s},
+                        {"status", r.sim ? "completed" : "refused"}, {"error", r.error}});
+  }
+  j["runs"] = run_list;
+  j["wall_s"] = std::chrono::duration<double>(Clock::now() - t0).count();
+  j["runs_wall_s"] = runs.total_wall_s();
+  j["threads"] = cfg.jobs;
+  write_file_atomically(opt.out / "figures.json", j.dump(2) + "\n");
+  say(fmt::format("  wrote {} ({:.1f} s)", (opt.out / "figures.json").string(), j["wall_s"].get<double>()));
+  return errors.empty() ? 0 : 4;
+}
+
+}  // namespace gp::figures

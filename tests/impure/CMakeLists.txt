@@ -1,0 +1,15 @@
+# Impure columns (voids, mass defects), shocks, spectra, kinetic-energy profiles, and the figure generator.
+add_executable(impure_tests
+  test_defects.cpp
+  test_void_prefactor.cpp
+  test_mass_collapse.cpp
+  test_shock.cpp
+  test_lm_fit.cpp
+  test_spectra.cpp
+  test_ke_profile.cpp
+  test_figures_quick.cpp
+)
+target_link_libraries(impure_tests PRIVATE grainpulse_core gp_catch_main)
+target_compile_definitions(impure_tests PRIVATE GP_BINARY="$<TARGET_FILE:grainpulse>")
+add_dependencies(impure_tests grainpulse)
+catch_discover_tests(impure_tests TEST_PREFIX "impure: " PROPERTIES TIMEOUT 300)

@@ -1,0 +1,113 @@
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "builder/defects.hpp"
+#include "builder/ground_state.hpp"
+#include "helpers.hpp"
+
+using namespace gp;
+using gp::test::scene_with;
+
+namespace {
+bool bonded(const ColumnModel& m, int a, int b) {
+  for (std::size_t c = 0; c < m.contact_count(); ++c)
+    if ((m.ca[c] == a && m.cb[c] == b) || (m.ca[c] == b && m.cb[c] == a)) return true;
+  return false;
+}
+}  // namespace
+
+TEST_CASE("Void sites: ε·W·(H−4) of them, one per block of rows, none touching, none in the top 3 or the fixed row") {
+  Scene s = scene_with({"column.dimension=2", "column.width=8", "column.grains=200", "run.until_depth=150",
+                        "analysis.fit_to=120", "defects.void_fraction=0.125", "defects.seed=3"});
+  ColumnModel p = build_lattice_2d(s);
+  const int n = void_count(s);
+  CHECK(n == int(std::lround(0.125 * 8 * (200 - 1 - 3))));
+  auto sites = choose_void_sites(p, n, s.defects.seed);
+  REQUIRE(int(sites.size()) == n);
+  std::set<int> rows;
+  for (int v : sites) {
+    const int r = v / 8;
+    CHECK(r >= 1);
+    CHECK(r <= 200 - 1 - 3);
+    rows.insert(r);
+  }
+  CHECK(int(rows.size()) == n);  // ε = 1/W: exactly one per row
+  for (std::size_t i = 0; i < sites.size(); ++i)
+    for (std::size_t j = i + 1; j < sites.size(); ++j) CHECK_FALSE(bonded(p, sites[i], sites[j]));
+  CHECK(choose_void_sites(p, n, 3) == sites);   // a seed gives the same column
+  CHECK(choose_void_sites(p, n, 4) != sites);
+}
+
+TEST_CASE("Relaxed void column (ε = 12.5 %) is a metastable rest state: voids kept, net force ≤ 1e-9, residual KE negligible") {
+  Scene s = scene_with({"column.dimension=2", "column.width=8", "column.grains=200", "run.until_depth=150",
+                        "analysis.fit_to=120", "defects.void_fraction=0.125"});
+  DefectiveColumn dc = build_defective_column(s);
+  const auto& r = dc.report.relaxation;
+  INFO(r.summary());
+  CHECK(dc.report.relaxed);
+  CHECK(r.converged);
+  CHECK(r.force_residual < 1e-9);
+  // A weak pulse (v = 0.01 on 8 grains) carries 4e-4; the relaxed column's own motion is ~1e-17 (measured).
+  CHECK(r.ke_watch_max < 1e-6 * 4e-4);
+  CHECK_FALSE(r.void_closed);
+  CHECK_FALSE(r.reorganised);
+  CHECK(r.min_void_gap > 0.5);  // unbonded neighbours of a void stay ≥ 1.5 r_c apart (lattice: √3 and 2)
+  // Contacts to removed grains are gone: 6 per void (no two voids touch).
+  const ColumnModel p = build_lattice_2d(s);
+  CHECK(dc.model.contact_count() == p.contact_count() - 6 * dc.report.voids);
+  for (std::size_t c = 0; c < dc.model.contact_count(); ++c) {
+    CHECK(dc.model.present[dc.model.ca[c]]);
+    CHECK(dc.model.present[dc.model.cb[c]]);
+  }
+  // The stored residual is the whole static imbalance of the new reference.
+  CHECK(ground_state_residual(dc.model) == Approx(relative_imbalance(dc.model)).margin(1e-15));
+  CHECK(dc.report.void_fraction == Approx(0.125 * 196.0 / 199.0).epsilon(0.01));
+}
+
+TEST_CASE("A void fraction the column cannot hold is refused with an error naming defects.void_fraction") {
+  // Soft grains (a = 10): arches over the voids collapse under the damped relaxation.
+  Scene s = scene_with({"column.dimension=2", "column.width=8", "column.grains=100", "run.until_depth=60",
+                        "analysis.fit_from=10", "analysis.fit_to=50", "physics.a=10", "defects.void_fraction=0.125"});
+  try {
+    build_defective_column(s);
+    FAIL("a collapsing column was accepted");
+  } catch (const SceneError& e) {
+    const std::string what = e.what();
+    INFO(what);
+    CHECK(what.find("defects.void_fraction") != std::string::npos);
+    CHECK(what.find("cannot hold") != std::string::npos);
+  }
+}
+
+TEST_CASE("1D mass defects: the sum rule with per-grain masses is exact, with the fraction and m̄ asked for") {
+  Scene s = scene_with({"column.grains=3001", "run.until_depth=2000", "defects.mass_fraction=0.3", "defects.mass_ratio=3"});
+  DefectiveColumn dc = build_defective_column(s);
+  CHECK_FALSE(dc.report.relaxed);
+  CHECK(dc.report.mass_defects == 900);  // round(0.3 × 3000 free grains)
+  CHECK(dc.report.mean_mass == Approx(1.0 + 0.3 * 2.0).epsilon(1e-12));
+  CHECK(ground_state_residual(dc.model) < 1e-13);
+}
+
+TEST_CASE("2D mass defects relax to rest (no voids, all contacts kept) and report m̄") {
+  Scene s = scene_with({"column.dimension=2", "column.width=8", "column.grains=150", "run.until_depth=100",
+                        "analysis.fit_from=10", "analysis.fit_to=80", "defects.mass_fraction=0.5", "defects.mass_ratio=0.5"});
+  DefectiveColumn dc = build_defective_column(s);
+  INFO(dc.report.relaxation.summary());
+  CHECK(dc.report.relaxed);
+  CHECK(dc.report.relaxation.converged);
+  CHECK(dc.report.relaxation.force_residual < 1e-9);
+  CHECK(dc.report.mean_mass == Approx(0.75).epsilon(1e-3));
+  CHECK(dc.model.contact_count() == build_lattice_2d(s).contact_count());
+}
+
+TEST_CASE("A Simulation with mass defects uses m̄ in c0 (Eq. 18)") {
+  Scene s = scene_with({"column.grains=1001", "run.until_depth=900", "analysis.fit_to=800", "defects.mass_fraction=0.5",
+                        "defects.mass_ratio=2"});
+  Simulation sim(s);
+  const ContactLaw law{2.5, 1e4};
+  CHECK(sim.c0_at_depth(500) == Approx(c0_pristine(1, law, 0.01, sim.defects().mean_mass, 500)).epsilon(1e-14));
+  CHECK(sim.defects().mean_mass == Approx(1.5).epsilon(1e-12));
+}

@@ -1,0 +1,85 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdio>
+
+#include "analysis/shock.hpp"
+#include "helpers.hpp"
+#include "observers/speed_profile.hpp"
+
+using namespace gp;
+using namespace gp::test;
+
+namespace {
+std::vector<std::string> shock_scene(double a, double v) {
+  return {"column.grains=6000", "run.until_depth=5600", "analysis.fit_from=100", "analysis.fit_to=4500",
+          "analysis.window=0.2", "physics.n=3", "physics.a=" + std::to_string(a), "impulse.velocity=" + std::to_string(v)};
+}
+struct ShockRun {
+  Simulation sim;
+  std::vector<double> f0, fm;
+  explicit ShockRun(const Scene& s) : sim(s) {
+    PeakForceProbe probe(sim.model());
+    while (!sim.finished()) {
+      sim.advance(4);
+      probe.sample(sim.model(), sim.state(), sim.front_track().back().row);
+    }
+    f0 = probe.static_force(), fm = probe.peak_force();
+  }
+};
+double paper_eq14(double z) {
+  return 0.04107 + 0.2519 * std::exp(-0.0003244 * z) + 0.4527 * std::exp(-0.001911 * z) + 0.8019 * std::exp(-0.01019 * z);
+}
+}  // namespace
+
+// n = 3, v = 1 at a = 3.6e5 (Π ≈ 6e5, physics.md), 6000 grains.
+TEST_CASE("Shock excess ξ(z) (n = 3, v = 1) is positive, decreases with depth, and falls below 12 % of ξ(100) by z = 4500") {
+  ShockRun strong(scene_with(shock_scene(3.6e5, 1.0)));
+  Simulation weak(scene_with(shock_scene(3.6e5, 0.01)));
+  run_to_end(weak);
+  const auto depths = log_spaced_depths(10, 4500, 8);
+  const auto xi = xi_profile(strong.sim, weak, depths);
+  REQUIRE(xi.size() >= depths.size() - 1);
+  for (std::size_t i = 0; i < xi.size(); ++i) {
+    INFO("z = " << xi[i].z << " ξ = " << xi[i].xi);
+    CHECK(xi[i].xi > 0);
+    if (i >= 1) CHECK(xi[i].xi < xi[i - 1].xi);  // an eighth of a decade apart: well above the ~1e-3 noise of c
+  }
+  auto at = [&](double z) { return strong.sim.speed_at(z).c / weak.speed_at(z).c - 1.0; };
+  std::printf("shock: xi(100) = %.4f (Eq. 14: %.4f), xi(1000) = %.4f (%.4f), xi(5000) = %.4f (%.4f)\n", at(100), paper_eq14(100),
+              at(1000), paper_eq14(1000), xi.back().xi, paper_eq14(xi.back().z));
+  CHECK(xi.back().xi < 0.12 * at(100));
+}
+
+// physics.md: Eq. (14) is reproduced "to a few per cent" at Π ≈ 6e5; tolerance 10 % of ξ.
+TEST_CASE("At a = 3.6e5 the measured ξ(z) reproduces the paper's Eq. (14) within 10 % for 100 ≤ z ≤ 4500") {
+  ShockRun strong(scene_with(shock_scene(3.6e5, 1.0)));
+  Simulation weak(scene_with(shock_scene(3.6e5, 0.01)));
+  run_to_end(weak);
+  for (const auto& p : xi_profile(strong.sim, weak, log_spaced_depths(100, 4500, 6))) {
+    INFO("z = " << p.z << " ξ = " << p.xi << " Eq. 14: " << paper_eq14(p.z));
+    CHECK(std::fabs(p.xi / paper_eq14(p.z) - 1) < 0.10);
+  }
+  // And Nesterenko's long-wave theory from the measured force amplitude, within 0.02 + 10 % of ξ.
+  for (double z : log_spaced_depths(100, 4500, 6)) {
+    const int i = int(std::lround(z));
+    const double fr = strong.fm[i] / strong.f0[i];
+    const double xi_n = nesterenko_speed_ratio(fr, 3.0) - 1.0;
+    const double xi = strong.sim.speed_at(z).c / weak.speed_at(z).c - 1.0;
+    INFO("z = " << z << " f_r = " << fr << " ξ_Nesterenko = " << xi_n << " ξ = " << xi);
+    CHECK(std::fabs(xi_n - xi) < 0.02 + 0.1 * xi);
+  }
+}
+
+TEST_CASE("Nesterenko's speed ratio: physics.md's Hertz form for n = 5/2, sqrt((√f_r + 2)/3) for n = 3, → 1 as f_r → 1") {
+  for (double fr : {1.001, 1.5, 2.0, 8.0, 100.0, 1e4}) {
+    const double s = std::pow(fr, 2.0 / 3.0);
+    const double hertz = (1.0 / (s - 1.0)) * std::sqrt((4.0 / 15.0) * (3.0 + 2.0 * std::pow(fr, 5.0 / 3.0) - 5.0 * s));
+    CHECK(nesterenko_speed_ratio(fr, 2.5) == Approx(hertz).epsilon(1e-9));
+    CHECK(nesterenko_speed_ratio(fr, 3.0) == Approx(std::sqrt((std::sqrt(fr) + 2.0) / 3.0)).epsilon(1e-9));
+  }
+  CHECK(nesterenko_speed_ratio(1.0, 2.5) == 1.0);
+  // Continuous across the small-amplitude series branch.
+  CHECK(nesterenko_speed_ratio(1.0 + 1e-7, 2.5) == Approx(nesterenko_speed_ratio(1.0 + 1e-5, 2.5)).epsilon(1e-5));
+  CHECK(nesterenko_speed_ratio(1.0 + 1e-7, 2.5) > 1.0);
+}
