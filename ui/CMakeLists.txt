@@ -17,7 +17,6 @@ if(NOT IMGUI_FOUND)
   message(STATUS "ui: Dear ImGui (libimgui-dev) not found, the explorer panel is not built")
   return()
 endif()
-find_package(CLI11 QUIET)
 
 add_library(grainpulse_ui_panel STATIC panel.cpp script.cpp input_driver.cpp)
 target_include_directories(grainpulse_ui_panel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -341,14 +341,19 @@ void Panel::draw_readouts() {
   ImGui::Separator();
   ImGui::TextColored(kDim, "Simulation  (%s)", status().c_str());
   const char* labels[] = {"time", "front depth", "c", "c/c0", "energy error"};
-  if (ImGui::BeginTable("readouts", 4, ImGuiTableFlags_SizingStretchProp)) {
+  if (ImGui::BeginTable("readouts", 4)) {
+    const float label_w = ImGui::CalcTextSize("energy error ").x;
+    ImGui::TableSetupColumn("l1", ImGuiTableColumnFlags_WidthFixed, label_w);
+    ImGui::TableSetupColumn("v1", ImGuiTableColumnFlags_WidthStretch);
+    ImGui::TableSetupColumn("l2", ImGuiTableColumnFlags_WidthFixed, label_w);
+    ImGui::TableSetupColumn("v2", ImGuiTableColumnFlags_WidthStretch);
     for (int i = 0; i < 5; ++i) {
       if (i % 2 == 0) ImGui::TableNextRow();
       ImGui::TableNextColumn();
       ImGui::TextColored(kDim, "%s", labels[i]);
       ImGui::TableNextColumn();
       auto r = readout(labels[i]);
-      ImGui::TextUnformatted(r ? r->text.c_str() : "");
+      ImGui::TextUnformatted(sim_ && r ? r->text.c_str() : "-");
       widgets_.record(labels[i], WidgetKind::Readout);
     }
     ImGui::EndTable();
@@ -387,7 +392,7 @@ void Panel::draw_plot(ImVec2 size) {
   auto X = [&](double z) { return float(a0.x + (std::log10(z) - lx0) / (lx1 - lx0) * (a1.x - a0.x)); };
   auto Y = [&](double c) { return float(a1.y - (std::log10(c) - ly0) / (ly1 - ly0) * (a1.y - a0.y)); };
   auto tick_label = [](double v) {
-    if (v >= 1e4 || v < 1e-2) return fmt::format("1e{}", int(std::lround(std::log10(v))));
+    if (v >= 1e3 || v < 1e-2) return fmt::format("1e{}", int(std::lround(std::log10(v))));
     return fmt::format("{:g}", v);
   };
 

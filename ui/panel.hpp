@@ -44,7 +44,7 @@ struct PanelSettings {
   int method = 0;           // index into kMethods
   double dt = 0.0;          // 0 = auto
   int colouring = 0;        // index into kColourings (view only: no rebuild)
-  int steps_per_frame = 40; // simulation steps per drawn frame (view only)
+  int steps_per_frame = 60; // simulation steps per drawn frame (view only)
 
   bool operator==(const PanelSettings&) const = default;
   // Whether two settings build the same column (the view-only fields aside).

@@ -8,6 +8,9 @@
 #include "cli/run_command.hpp"
 #include "run/simulation.hpp"
 #include "scene/scene.hpp"
+#ifdef GRAINPULSE_HAVE_UI
+#include "offscreen_app.hpp"
+#endif
 
 int main(int argc, char** argv) {
   CLI::App app{"grainpulse — pulses in deep, gravity-compacted granular columns (Sen, Sinkovits et al., PRE 1996)"};
@@ -24,6 +27,10 @@ int main(int argc, char** argv) {
 
   auto* keys_cmd = app.add_subcommand("keys", "list every scene key with its type, default and meaning");
   auto* scene_cmd = app.add_subcommand("scene", "print the embedded default scene (a starting point for your own)");
+#ifdef GRAINPULSE_HAVE_UI
+  gp::ui::UiOptions ui;
+  auto* ui_cmd = gp::ui::add_ui_command(app, ui);
+#endif
 
   try {
     app.parse(argc, argv);
@@ -40,6 +47,9 @@ int main(int argc, char** argv) {
       std::cout << gp::default_scene_text();
       return 0;
     }
+#ifdef GRAINPULSE_HAVE_UI
+    if (*ui_cmd) return gp::ui::run_ui_script(ui);
+#endif
     if (*run_cmd) {
       gp::install_stop_handlers();
       return gp::run_command(run);

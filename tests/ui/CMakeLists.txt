@@ -1,0 +1,45 @@
+# UI tests: the script parser (no GL), scripted panel runs (off-screen), the
+# screenshots they leave, failures reported with FILE:LINE, and a windowed
+# smoke test under xvfb-run when it exists.
+if(NOT TARGET grainpulse_ui)
+  return()
+endif()
+
+add_executable(ui_tests test_script.cpp)
+target_link_libraries(ui_tests PRIVATE grainpulse_ui_panel gp_catch_main)
+catch_discover_tests(ui_tests TEST_PREFIX "ui: " PROPERTIES TIMEOUT 60)
+
+set(UI_OUT ${CMAKE_CURRENT_BINARY_DIR}/ui_out)
+set(UI_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+
+# Scripts that must pass; they leave screenshots for ui_screenshot_tests.
+foreach(name voids_run invalid_values)
+  add_test(NAME ui_script_${name}
+           COMMAND grainpulse ui --script ${UI_DIR}/${name}.gpscript --out ${UI_OUT})
+  set_tests_properties(ui_script_${name} PROPERTIES TIMEOUT 300 FIXTURES_SETUP ui_screenshots)
+endforeach()
+
+# Scripts that must fail, with their line number.
+function(ui_failing_script name expect)
+  add_test(NAME ui_script_fails_${name}
+           COMMAND ${CMAKE_COMMAND} -DGRAINPULSE=$<TARGET_FILE:grainpulse> -DSCRIPT=${UI_DIR}/${name}.gpscript
+                   -DOUT=${UI_OUT} "-DEXPECT=${expect}" -P ${UI_DIR}/expect_failure.cmake)
+  set_tests_properties(ui_script_fails_${name} PROPERTIES TIMEOUT 120)
+endfunction()
+ui_failing_script(unknown_label "unknown_label.gpscript:3: unknown widget \"Launch\"")
+ui_failing_script(failed_expect "failed_expect.gpscript:2: expect failed: \"front depth\" is 0, expected > 200")
+ui_failing_script(malformed "malformed.gpscript:2: 'fast' is not a number")
+
+add_executable(ui_screenshot_tests test_screenshots.cpp)
+target_link_libraries(ui_screenshot_tests PRIVATE grainpulse_render gp_catch_main nlohmann_json::nlohmann_json)
+target_include_directories(ui_screenshot_tests PRIVATE ${PROJECT_SOURCE_DIR}/render)
+add_test(NAME ui_screenshots COMMAND ui_screenshot_tests)
+set_tests_properties(ui_screenshots PROPERTIES ENVIRONMENT "GP_UI_OUT=${UI_OUT}" FIXTURES_REQUIRED ui_screenshots TIMEOUT 60)
+
+find_program(XVFB_RUN xvfb-run)
+if(XVFB_RUN AND TARGET grainpulse-window)
+  add_test(NAME ui_window_smoke
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24" $<TARGET_FILE:grainpulse-window> --frames 30
+                   --screenshot ${UI_OUT}/window.png)
+  set_tests_properties(ui_window_smoke PROPERTIES TIMEOUT 120)
+endif()
