@@ -11,6 +11,7 @@ add_library(grainpulse_core STATIC
   run/time_step.cpp
   run/simulation.cpp
   sinks/h5md_writer.cpp
+  sinks/h5md_reader.cpp
   sinks/summary.cpp
   sinks/atomic_file.cpp
 )

@@ -5,7 +5,9 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "cli/render_command.hpp"
 #include "cli/run_command.hpp"
+#include "sinks/h5md_reader.hpp"
 #include "run/simulation.hpp"
 #include "scene/scene.hpp"
 
@@ -21,6 +23,14 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--movie", run.movie, "write an MP4 movie (shortcut for render.movie)");
   run_cmd->add_option("--frames", run.frames, "write PNG frames into this folder (shortcut for render.frames)");
   run_cmd->add_flag("--quiet", run.quiet, "print nothing on success");
+
+  gp::RenderOptions render;
+  auto* render_cmd = app.add_subcommand("render", "re-render the snapshots stored in a run.h5 (scene had render.snapshots = true)");
+  render_cmd->add_option("run_file", render.run_file, "DIR/run.h5 of an earlier run")->required();
+  render_cmd->add_option("--set", render.overrides, "override a render.* key, e.g. --set render.colour=force_dynamic")->take_all();
+  render_cmd->add_option("--movie", render.movie, "MP4 file to write");
+  render_cmd->add_option("--frames", render.frames, "folder for PNG frames");
+  render_cmd->add_flag("--quiet", render.quiet, "print nothing on success");
 
   auto* keys_cmd = app.add_subcommand("keys", "list every scene key with its type, default and meaning");
   auto* scene_cmd = app.add_subcommand("scene", "print the embedded default scene (a starting point for your own)");
@@ -40,12 +50,19 @@ int main(int argc, char** argv) {
       std::cout << gp::default_scene_text();
       return 0;
     }
+    if (*render_cmd) {
+      gp::install_stop_handlers();
+      return gp::render_command(render);
+    }
     if (*run_cmd) {
       gp::install_stop_handlers();
       return gp::run_command(run);
     }
   } catch (const gp::SceneError& e) {
     std::fprintf(stderr, "grainpulse: bad scene: %s\n", e.what());
+    return 2;
+  } catch (const gp::RunFileError& e) {
+    std::fprintf(stderr, "grainpulse: bad run file: %s\n", e.what());
     return 2;
   } catch (const gp::NumericalFailure& e) {
     std::fprintf(stderr, "grainpulse: refused: %s\n", e.what());
