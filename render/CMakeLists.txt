@@ -1,1 +1,54 @@
-# render: see issue tracker; targets added by the render module
+# grainpulse_render: turns ColumnSnapshots into pictures (PNG frames, MP4 movies).
+#
+# It depends only on the snapshot/scene/frame-sink *headers* in src/, never on
+# the core library, so it builds and tests on its own.
+#
+#   draw_list, colour_map, scales, camera, layout ...  pure C++, no GL (unit tested)
+#   gl_context + osmesa_context                        the only OSMesa-specific code
+#   gl_backend                                          legacy GL 2 rasteriser of a DrawList
+#   png_writer, mp4_encoder                             outputs (stb_image_write, libav*)
+#   frame_renderer, frame_sinks                         what the run driver uses
+
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET GLOBAL osmesa)
+pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET GLOBAL libavformat libavcodec libswscale libavutil)
+
+add_library(grainpulse_render STATIC
+  colour_map.cpp
+  scales.cpp
+  camera.cpp
+  text.cpp
+  layout.cpp
+  column_view.cpp
+  overview.cpp
+  annotations.cpp
+  draw_list.cpp
+  synthetic_snapshot.cpp
+  osmesa_context.cpp
+  gl_backend.cpp
+  png_writer.cpp
+  mp4_encoder.cpp
+  frame_renderer.cpp
+  frame_sinks.cpp
+)
+target_include_directories(grainpulse_render PUBLIC
+  ${PROJECT_SOURCE_DIR}/src
+  ${PROJECT_SOURCE_DIR}/render)
+# GL_GLEXT_PROTOTYPES: the FBO entry points are linked directly (libOSMesa, and
+# libOpenGL for a future EGL context, both export them), no loader needed.
+target_compile_definitions(grainpulse_render PRIVATE GL_GLEXT_PROTOTYPES)
+target_link_libraries(grainpulse_render PRIVATE PkgConfig::OSMESA PkgConfig::LIBAV stb)
+
+# Google Benchmark target (bench/CMakeLists.txt belongs to the bench module).
+if(GRAINPULSE_BENCH)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_executable(render_bench ${PROJECT_SOURCE_DIR}/bench/render_bench.cpp)
+    target_link_libraries(render_bench PRIVATE grainpulse_render benchmark::benchmark)
+  else()
+    message(STATUS "render: Google Benchmark not found, render_bench not built")
+  endif()
+endif()
+
+# Example frames of synthetic columns, to inspect the pictures by eye.
+add_executable(render_demo tools/render_demo.cpp)
+target_link_libraries(render_demo PRIVATE grainpulse_render)

@@ -1,0 +1,96 @@
+#include "frame_sinks.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <stdexcept>
+
+#include "png_writer.hpp"
+
+namespace gp::render {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// Render through the shared renderer; only the sink that triggered the real
+// render is charged for it.
+const RgbaImage& render_timed(FrameRenderer& r, const ColumnSnapshot& snap, FrameSinkReport& rep) {
+  const RgbaImage& img = r.render(snap);
+  if (!r.last_was_cached()) rep.render_s += r.last_seconds();
+  return img;
+}
+
+std::filesystem::path resolve(const std::filesystem::path& base, const std::string& p) {
+  const std::filesystem::path path(p);
+  return path.is_absolute() || base.empty() ? path : base / path;
+}
+
+}  // namespace
+
+PngFrameSink::PngFrameSink(std::filesystem::path folder, std::shared_ptr<FrameRenderer> renderer)
+    : folder_(std::move(folder)), renderer_(std::move(renderer)) {
+  std::filesystem::create_directories(folder_);
+  report_.kind = "png";
+  report_.path = folder_.string();
+}
+
+void PngFrameSink::on_frame(const ColumnSnapshot& snap) {
+  if (finished_) throw std::logic_error("PngFrameSink::on_frame after finish");
+  const RgbaImage& img = render_timed(*renderer_, snap, report_);
+  const auto t0 = Clock::now();
+  char name[32];
+  std::snprintf(name, sizeof name, "frame_%06ld.png", report_.frames);
+  write_png(folder_ / name, img);
+  report_.encode_s += since(t0);
+  ++report_.frames;
+}
+
+void PngFrameSink::finish() { finished_ = true; }  // every PNG is complete when written
+FrameSinkReport PngFrameSink::report() const { return report_; }
+
+Mp4FrameSink::Mp4FrameSink(std::filesystem::path file, std::shared_ptr<FrameRenderer> renderer, const Mp4Options& opt)
+    : renderer_(std::move(renderer)), encoder_(file, renderer_->view().width, renderer_->view().height, opt) {
+  report_.kind = "mp4";
+  report_.path = file.string();
+}
+
+void Mp4FrameSink::on_frame(const ColumnSnapshot& snap) {
+  const RgbaImage& img = render_timed(*renderer_, snap, report_);
+  const auto t0 = Clock::now();
+  encoder_.add_frame(img.pixels.data());
+  report_.encode_s += since(t0);
+  report_.frames = encoder_.frames();
+}
+
+void Mp4FrameSink::finish() {
+  if (encoder_.finished()) return;
+  const auto t0 = Clock::now();
+  encoder_.finish();
+  report_.encode_s += since(t0);
+}
+
+FrameSinkReport Mp4FrameSink::report() const { return report_; }
+
+ViewOptions view_options(const gp::RenderDef& def, ViewOptions base) {
+  base.width = def.width;
+  base.height = def.height;
+  base.colouring = def.colour;
+  base.window_rows = def.window_rows;
+  return base;
+}
+
+std::vector<std::unique_ptr<gp::FrameSink>> make_frame_sinks(const gp::RenderDef& def, const SinkOptions& opt) {
+  std::vector<std::unique_ptr<gp::FrameSink>> sinks;
+  if (def.movie.empty() && def.frames.empty()) return sinks;
+  auto renderer = std::make_shared<FrameRenderer>(view_options(def, opt.view));
+  if (!def.frames.empty())
+    sinks.push_back(std::make_unique<PngFrameSink>(resolve(opt.base_dir, def.frames), renderer));
+  if (!def.movie.empty()) {
+    Mp4Options mp4 = opt.mp4;
+    mp4.fps = def.fps;
+    sinks.push_back(std::make_unique<Mp4FrameSink>(resolve(opt.base_dir, def.movie), renderer, mp4));
+  }
+  return sinks;
+}
+
+}  // namespace gp::render

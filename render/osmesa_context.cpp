@@ -1,0 +1,75 @@
+// OffscreenContext on OSMesa (Mesa's software off-screen GL, llvmpipe here).
+// OSMesa renders straight into a client buffer that we own; its rows are
+// bottom-up (OSMESA_Y_UP), so read_rgba() flips while copying.
+#include <GL/osmesa.h>
+
+#include <cstring>
+
+#include "gl_context.hpp"
+
+namespace gp::render {
+namespace {
+
+class OsMesaContext final : public OffscreenContext {
+ public:
+  OsMesaContext(int w, int h) : w_(w), h_(h), buffer_(static_cast<std::size_t>(w) * h * 4) {
+    if (w <= 0 || h <= 0) throw GlError("OSMesa: image size must be positive");
+    const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA,
+                           OSMESA_DEPTH_BITS, 0,
+                           OSMESA_STENCIL_BITS, 0,
+                           OSMESA_ACCUM_BITS, 0,
+                           OSMESA_PROFILE, OSMESA_COMPAT_PROFILE,
+                           0};
+    ctx_ = OSMesaCreateContextAttribs(attribs, nullptr);
+    if (!ctx_) throw GlError("OSMesa: could not create a context");
+    make_current();
+    int max_w = 0, max_h = 0;
+    OSMesaGetIntegerv(OSMESA_MAX_WIDTH, &max_w);
+    OSMesaGetIntegerv(OSMESA_MAX_HEIGHT, &max_h);
+    if (w > max_w || h > max_h) {
+      OSMesaDestroyContext(ctx_);
+      throw GlError("OSMesa: " + std::to_string(w) + "x" + std::to_string(h) + " exceeds the maximum " +
+                    std::to_string(max_w) + "x" + std::to_string(max_h));
+    }
+  }
+  ~OsMesaContext() override { OSMesaDestroyContext(ctx_); }
+
+  void make_current() override {
+    if (!OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, w_, h_))
+      throw GlError("OSMesa: OSMesaMakeCurrent failed");
+  }
+  int width() const override { return w_; }
+  int height() const override { return h_; }
+
+  void read_rgba(std::vector<std::uint8_t>& out) override {
+    glFinish();  // OSMesa's buffer is complete once GL has finished
+    const std::size_t row = static_cast<std::size_t>(w_) * 4;
+    out.resize(row * h_);
+    for (int y = 0; y < h_; ++y)
+      std::memcpy(out.data() + row * y, buffer_.data() + row * (h_ - 1 - y), row);
+  }
+
+  std::string describe() const override {
+    auto str = [](GLenum e) {
+      const GLubyte* s = glGetString(e);
+      return s ? std::string(reinterpret_cast<const char*>(s)) : std::string("?");
+    };
+    return "OSMesa " + std::to_string(OSMESA_MAJOR_VERSION) + "." + std::to_string(OSMESA_MINOR_VERSION) +
+           ", " + str(GL_RENDERER) + ", OpenGL " + str(GL_VERSION);
+  }
+
+ private:
+  int w_, h_;
+  std::vector<std::uint8_t> buffer_;
+  OSMesaContext ctx_ = nullptr;
+};
+
+}  // namespace
+
+std::unique_ptr<OffscreenContext> make_osmesa_context(int w, int h) {
+  return std::make_unique<OsMesaContext>(w, h);
+}
+
+std::unique_ptr<OffscreenContext> make_offscreen_context(int w, int h) { return make_osmesa_context(w, h); }
+
+}  // namespace gp::render

@@ -1,0 +1,58 @@
+// render_demo: writes example frames of synthetic columns (no simulation
+// needed), to look at the renderer's output by eye.
+//
+//   render_demo OUT_DIR [WIDTH HEIGHT]
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "frame_renderer.hpp"
+#include "png_writer.hpp"
+#include "synthetic_snapshot.hpp"
+
+using namespace gp::render;
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: %s OUT_DIR [WIDTH HEIGHT]\n", argv[0]);
+    return 2;
+  }
+  const std::filesystem::path out = argv[1];
+  std::filesystem::create_directories(out);
+  ViewOptions v;
+  if (argc >= 4) {
+    v.width = std::atoi(argv[2]);
+    v.height = std::atoi(argv[3]);
+  }
+  SyntheticColumn spec;
+  spec.rows = 2000;
+  spec.pulse_depth = 640;
+  spec.time = 512.25;
+  for (int k = 0; k < 40; ++k) spec.voids.push_back((2000 - 1 - 600 - k * 3) * 8 + (k * 5) % 8);
+  for (int k = 0; k < 40; ++k) spec.masses.push_back({(2000 - 1 - 610 - k * 2) * 8 + (k * 3) % 8, k % 2 ? 3.0 : 0.3});
+  const gp::ColumnSnapshot s2 = synthetic_snapshot(spec);
+
+  const struct { gp::Colouring c; const char* name; } modes[] = {
+      {gp::Colouring::Kinetic, "kinetic"}, {gp::Colouring::ForceTotal, "force_total"},
+      {gp::Colouring::ForceDynamic, "force_dynamic"}};
+  for (auto m : modes) {
+    ViewOptions o = v;
+    o.colouring = m.c;
+    FrameRenderer r(o, false);
+    write_png(out / ("2d_" + std::string(m.name) + ".png"), r.render(s2));
+    std::printf("%s: %s, %.1f ms\n", m.name, r.describe().c_str(), 1e3 * r.last_seconds());
+  }
+  SyntheticColumn one = spec;
+  one.dimension = 1;
+  one.width = 1;
+  one.voids.clear();
+  one.masses = {{2000 - 1 - 630, 3.0}, {2000 - 1 - 620, 0.3}};
+  one.pulse_width = 6;
+  ViewOptions o = v;
+  o.window_rows = 60;
+  render_png(synthetic_snapshot(one), o, out / "1d_kinetic.png");
+  o.colouring = gp::Colouring::ForceDynamic;
+  render_png(synthetic_snapshot(one), o, out / "1d_force_dynamic.png");
+  return 0;
+}

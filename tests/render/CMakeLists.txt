@@ -1,0 +1,19 @@
+# Renderer tests: headless (OSMesa), no simulation core needed.
+#
+# Golden images live in golden/; regenerate them after an intended change of
+# the pictures with   GP_UPDATE_GOLDEN=1 ctest --test-dir build -R golden
+# and look at the new PNGs before committing them.
+pkg_check_modules(TEST_LIBAV REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil)
+
+add_executable(render_tests
+  test_colour_map.cpp
+  test_scales_camera.cpp
+  test_draw_list.cpp
+  test_gl_render.cpp
+  test_golden.cpp
+  test_png_mp4.cpp
+  test_frame_sinks.cpp
+)
+target_link_libraries(render_tests PRIVATE grainpulse_render gp_catch_main PkgConfig::TEST_LIBAV)
+target_compile_definitions(render_tests PRIVATE GP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+catch_discover_tests(render_tests TEST_PREFIX "render: " PROPERTIES TIMEOUT 120)
