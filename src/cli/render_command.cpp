@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -47,8 +48,8 @@ int render_command(const RenderOptions& opt) {
   std::vector<std::string> overrides = opt.overrides;
   // The stored scene names the original outputs; start from none and take what this command asks for.
   overrides.insert(overrides.begin(), {"render.movie=\"\"", "render.frames=\"\""});
-  if (!opt.movie.empty()) overrides.push_back("render.movie=\"" + opt.movie + "\"");
-  if (!opt.frames.empty()) overrides.push_back("render.frames=\"" + opt.frames + "\"");
+  if (!opt.movie.empty()) overrides.push_back("render.movie=\"" + std::filesystem::absolute(opt.movie).string() + "\"");
+  if (!opt.frames.empty()) overrides.push_back("render.frames=\"" + std::filesystem::absolute(opt.frames).string() + "\"");
   Scene scene = parse_scene(run.scene_text(), opt.run_file + ":/parameters@scene", overrides);
   if (scene.render.movie.empty() && scene.render.frames.empty())
     throw SceneError("render: nothing to write; give --movie FILE.mp4 and/or --frames DIR");
@@ -57,7 +58,7 @@ int render_command(const RenderOptions& opt) {
   const ColumnModel& m = sim.model();
   if (m.grain_count() != run.grains() || m.dimension != run.dimension())
     throw RunFileError(fmt::format("{}: stored snapshots do not match the column its scene builds", opt.run_file));
-  auto sinks = make_frame_sinks(scene);
+  auto sinks = render::make_frame_sinks(scene.render, {.base_dir = std::filesystem::current_path()});
   std::vector<double> ft, fd;
   run.read_front(ft, fd);
   ColumnState st = make_rest_state(m);

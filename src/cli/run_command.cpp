@@ -39,13 +39,14 @@ bool stop_requested() { return g_stop_signal.load() != 0; }
 int stop_signal() { return g_stop_signal.load(); }
 
 int run_command(const RunOptions& opt) {
-  namespace fs = std::filesystem;
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
 
   std::vector<std::string> overrides = opt.overrides;
-  if (!opt.movie.empty()) overrides.push_back("render.movie=\"" + opt.movie + "\"");
-  if (!opt.frames.empty()) overrides.push_back("render.frames=\"" + opt.frames + "\"");
+  // Command-line paths are relative to the working directory; scene paths to --out.
+  namespace fs = std::filesystem;
+  if (!opt.movie.empty()) overrides.push_back("render.movie=\"" + fs::absolute(opt.movie).string() + "\"");
+  if (!opt.frames.empty()) overrides.push_back("render.frames=\"" + fs::absolute(opt.frames).string() + "\"");
   Scene scene = load_scene(opt.scene_path, overrides);  // throws SceneError before any work
   const fs::path out(opt.out_dir);
   ensure_writable_dir(out);
@@ -56,7 +57,7 @@ int run_command(const RunOptions& opt) {
 
   std::vector<std::unique_ptr<FrameSink>> sinks;
 #ifdef GRAINPULSE_HAVE_RENDER
-  sinks = make_frame_sinks(scene);
+  sinks = render::make_frame_sinks(scene.render, {.base_dir = out});
 #else
   if (!scene.render.movie.empty() || !scene.render.frames.empty())
     throw std::runtime_error("this build has no renderer (render.movie / render.frames need it)");
