@@ -33,6 +33,8 @@ CLI::App* add_ui_command(CLI::App& app, UiOptions& opt) {
   cmd->add_option("--out", opt.out_dir, "folder for relative screenshot and movie paths")->capture_default_str();
   cmd->add_option("--size", opt.size, "framebuffer size WxH")->capture_default_str();
   cmd->add_option("--panel-width", opt.panel_width, "pixels of the left side given to the panel")->capture_default_str();
+  cmd->add_option("--msaa", opt.msaa, "multisampling of the column picture (1 = off, 4 = smooth but ~5x slower on llvmpipe)")
+      ->capture_default_str();
   cmd->add_flag("--quiet", opt.quiet, "print nothing on success");
   return cmd;
 }
@@ -65,7 +67,7 @@ class App {
  public:
   App(const UiOptions& opt, int w, int h) : opt_(opt), w_(w), h_(h) {
     ctx_ = render::make_offscreen_context(w, h);
-    raster_ = std::make_unique<render::GlRasteriser>(*ctx_);
+    raster_ = std::make_unique<render::GlRasteriser>(*ctx_, opt.msaa);
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     ImGuiIO& io = ImGui::GetIO();

@@ -18,6 +18,9 @@ struct UiOptions {
   std::string out_dir = ".";  // where relative screenshot/record paths go
   std::string size = "1280x800";  // framebuffer WxH (even, for MP4)
   int panel_width = 420;  // pixels of the framebuffer's left side given to the panel
+  // Multisampling of the column picture. Off by default: on llvmpipe 4× MSAA
+  // of a 1280×800 frame costs ~5× the frame time (docs/ui.md has figures).
+  int msaa = 1;
   bool quiet = false;
 };
 

@@ -1,10 +1,12 @@
 // grainpulse-window: the explorer panel in a real window (GLFW + libGL), with
 // the same panel and renderer as the off-screen `grainpulse ui`.
 //
-//   grainpulse-window [--size WxH] [--frames N] [--screenshot FILE.png]
+//   grainpulse-window [--size WxH] [--frames N] [--screenshot FILE.png] [--msaa N] [--run]
 //
 // --frames N closes the window after N frames (the ctest smoke test runs it
-// under xvfb-run); --screenshot saves the last frame.
+// under xvfb-run); --screenshot saves the last frame; --run clicks "Run"
+// through the same scripted input path as `grainpulse ui` (after the GLFW
+// backend has written the real mouse state, so the script's input wins).
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -18,6 +20,7 @@
 #include "gl_backend.hpp"
 #include "gl_context.hpp"
 #include "image.hpp"
+#include "input_driver.hpp"
 #include "panel.hpp"
 #include "png_writer.hpp"
 
@@ -50,14 +53,16 @@ class WindowContext final : public gp::render::OffscreenContext {
   int w_, h_;
 };
 
-void usage() { std::fprintf(stderr, "usage: grainpulse-window [--size WxH] [--frames N] [--screenshot FILE.png]\n"); }
+void usage() { std::fprintf(stderr, "usage: grainpulse-window [--size WxH] [--frames N] [--screenshot FILE.png] [--msaa N] [--run]\n"); }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   int width = 1280, height = 800, panel_width = 420;
+  int msaa = 4;  // a real display has a GPU; under Xvfb (llvmpipe) pass --msaa 1 for speed
   long max_frames = -1;
   std::string screenshot;
+  bool click_run = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const bool has_value = i + 1 < argc;
@@ -68,6 +73,10 @@ int main(int argc, char** argv) {
         usage();
         return 2;
       }
+    } else if (a == "--run") {
+      click_run = true;
+    } else if (a == "--msaa" && has_value) {
+      msaa = std::atoi(argv[++i]);
     } else if (a == "--screenshot" && has_value) {
       screenshot = argv[++i];
     } else {
@@ -104,8 +113,10 @@ int main(int argc, char** argv) {
   int rc = 0;
   {
     WindowContext ctx(win, fb_w, fb_h);
-    gp::render::GlRasteriser raster(ctx);
+    gp::render::GlRasteriser raster(ctx, msaa);
     gp::ui::Panel panel;
+    gp::ui::InputDriver driver;
+    if (click_run) driver.click("Run");
     long frames = 0;
     double t_last = glfwGetTime();
     const int pw = std::min(panel_width * fb_w / width, fb_w - 100);
@@ -115,6 +126,8 @@ int main(int argc, char** argv) {
         panel.tick();
         ImGui_ImplOpenGL2_NewFrame();
         ImGui_ImplGlfw_NewFrame();
+        if (frames > 0 && driver.busy()) driver.feed(ImGui::GetIO(), panel.widgets());
+        if (!driver.error().empty()) throw std::runtime_error(driver.error());
         ImGui::NewFrame();
         gp::ui::draw_frame(panel, raster, fb_w, fb_h, pw);
         ++frames;

@@ -39,7 +39,7 @@ set_tests_properties(ui_screenshots PROPERTIES ENVIRONMENT "GP_UI_OUT=${UI_OUT}"
 find_program(XVFB_RUN xvfb-run)
 if(XVFB_RUN AND TARGET grainpulse-window)
   add_test(NAME ui_window_smoke
-           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24" $<TARGET_FILE:grainpulse-window> --frames 30
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24" $<TARGET_FILE:grainpulse-window> --frames 40 --msaa 1 --run
                    --screenshot ${UI_OUT}/window.png)
   set_tests_properties(ui_window_smoke PROPERTIES TIMEOUT 120)
 endif()

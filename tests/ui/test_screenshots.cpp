@@ -114,3 +114,11 @@ TEST_CASE("screenshot: a refused value is shown in red", "[ui][screenshot]") {
                                 [](int r, int g, int b) { return r + g + b > 3 * 40; });
   CHECK(drawn < 0.02);
 }
+
+TEST_CASE("movie: record start/stop wrote an MP4", "[ui][movie]") {
+  const fs::path mp4 = out_dir() / "voids_run.mp4";
+  INFO(mp4);
+  REQUIRE(fs::exists(mp4));
+  CHECK(fs::file_size(mp4) > 10000);
+  CHECK_FALSE(fs::exists(out_dir() / "voids_run.mp4.tmp"));
+}
