@@ -99,9 +99,10 @@ class App {
     ++frames_;
     const double dt = std::chrono::duration<double>(Clock::now() - t0).count();
     wall_ += dt;
-    // Frame rate shown in the panel's footer: a running mean, so it does not flicker.
-    fps_mean_ = fps_mean_ == 0 ? 1 / dt : 0.9 * fps_mean_ + 0.1 / dt;
-    panel_.set_frame_rate(fps_mean_);
+    // Frame rate shown in the panel's footer: from a running mean of the frame
+    // time (not of 1/dt, which a few empty frames would blow up), so it does not flicker.
+    dt_mean_ = dt_mean_ == 0 ? dt : 0.9 * dt_mean_ + 0.1 * dt;
+    panel_.set_frame_rate(1.0 / dt_mean_);
   }
 
   fs::path out_path(const std::string& p) const {
@@ -202,7 +203,7 @@ class App {
   std::unique_ptr<render::Mp4Encoder> movie_;
   std::vector<std::uint8_t> pixels_;
   long frames_ = 0;
-  double wall_ = 0, fps_mean_ = 0;
+  double wall_ = 0, dt_mean_ = 0;
 };
 
 }  // namespace

@@ -118,7 +118,7 @@ int main(int argc, char** argv) {
     gp::ui::InputDriver driver;
     if (click_run) driver.click("Run");
     long frames = 0;
-    double t_last = glfwGetTime();
+    double t_last = glfwGetTime(), dt_mean = 0;
     const int pw = std::min(panel_width * fb_w / width, fb_w - 100);
     try {
       while (!glfwWindowShouldClose(win) && (max_frames < 0 || frames < max_frames)) {
@@ -140,7 +140,8 @@ int main(int argc, char** argv) {
         }
         glfwSwapBuffers(win);
         const double t = glfwGetTime();
-        panel.set_frame_rate(1.0 / std::max(1e-6, t - t_last));
+        dt_mean = dt_mean == 0 ? t - t_last : 0.9 * dt_mean + 0.1 * (t - t_last);
+        panel.set_frame_rate(1.0 / std::max(1e-6, dt_mean));
         t_last = t;
       }
       std::printf("grainpulse-window: %ld frames (%s)\n", frames, ctx.describe().c_str());
