@@ -1,6 +1,7 @@
 #include "offscreen_app.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -127,6 +128,19 @@ class App {
           while (driver_.busy() && guard++ < 240) frame();
           if (!driver_.error().empty()) fail(driver_.error());
           if (driver_.busy()) fail("the input did not finish within 240 frames");
+          // The input went through ImGui; check that the widget took it.
+          if (a.kind == ActionKind::Select) {
+            auto shown = panel_.widget_choice(a.label);
+            if (shown && *shown != a.value)
+              fail(fmt::format("\"{}\" shows \"{}\" after selecting \"{}\"", a.label, *shown, a.value));
+          }
+          if (a.kind == ActionKind::Set) {
+            auto shown = panel_.widget_number(a.label);
+            if (shown && !a.value_is_number) fail(fmt::format("\"{}\" takes a number, not \"{}\"", a.label, a.value));
+            if (shown && std::fabs(*shown - a.number) > 1e-12 * std::max(1.0, std::fabs(a.number)))
+              fail(fmt::format("\"{}\" holds {} after typing {} (the widget did not take the value)", a.label, *shown,
+                               a.value));
+          }
           break;
         }
         case ActionKind::Frames:

@@ -536,6 +536,28 @@ std::optional<Readout> Panel::readout(const std::string& label) const {
   return std::nullopt;
 }
 
+std::optional<double> Panel::widget_number(const std::string& label) const {
+  const PanelSettings& s = settings_;
+  if (label == "W") return s.width;
+  if (label == "H") return s.height;
+  if (label == "n") return s.n;
+  if (label == "a") return s.a;
+  if (label == "v_impact") return s.v_impact;
+  if (label == "void fraction") return s.void_percent;
+  if (label == "mass ratio") return s.mass_ratio;
+  if (label == "defect fraction") return s.defect_percent;
+  if (label == "dt") return s.dt;
+  if (label == "steps/frame") return s.steps_per_frame;
+  return std::nullopt;
+}
+
+std::optional<std::string> Panel::widget_choice(const std::string& label) const {
+  if (label == "Column type") return kColumnTypes[settings_.column_type];
+  if (label == "integrator") return kMethods[settings_.method];
+  if (label == "colouring") return kColourings[settings_.colouring];
+  return std::nullopt;
+}
+
 // ---------------------------------------------------------------- column picture
 
 namespace {

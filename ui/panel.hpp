@@ -94,6 +94,11 @@ class Panel {
   std::optional<Readout> readout(const std::string& label) const;
   static const std::vector<std::string>& readout_labels();
 
+  // What a widget shows now, so a script can tell that its input took (read
+  // only: scripts change widgets through input, never through these).
+  std::optional<double> widget_number(const std::string& label) const;
+  std::optional<std::string> widget_choice(const std::string& label) const;
+
   void set_frame_rate(double fps) { fps_ = fps; }  // shown in the footer
 
  private:

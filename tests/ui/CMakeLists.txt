@@ -29,6 +29,7 @@ endfunction()
 ui_failing_script(unknown_label "unknown_label.gpscript:3: unknown widget \"Launch\"")
 ui_failing_script(failed_expect "failed_expect.gpscript:2: expect failed: \"front depth\" is 0, expected > 200")
 ui_failing_script(malformed "malformed.gpscript:2: 'fast' is not a number")
+ui_failing_script(rejected_input "rejected_input.gpscript:3: \"W\" holds 12 after typing 12.5")
 
 add_executable(ui_screenshot_tests test_screenshots.cpp)
 target_link_libraries(ui_screenshot_tests PRIVATE grainpulse_render gp_catch_main nlohmann_json::nlohmann_json)
