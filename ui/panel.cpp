@@ -79,7 +79,15 @@ Scene scene_from_settings(const PanelSettings& p) {
     s.defects.mass_ratio = p.mass_ratio;
   }
   // Through TOML and the scene parser: the panel accepts exactly what a scene file would.
-  return parse_scene(scene_to_toml(s), "panel");
+  Scene parsed = parse_scene(scene_to_toml(s), "panel");
+  // An interactive panel also keeps the column to a size it can build in a moment
+  // (the parser allows W = 4096 by H = 2 000 000, far beyond the machine's memory).
+  const double grains = double(parsed.column.grains) * (parsed.column.dimension == 2 ? parsed.column.width : 1);
+  if (grains > kMaxPanelGrains)
+    throw SceneError(fmt::format("panel: key 'column.grains': W x H = {:.0f} grains; the panel builds at most {:.0f} "
+                                 "(`grainpulse run` takes bigger columns)",
+                                 grains, kMaxPanelGrains));
+  return parsed;
 }
 
 std::string column_type_of(const Simulation& sim) {

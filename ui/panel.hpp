@@ -51,6 +51,8 @@ struct PanelSettings {
   bool same_column(const PanelSettings& o) const;
 };
 
+inline constexpr double kMaxPanelGrains = 4e6;
+
 // The scene the settings describe, validated by gp::parse_scene(scene_to_toml(...), "panel").
 // Throws gp::SceneError naming the key.
 Scene scene_from_settings(const PanelSettings& s);
