@@ -84,9 +84,26 @@ TEST_CASE("a column frame is right way up: the surface row appears above deeper 
   CHECK(bright_y < img.height / 4);
 }
 
-TEST_CASE("the renderer anti-aliases with multisampling on llvmpipe", "[gl]") {
-  auto ctx = make_offscreen_context(32, 32);
-  GlRasteriser raster(*ctx);
-  INFO(ctx->describe());
-  CHECK(raster.samples() >= 2);
+TEST_CASE("disk edges are anti-aliased: partial coverage gives intermediate colours", "[gl]") {
+  for (int samples : {0, 4}) {
+    auto ctx = make_offscreen_context(64, 64);
+    GlRasteriser raster(*ctx, samples);
+    INFO(ctx->describe() << ", samples " << raster.samples());
+    if (samples) CHECK(raster.samples() >= 2);  // llvmpipe multisamples when asked
+    DrawList l;
+    l.width = l.height = 64;
+    l.background = {0, 0, 0, 255};
+    l.column.disks.push_back({{32.3f, 31.7f}, 20.0f, {255, 255, 255, 255}, {}, 0});
+    RgbaImage img;
+    img.width = img.height = 64;
+    raster.render(l, img.pixels);
+    int partial = 0;
+    for (int y = 0; y < 64; ++y)
+      for (int x = 0; x < 64; ++x)
+        if (img.at(x, y)[0] > 20 && img.at(x, y)[0] < 235) ++partial;
+    CHECK(partial > 60);   // a soft rim all round (perimeter ≈ 126 px)…
+    CHECK(partial < 600);  // …but not a blur
+    CHECK(img.at(32, 32)[0] == 255);
+    CHECK(img.at(2, 2)[0] == 0);
+  }
 }
