@@ -5,7 +5,8 @@
 //   render_bench --benchmark_filter=Frame
 //
 // BM_BuildDrawList   snapshot → draw list only (pure C++)
-// BM_Frame           build + rasterise (OSMesa/llvmpipe, 4× MSAA) + read back: the fps a movie renders at
+// BM_Frame           build + rasterise (OSMesa/llvmpipe) + read back: the fps a movie renders at
+//                    (arg = colouring: 0 kinetic, 1 total force, 2 dynamic force)
 // BM_Frame10k        the same for H = 10 000 (the overview must keep this flat)
 // BM_EncodeMp4       one frame through swscale + libx264 (veryfast)
 // BM_WritePng        one frame through stb_image_write (atomic write)
@@ -39,6 +40,8 @@ ViewOptions view(gp::Colouring c = gp::Colouring::Kinetic) {
   return v;
 }
 
+// Frames per second of wall time (the benchmarks use real time: llvmpipe
+// rasterises on worker threads, so the calling thread's CPU time says little).
 void fps_counter(benchmark::State& state) {
   state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
@@ -53,7 +56,7 @@ void BM_BuildDrawList(benchmark::State& state) {
   }
   fps_counter(state);
 }
-BENCHMARK(BM_BuildDrawList)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BuildDrawList)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void frame_bench(benchmark::State& state, int rows) {
   auto snap = column(rows);
@@ -67,8 +70,8 @@ void frame_bench(benchmark::State& state, int rows) {
 }
 void BM_Frame(benchmark::State& state) { frame_bench(state, 2000); }
 void BM_Frame10k(benchmark::State& state) { frame_bench(state, 10000); }
-BENCHMARK(BM_Frame)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Frame10k)->Arg(0)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Frame)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Frame10k)->Arg(0)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_EncodeMp4(benchmark::State& state) {
   const auto snap = column(2000);
@@ -83,7 +86,7 @@ void BM_EncodeMp4(benchmark::State& state) {
   std::filesystem::remove(path);
   fps_counter(state);
 }
-BENCHMARK(BM_EncodeMp4)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_EncodeMp4)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_WritePng(benchmark::State& state) {
   const auto snap = column(2000);
@@ -94,7 +97,7 @@ void BM_WritePng(benchmark::State& state) {
   std::filesystem::remove(path);
   fps_counter(state);
 }
-BENCHMARK(BM_WritePng)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_WritePng)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

@@ -80,7 +80,9 @@ std::vector<ColourBarTick> ColourScale::ticks(int max_ticks) const {
       const double step = nice_step(2 * hi, max_ticks);
       for (double v = -std::floor(hi / step + 1e-9) * step; v <= hi + 1e-9 * step; v += step) {
         const double vv = std::fabs(v) < 1e-9 * step ? 0.0 : v;
-        out.push_back({static_cast<float>(to_t(vv)), (vv > 0 ? "+" : "") + format_number(vv)});
+        std::string label = vv > 0 ? "+" : "";  // (not "+" + str: GCC 12 -Wrestrict false positive)
+        label += format_number(vv);
+        out.push_back({static_cast<float>(to_t(vv)), std::move(label)});
       }
       break;
     }
