@@ -12,8 +12,9 @@ namespace {
 
 class OsMesaContext final : public OffscreenContext {
  public:
-  OsMesaContext(int w, int h) : w_(w), h_(h), buffer_(static_cast<std::size_t>(w) * h * 4) {
+  OsMesaContext(int w, int h) : w_(w), h_(h) {
     if (w <= 0 || h <= 0) throw GlError("OSMesa: image size must be positive");
+    buffer_.resize(static_cast<std::size_t>(w) * h * 4);
     const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA,
                            OSMESA_DEPTH_BITS, 0,
                            OSMESA_STENCIL_BITS, 0,
@@ -22,14 +23,17 @@ class OsMesaContext final : public OffscreenContext {
                            0};
     ctx_ = OSMesaCreateContextAttribs(attribs, nullptr);
     if (!ctx_) throw GlError("OSMesa: could not create a context");
-    make_current();
     int max_w = 0, max_h = 0;
-    OSMesaGetIntegerv(OSMESA_MAX_WIDTH, &max_w);
-    OSMesaGetIntegerv(OSMESA_MAX_HEIGHT, &max_h);
-    if (w > max_w || h > max_h) {
-      OSMesaDestroyContext(ctx_);
-      throw GlError("OSMesa: " + std::to_string(w) + "x" + std::to_string(h) + " exceeds the maximum " +
-                    std::to_string(max_w) + "x" + std::to_string(max_h));
+    const bool current = OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, w_, h_);
+    if (current) {
+      OSMesaGetIntegerv(OSMESA_MAX_WIDTH, &max_w);
+      OSMesaGetIntegerv(OSMESA_MAX_HEIGHT, &max_h);
+    }
+    if (!current || w > max_w || h > max_h) {
+      OSMesaDestroyContext(ctx_);  // the destructor won't run for a throwing constructor
+      throw GlError(!current ? std::string("OSMesa: OSMesaMakeCurrent failed")
+                             : "OSMesa: " + std::to_string(w) + "x" + std::to_string(h) + " exceeds the maximum " +
+                                   std::to_string(max_w) + "x" + std::to_string(max_h));
     }
   }
   ~OsMesaContext() override { OSMesaDestroyContext(ctx_); }

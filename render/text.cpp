@@ -40,9 +40,11 @@ float text_height(float scale) { return scale * kGlyphHeight; }
 float line_height(float scale) { return scale * kLineHeight; }
 
 int text_triangles(const TextItem& item, std::vector<Vec2>& tris) {
-  // ~270 bytes per character (stb's estimate); 16 bytes per vertex, 4 per quad.
+  // stb truncates silently when the buffer is short. Its "~270 bytes per
+  // character" is an average: a digit like 8 needs up to 20 quads × 4
+  // vertices × 16 bytes, so size for the worst glyph.
   thread_local std::vector<unsigned char> buf;
-  buf.resize(std::max<std::size_t>(1024, item.text.size() * 400));
+  buf.resize(1024 + item.text.size() * 20 * 4 * 16);
   const int quads = stb_easy_font_print(0, 0, const_cast<char*>(item.text.c_str()), nullptr,
                                         buf.data(), static_cast<int>(buf.size()));
   float x0 = item.pos.x;

@@ -13,6 +13,7 @@ add_executable(render_tests
   test_golden.cpp
   test_png_mp4.cpp
   test_frame_sinks.cpp
+  test_text.cpp
 )
 target_link_libraries(render_tests PRIVATE grainpulse_render gp_catch_main PkgConfig::TEST_LIBAV)
 target_compile_definitions(render_tests PRIVATE GP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
