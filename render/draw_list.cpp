@@ -72,7 +72,7 @@ ColumnFrame column_frame(const ColumnSnapshot& s, const WindowRows& rows) {
   ColumnFrame f;
   f.rows = rows;
   const bool two_d = s.width > 1;
-  f.periodic = two_d;
+  f.periodic = two_d && s.box_width > 0;
   f.row_spacing = two_d ? s.r_c * std::sqrt(3.0) / 2 : s.r_c;
   if (f.rows.row_hi < f.rows.row_lo) return f;
 

@@ -88,7 +88,9 @@ std::vector<std::unique_ptr<gp::FrameSink>> make_frame_sinks(const gp::RenderDef
   if (!def.movie.empty()) {
     Mp4Options mp4 = opt.mp4;
     mp4.fps = def.fps;
-    sinks.push_back(std::make_unique<Mp4FrameSink>(resolve(opt.base_dir, def.movie), renderer, mp4));
+    const std::filesystem::path movie = resolve(opt.base_dir, def.movie);
+    if (movie.has_parent_path()) std::filesystem::create_directories(movie.parent_path());
+    sinks.push_back(std::make_unique<Mp4FrameSink>(movie, renderer, mp4));
   }
   return sinks;
 }

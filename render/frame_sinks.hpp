@@ -59,7 +59,7 @@ ViewOptions view_options(const gp::RenderDef& def, ViewOptions base = {});
 
 // One sink per requested output (none when render.movie and render.frames are
 // both empty); they share one FrameRenderer, so each frame is drawn once.
-// Creates the frames folder; throws (Mp4Error, GlError, filesystem_error) on
+// Creates the frames folder and the movie's folder; throws (Mp4Error, GlError, filesystem_error) on
 // bad settings before any frame is simulated.
 std::vector<std::unique_ptr<gp::FrameSink>> make_frame_sinks(const gp::RenderDef& def, const SinkOptions& opt = {});
 

@@ -14,7 +14,7 @@ namespace fs = std::filesystem;
 TEST_CASE("make_frame_sinks makes a PNG and an MP4 sink that draw each frame once", "[sinks]") {
   const auto dir = test::scratch_dir("sinks");
   gp::RenderDef def;
-  def.movie = "movie.mp4";
+  def.movie = "out/movie.mp4";  // folders are created
   def.frames = "frames";
   def.fps = 10;
   def.width = 320;
@@ -46,7 +46,7 @@ TEST_CASE("make_frame_sinks makes a PNG and an MP4 sink that draw each frame onc
   CHECK(mp4.render_s == 0);  // the shared renderer drew each frame once, charged to the first sink
   CHECK(png.encode_s > 0);
   CHECK(mp4.encode_s > 0);
-  CHECK(fs::exists(dir / "movie.mp4"));
+  CHECK(fs::exists(dir / "out" / "movie.mp4"));
   CHECK(fs::exists(dir / "frames" / "frame_000005.png"));
   const RgbaImage img = read_png(dir / "frames" / "frame_000000.png");
   CHECK(img.width == 320);

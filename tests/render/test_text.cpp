@@ -18,7 +18,7 @@ TEST_CASE("text keeps every glyph stroke, however many quads a label needs", "[t
   CHECK(triangles("8888888888") == 10 * triangles("8"));
 }
 
-TEST_CASE("text width grows with the string and the scale; alignment moves the anchor", "[text]") {
+TEST_CASE("text width grows with the string and the scale, and alignment moves the anchor", "[text]") {
   CHECK(text_width("00", 1) > text_width("0", 1));
   CHECK(text_width("abc", 3) == Approx(3 * text_width("abc", 1)));
   std::vector<Vec2> left, right;
