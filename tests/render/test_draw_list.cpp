@@ -250,3 +250,15 @@ TEST_CASE("rebuilding into the same draw list reuses it without leftovers", "[dr
   CHECK(l.column.disks.size() == disks);
   CHECK(l.overlay.texts.size() == texts);
 }
+
+TEST_CASE("an empty column or unknown front still gives a frame with its header", "[draw_list]") {
+  gp::ColumnSnapshot empty;
+  const DrawList l = build_draw_list(empty, ViewOptions{});
+  CHECK(l.column.disks.empty());
+  CHECK(!l.overlay.texts.empty());
+  ColumnSnapshot s = two_grain_chain(0.5, 0.1);
+  s.front_depth = std::nan("");
+  const DrawList m = build_draw_list(s, ViewOptions{});
+  CHECK(m.column.disks.size() == 2);
+  CHECK(all_text(m).find("front depth = n/a") != std::string::npos);
+}
