@@ -4,13 +4,41 @@
 # the core library, so it builds and tests on its own.
 #
 #   draw_list, colour_map, scales, camera, layout ...  pure C++, no GL (unit tested)
-#   gl_context + osmesa_context                        the only OSMesa-specific code
+#   gl_context + osmesa_context / egl_context          the only platform-specific code
 #   gl_backend                                          legacy GL 2 rasteriser of a DrawList
 #   png_writer, mp4_encoder                             outputs (stb_image_write, libav*)
 #   frame_renderer, frame_sinks                         what the run driver uses
 
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET GLOBAL osmesa)
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET GLOBAL libavformat libavcodec libswscale libavutil)
+
+# Off-screen GL: OSMesa (Mesa < 25.1) and/or EGL surfaceless (any Mesa).
+# "auto" builds OSMesa when found, else EGL. Both libraries export the gl*
+# entry points, so one binary links one of them.
+set(GRAINPULSE_RENDER_GL "auto" CACHE STRING "Off-screen GL platform: auto, osmesa or egl")
+set_property(CACHE GRAINPULSE_RENDER_GL PROPERTY STRINGS auto osmesa egl)
+set(gl_platform ${GRAINPULSE_RENDER_GL})
+if(gl_platform STREQUAL "auto")
+  pkg_check_modules(OSMESA IMPORTED_TARGET GLOBAL osmesa)
+  if(OSMESA_FOUND)
+    set(gl_platform osmesa)
+  else()
+    set(gl_platform egl)
+  endif()
+endif()
+if(gl_platform STREQUAL "osmesa")
+  pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET GLOBAL osmesa)
+  set(gl_sources osmesa_context.cpp)
+  set(gl_libs PkgConfig::OSMESA)
+  set(gl_defs GP_HAVE_OSMESA=1 GP_HAVE_EGL=0)
+elseif(gl_platform STREQUAL "egl")
+  pkg_check_modules(EGL REQUIRED IMPORTED_TARGET GLOBAL egl opengl)
+  set(gl_sources egl_context.cpp)
+  set(gl_libs PkgConfig::EGL)
+  set(gl_defs GP_HAVE_OSMESA=0 GP_HAVE_EGL=1)
+else()
+  message(FATAL_ERROR "GRAINPULSE_RENDER_GL must be auto, osmesa or egl (got ${GRAINPULSE_RENDER_GL})")
+endif()
+message(STATUS "render: off-screen GL via ${gl_platform}")
 
 add_library(grainpulse_render STATIC
   colour_map.cpp
@@ -23,7 +51,8 @@ add_library(grainpulse_render STATIC
   annotations.cpp
   draw_list.cpp
   synthetic_snapshot.cpp
-  osmesa_context.cpp
+  ${gl_sources}
+  offscreen_context.cpp
   gl_backend.cpp
   png_writer.cpp
   mp4_encoder.cpp
@@ -35,8 +64,8 @@ target_include_directories(grainpulse_render PUBLIC
   ${PROJECT_SOURCE_DIR}/render)
 # GL_GLEXT_PROTOTYPES: the FBO entry points are linked directly (libOSMesa, and
 # libOpenGL for a future EGL context, both export them), no loader needed.
-target_compile_definitions(grainpulse_render PRIVATE GL_GLEXT_PROTOTYPES)
-target_link_libraries(grainpulse_render PRIVATE PkgConfig::OSMESA PkgConfig::LIBAV stb)
+target_compile_definitions(grainpulse_render PRIVATE GL_GLEXT_PROTOTYPES ${gl_defs})
+target_link_libraries(grainpulse_render PRIVATE ${gl_libs} PkgConfig::LIBAV stb)
 
 # Google Benchmark target (bench/CMakeLists.txt belongs to the bench module).
 if(GRAINPULSE_BENCH)

@@ -1,9 +1,9 @@
 // An off-screen OpenGL context: the only thing the GL backend needs from the
-// platform. OSMesa implements it today (osmesa_context.cpp). OSMesa is gone
-// from Mesa ≥ 25.1; an EGL surfaceless context (EGL_MESA_platform_surfaceless
-// + eglCreateContext, rendering into its own FBO returned by
-// target_framebuffer()) is the drop-in replacement: add egl_context.cpp and
-// pick it in make_offscreen_context().
+// platform. Two implementations: OSMesa (osmesa_context.cpp, renders into a
+// client buffer) and EGL surfaceless (egl_context.cpp, renders into its own
+// FBO, returned by target_framebuffer()). OSMesa is gone from Mesa ≥ 25.1;
+// EGL surfaceless is its replacement, and make_offscreen_context() falls
+// back to it (offscreen_context.cpp).
 #pragma once
 
 #include <cstdint>
@@ -36,10 +36,16 @@ class OffscreenContext {
 };
 
 // An OSMesa RGBA context of the given size (compatibility profile, so the
-// legacy GL 2 backend works). Throws GlError.
+// legacy GL 2 backend works). Throws GlError. Only when built with OSMesa.
 std::unique_ptr<OffscreenContext> make_osmesa_context(int width, int height);
 
-// The best available off-screen context (today: OSMesa). Throws GlError.
+// An EGL surfaceless context (Mesa's EGL_PLATFORM_SURFACELESS_MESA, llvmpipe
+// without a GPU), compatibility profile, with an RGBA8 FBO of the given size.
+// Throws GlError. Only when built with EGL.
+std::unique_ptr<OffscreenContext> make_egl_context(int width, int height);
+
+// The preferred available context: OSMesa, else EGL; the environment variable
+// GP_GL_CONTEXT=osmesa|egl forces one. Throws GlError.
 std::unique_ptr<OffscreenContext> make_offscreen_context(int width, int height);
 
 }  // namespace gp::render

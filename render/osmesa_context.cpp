@@ -74,6 +74,4 @@ std::unique_ptr<OffscreenContext> make_osmesa_context(int w, int h) {
   return std::make_unique<OsMesaContext>(w, h);
 }
 
-std::unique_ptr<OffscreenContext> make_offscreen_context(int w, int h) { return make_osmesa_context(w, h); }
-
 }  // namespace gp::render
