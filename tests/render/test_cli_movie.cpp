@@ -1,0 +1,80 @@
+// The grainpulse program end to end: a run with a movie and stored snapshots,
+// then re-rendering those snapshots with another colouring, without re-simulating.
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sys/wait.h>
+
+#include <nlohmann/json.hpp>
+
+extern "C" {
+#include <libavformat/avformat.h>
+}
+
+namespace fs = std::filesystem;
+
+namespace {
+int run(const std::string& args) {
+  int status = std::system((std::string(GP_BINARY) + " " + args).c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+long count_video_frames(const fs::path& mp4) {
+  AVFormatContext* fmt = nullptr;
+  if (avformat_open_input(&fmt, mp4.c_str(), nullptr, nullptr) < 0) return -1;
+  avformat_find_stream_info(fmt, nullptr);
+  long frames = 0;
+  AVPacket* pkt = av_packet_alloc();
+  while (av_read_frame(fmt, pkt) >= 0) {
+    if (fmt->streams[pkt->stream_index]->codecpar->codec_type == AVMEDIA_TYPE_VIDEO) ++frames;
+    av_packet_unref(pkt);
+  }
+  av_packet_free(&pkt);
+  avformat_close_input(&fmt);
+  return frames;
+}
+std::size_t png_count(const fs::path& dir) {
+  std::size_t n = 0;
+  for (auto& e : fs::directory_iterator(dir)) n += e.path().extension() == ".png";
+  return n;
+}
+const std::string kSmall2D =
+    "--set column.dimension=2 --set column.grains=200 --set run.until_depth=150 --set analysis.fit_from=20 "
+    "--set analysis.fit_to=100 --set render.size=[320,180] --set render.every=0.25";
+}  // namespace
+
+TEST_CASE("run --movie writes a playable MP4 with one frame per render.every, and stores snapshots only when asked") {
+  fs::path out = fs::temp_directory_path() / "gp_cli_movie";
+  fs::remove_all(out);
+  REQUIRE(run("run " + kSmall2D + " --set render.snapshots=true --movie " + (out / "m.mp4").string() + " --quiet --out " +
+              out.string()) == 0);
+  std::ifstream in(out / "summary.json");
+  auto j = nlohmann::json::parse(in);
+  REQUIRE(j["outputs"].size() == 1);
+  const long frames = j["outputs"][0]["frames"];
+  // Frames at t = 0, 0.25, 0.5, … up to the end of the run.
+  const double t_end = j["time"];
+  CHECK(frames == long(t_end / 0.25) + 1);
+  CHECK(count_video_frames(out / "m.mp4") == frames);
+
+  SECTION("render re-draws the stored snapshots with another colouring") {
+    fs::path fr = out / "again";
+    REQUIRE(run("render " + (out / "run.h5").string() + " --frames " + fr.string() +
+                " --set render.colour=force_dynamic --quiet") == 0);
+    CHECK(long(png_count(fr)) == frames);
+  }
+  SECTION("render refuses to change physics keys") {
+    CHECK(run("render " + (out / "run.h5").string() + " --frames " + (out / "x").string() +
+              " --set physics.n=3 --quiet 2>/dev/null") != 0);
+  }
+}
+
+TEST_CASE("render refuses a run without snapshots and a file that is not a grainpulse run") {
+  fs::path out = fs::temp_directory_path() / "gp_cli_nosnap";
+  fs::remove_all(out);
+  REQUIRE(run("run " + kSmall2D + " --quiet --out " + out.string()) == 0);
+  CHECK(run("render " + (out / "run.h5").string() + " --frames " + (out / "f").string() + " 2>/dev/null") == 2);
+  std::ofstream(out / "junk.h5") << "not hdf5";
+  CHECK(run("render " + (out / "junk.h5").string() + " --frames " + (out / "f").string() + " 2>/dev/null") == 2);
+}
