@@ -58,6 +58,7 @@ add_library(grainpulse_render STATIC
   mp4_encoder.cpp
   frame_renderer.cpp
   frame_sinks.cpp
+  frame_pipeline.cpp
 )
 target_include_directories(grainpulse_render PUBLIC
   ${PROJECT_SOURCE_DIR}/src
@@ -65,6 +66,8 @@ target_include_directories(grainpulse_render PUBLIC
 # GL_GLEXT_PROTOTYPES: the FBO entry points are linked directly (libOSMesa, and
 # libOpenGL for a future EGL context, both export them), no loader needed.
 target_compile_definitions(grainpulse_render PRIVATE GL_GLEXT_PROTOTYPES ${gl_defs})
+find_package(Threads REQUIRED)
+target_link_libraries(grainpulse_render PUBLIC Threads::Threads)
 target_link_libraries(grainpulse_render PRIVATE ${gl_libs} PkgConfig::LIBAV stb)
 
 # Google Benchmark target (bench/CMakeLists.txt belongs to the bench module).

@@ -18,6 +18,7 @@
 #include "sinks/summary.hpp"
 
 #ifdef GRAINPULSE_HAVE_RENDER
+#include "frame_pipeline.hpp"
 #include "frame_sinks.hpp"
 #endif
 
@@ -55,24 +56,26 @@ int run_command(const RunOptions& opt) {
   H5mdWriter h5(out / "run.h5");
   h5.write_static(sim);
 
-  std::vector<std::unique_ptr<FrameSink>> sinks;
+  const bool want_pictures = !scene.render.movie.empty() || !scene.render.frames.empty();
 #ifdef GRAINPULSE_HAVE_RENDER
-  sinks = render::make_frame_sinks(scene.render, {.base_dir = out});
+  // Frames are drawn and encoded on a worker thread, overlapping the stepping.
+  std::unique_ptr<render::FramePipeline> pictures;
+  if (want_pictures)
+    pictures = std::make_unique<render::FramePipeline>(
+        [&] { return render::make_frame_sinks(scene.render, {.base_dir = out}); });
 #else
-  if (!scene.render.movie.empty() || !scene.render.frames.empty())
-    throw std::runtime_error("this build has no renderer (render.movie / render.frames need it)");
+  if (want_pictures) throw std::runtime_error("this build has no renderer (render.movie / render.frames need it)");
 #endif
-  const bool want_frames = !sinks.empty() || scene.render.snapshots;
+  const bool want_frames = want_pictures || scene.render.snapshots;
   const double frame_dt = scene.render.every > 0 ? scene.render.every : sim.expected_duration() / 300.0;
   const std::int64_t frame_steps = std::max<std::int64_t>(1, std::llround(frame_dt / sim.time_step().dt));
 
   auto emit_frame = [&] {
     if (!want_frames) return;
     h5.append_snapshot(sim);
-    if (!sinks.empty()) {
-      ColumnSnapshot snap = sim.snapshot();
-      for (auto& s : sinks) s->on_frame(snap);
-    }
+#ifdef GRAINPULSE_HAVE_RENDER
+    if (pictures) pictures->submit(sim.snapshot());
+#endif
   };
 
   ProgressBar bar(!opt.quiet && stdout_is_terminal());
@@ -96,10 +99,12 @@ int run_command(const RunOptions& opt) {
   bar.done();
   if (sim.status() == RunStatus::Interrupted) status = "interrupted";
   std::vector<FrameSinkReport> reports;
-  for (auto& s : sinks) {
-    s->finish();
-    reports.push_back(s->report());
+#ifdef GRAINPULSE_HAVE_RENDER
+  if (pictures) {
+    pictures->finish();
+    reports = pictures->reports();
   }
+#endif
   const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
   nlohmann::json summary = make_summary(sim, status, wall, reports);
   h5.close(sim, status, summary.dump());
