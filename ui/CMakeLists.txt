@@ -4,7 +4,7 @@
 #                        the renderer's GL rasteriser but links no GL library:
 #                        the executable decides which GL resolves them.
 #   grainpulse_ui        + the off-screen scripted app (`grainpulse ui`), on
-#                        the renderer's OSMesa context.
+#                        the renderer's off-screen context (OSMesa or EGL).
 #   grainpulse-window    a separate executable: GLFW window + libGL. libGL and
 #                        libOSMesa both define gl*, so never both in one binary.
 if(NOT TARGET grainpulse_render)
@@ -27,13 +27,14 @@ target_link_libraries(grainpulse_ui_panel PUBLIC grainpulse_core PkgConfig::IMGU
 add_library(grainpulse_ui STATIC offscreen_app.cpp)
 target_link_libraries(grainpulse_ui PUBLIC grainpulse_ui_panel grainpulse_render PkgConfig::IMGUI nlohmann_json::nlohmann_json)
 
-# The renderer's sources without its OSMesa context, for the windowed program
-# (its GL calls then resolve to libGL).
+# The renderer's sources without its off-screen contexts (OSMesa or EGL), for
+# the windowed program: its GL calls then resolve to libGL, and the window is
+# the context.
 get_target_property(_render_sources grainpulse_render SOURCES)
 get_target_property(_render_dir grainpulse_render SOURCE_DIR)
 set(_window_render_sources "")
 foreach(src IN LISTS _render_sources)
-  if(src MATCHES "osmesa")
+  if(src MATCHES "osmesa_context|egl_context|offscreen_context")
     continue()
   endif()
   if(NOT IS_ABSOLUTE "${src}")
@@ -43,6 +44,7 @@ foreach(src IN LISTS _render_sources)
 endforeach()
 
 find_package(OpenGL COMPONENTS OpenGL GLX)
+find_package(Threads REQUIRED)  # the renderer links it (imported targets are per directory)
 pkg_check_modules(GLFW IMPORTED_TARGET glfw3)
 if(OpenGL_OpenGL_FOUND AND OpenGL_GLX_FOUND AND GLFW_FOUND)
   add_library(grainpulse_render_window STATIC ${_window_render_sources})
@@ -50,7 +52,7 @@ if(OpenGL_OpenGL_FOUND AND OpenGL_GLX_FOUND AND GLFW_FOUND)
   target_compile_definitions(grainpulse_render_window PRIVATE GL_GLEXT_PROTOTYPES)
   get_target_property(_render_links grainpulse_render LINK_LIBRARIES)
   foreach(lib IN LISTS _render_links)
-    if(NOT lib MATCHES "OSMESA|osmesa")
+    if(NOT lib MATCHES "OSMESA|osmesa|EGL|egl")
       target_link_libraries(grainpulse_render_window PRIVATE ${lib})
     endif()
   endforeach()
