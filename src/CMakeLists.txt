@@ -14,6 +14,7 @@ add_library(grainpulse_core STATIC
   run/time_step.cpp
   run/simulation.cpp
   sinks/h5md_writer.cpp
+  sinks/h5md_reader.cpp
   sinks/summary.cpp
   sinks/atomic_file.cpp
   analysis/exponential_fit.cpp

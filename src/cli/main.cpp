@@ -5,10 +5,15 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "cli/render_command.hpp"
 #include "cli/run_command.hpp"
 #include "figures/figures.hpp"
+#include "sinks/h5md_reader.hpp"
 #include "run/simulation.hpp"
 #include "scene/scene.hpp"
+#ifdef GRAINPULSE_HAVE_UI
+#include "offscreen_app.hpp"
+#endif
 
 int main(int argc, char** argv) {
   CLI::App app{"grainpulse — pulses in deep, gravity-compacted granular columns (Sen, Sinkovits et al., PRE 1996)"};
@@ -29,9 +34,20 @@ int main(int argc, char** argv) {
   figures_cmd->add_flag("--quick", figs.quick, "small columns (about a minute; for tests)");
   figures_cmd->add_option("--jobs", figs.jobs, "runs in parallel")->capture_default_str();
   figures_cmd->add_flag("--quiet", figs.quiet, "print nothing on success");
+  gp::RenderOptions render;
+  auto* render_cmd = app.add_subcommand("render", "re-render the snapshots stored in a run.h5 (scene had render.snapshots = true)");
+  render_cmd->add_option("run_file", render.run_file, "DIR/run.h5 of an earlier run")->required();
+  render_cmd->add_option("--set", render.overrides, "override a render.* key, e.g. --set render.colour=force_dynamic")->take_all();
+  render_cmd->add_option("--movie", render.movie, "MP4 file to write");
+  render_cmd->add_option("--frames", render.frames, "folder for PNG frames");
+  render_cmd->add_flag("--quiet", render.quiet, "print nothing on success");
 
   auto* keys_cmd = app.add_subcommand("keys", "list every scene key with its type, default and meaning");
   auto* scene_cmd = app.add_subcommand("scene", "print the embedded default scene (a starting point for your own)");
+#ifdef GRAINPULSE_HAVE_UI
+  gp::ui::UiOptions ui;
+  auto* ui_cmd = gp::ui::add_ui_command(app, ui);
+#endif
 
   try {
     app.parse(argc, argv);
@@ -49,12 +65,22 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*figures_cmd) return gp::figures::figures_command(figs);
+#ifdef GRAINPULSE_HAVE_UI
+    if (*ui_cmd) return gp::ui::run_ui_script(ui);
+#endif
+    if (*render_cmd) {
+      gp::install_stop_handlers();
+      return gp::render_command(render);
+    }
     if (*run_cmd) {
       gp::install_stop_handlers();
       return gp::run_command(run);
     }
   } catch (const gp::SceneError& e) {
     std::fprintf(stderr, "grainpulse: bad scene: %s\n", e.what());
+    return 2;
+  } catch (const gp::RunFileError& e) {
+    std::fprintf(stderr, "grainpulse: bad run file: %s\n", e.what());
     return 2;
   } catch (const gp::NumericalFailure& e) {
     std::fprintf(stderr, "grainpulse: refused: %s\n", e.what());
