@@ -4,6 +4,11 @@ add_library(grainpulse_core STATIC
   model/column.cpp
   builder/ground_state.cpp
   stepper/stepper.cpp
+  stepper/yoshida4.cpp
+  stepper/gear_start.cpp
+  stepper/dopri5.cpp
+  stepper/mode_analysis.cpp
+  stepper/stiffness_bound.cpp
   observers/pulse_tracker.cpp
   observers/energy.cpp
   observers/speed_profile.cpp
@@ -19,3 +24,6 @@ target_include_directories(grainpulse_core SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(grainpulse_core PUBLIC ${HDF5_C_LIBRARIES} fmt::fmt nlohmann_json::nlohmann_json Eigen3::Eigen)
 target_compile_options(grainpulse_core PRIVATE -ffp-contract=off)
 
+
+# Studies (work–precision, error estimates): src/study/.
+add_subdirectory(study)

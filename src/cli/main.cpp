@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "cli/precision_command.hpp"
 #include "cli/run_command.hpp"
 #include "run/simulation.hpp"
 #include "scene/scene.hpp"
@@ -21,6 +22,11 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--movie", run.movie, "write an MP4 movie (shortcut for render.movie)");
   run_cmd->add_option("--frames", run.frames, "write PNG frames into this folder (shortcut for render.frames)");
   run_cmd->add_flag("--quiet", run.quiet, "print nothing on success");
+  run_cmd->add_flag("--error-estimate", run.error_estimate,
+                    "rerun at dt/2 (step doubling) and report the arrival-time error at depths 100/300/1000/3000");
+
+  gp::PrecisionCliOptions prec;
+  auto* prec_cmd = gp::add_precision_command(app, prec);
 
   auto* keys_cmd = app.add_subcommand("keys", "list every scene key with its type, default and meaning");
   auto* scene_cmd = app.add_subcommand("scene", "print the embedded default scene (a starting point for your own)");
@@ -40,6 +46,7 @@ int main(int argc, char** argv) {
       std::cout << gp::default_scene_text();
       return 0;
     }
+    if (*prec_cmd) return gp::precision_command(prec);
     if (*run_cmd) {
       gp::install_stop_handlers();
       return gp::run_command(run);

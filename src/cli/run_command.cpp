@@ -16,6 +16,7 @@
 #include "sinks/frame_sink.hpp"
 #include "sinks/h5md_writer.hpp"
 #include "sinks/summary.hpp"
+#include "study/error_estimate.hpp"
 
 #ifdef GRAINPULSE_HAVE_RENDER
 #include "frame_sinks.hpp"
@@ -49,8 +50,17 @@ int run_command(const RunOptions& opt) {
   Scene scene = load_scene(opt.scene_path, overrides);  // throws SceneError before any work
   const fs::path out(opt.out_dir);
   ensure_writable_dir(out);
+  if (!opt.quiet)
+    for (const auto& w : scene.warnings) std::fprintf(stderr, "grainpulse: warning: %s\n", w.c_str());
 
   Simulation sim(scene);
+  // --error-estimate: arrival probes on every step of this run, compared after it with a dt/2 rerun.
+  const std::vector<double> probe_depths = opt.error_estimate ? error_estimate_depths(scene) : std::vector<double>{};
+  std::unique_ptr<ArrivalProbes> probes;
+  if (opt.error_estimate) {
+    probes = std::make_unique<ArrivalProbes>(sim.model(), probe_depths, 1, sim.time_step().dt);
+    sim.set_step_observer([&](const ColumnState& st) { probes->observe(st); });
+  }
   H5mdWriter h5(out / "run.h5");
   h5.write_static(sim);
 
@@ -101,6 +111,14 @@ int run_command(const RunOptions& opt) {
   }
   const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
   nlohmann::json summary = make_summary(sim, status, wall, reports);
+  if (opt.error_estimate && status == "completed") {
+    try {
+      summary["error_estimate"] = step_doubling_estimate(sim, probe_depths, probes->peak_times(), stop_requested);
+      if (summary["error_estimate"].is_null()) status = "interrupted", summary["status"] = status;
+    } catch (const NumericalFailure& e) {
+      summary["error_estimate"] = {{"failed", e.what()}};
+    }
+  }
   h5.close(sim, status, summary.dump());
   write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
   if (!opt.quiet) std::fputs(human_summary(summary).c_str(), stdout);

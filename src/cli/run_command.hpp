@@ -12,6 +12,7 @@ struct RunOptions {
   std::string out_dir = "out";
   std::string movie, frames;           // shortcuts for render.movie / render.frames
   bool quiet = false;
+  bool error_estimate = false;         // step-doubling rerun at dt/2 (summary.json: error_estimate)
 };
 
 // Returns the process exit code: 0 completed, 3 numerical failure, 130/143 interrupted by SIGINT/SIGTERM.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <random>
 
 #include <fmt/format.h>
 
@@ -16,7 +17,10 @@
 #include "observers/pulse_tracker.hpp"
 #include "observers/speed_profile.hpp"
 #include "run/time_step.hpp"
+#include "stepper/dopri5.hpp"
+#include "stepper/mode_analysis.hpp"
 #include "stepper/stepper.hpp"
+#include "stepper/stiffness_bound.hpp"
 
 namespace gp {
 
@@ -71,6 +75,7 @@ struct Simulation::Impl {
   std::string failure;
   SimulationStats stats;
   double t_expected = 0.0;
+  std::function<void(const ColumnState&)> step_observer;
 
   void check_sample(const FrontSample& f) {
     if (!std::isfinite(f.speed))
@@ -101,10 +106,25 @@ struct Simulation::Impl {
       fail(fmt::format("overlap {:.3g} reached r_c/2 at t = {:.6g}: the impact is too strong for physics.a "
                        "(lower impulse.velocity or raise physics.a)",
                        dmax, e.time));
+    check_stability_limit(e.time);
     if (model.dimension == 2) {
       stats.sideways_ke_max = std::max(stats.sideways_ke_max, e.sideways_kinetic);
       if (stats.symmetry_broken_time < 0 && e.sideways_kinetic > 1e-3 * injected) stats.symmetry_broken_time = e.time;
     }
+  }
+
+  // The stiffest contact of the *current* state (the pulse compresses contacts beyond the estimate
+  // choose_time_step() made at the start) must keep dt inside the method's stability limit.
+  void check_stability_limit(double t) {
+    const double L = stability_limit_omega_dt(scene.integrator.method);
+    if (!std::isfinite(L)) return;  // adaptive
+    const StiffnessBound b = stiffness_bound(model, state);
+    const double limit = L / b.omega_max;
+    if (dt_choice.dt >= limit)
+      fail(fmt::format("integrator.dt = {:g} is beyond the stability limit {:.4g}/ω_max = {:.4g} of the stiffest contact "
+                       "at t = {:.6g} (row {} from the bottom, overlap {:.3g}, stiffness {:.4g}): the pulse compressed it "
+                       "beyond the start-up estimate; lower integrator.dt (or use \"auto\")",
+                       dt_choice.dt, L, limit, t, b.row_at_k_max, b.overlap_at_k_max, b.k_max));
   }
 
   // Rough time for the front to reach a depth, from the analytic c0(z).
@@ -148,7 +168,18 @@ Simulation::Simulation(const Scene& scene) : impl_(std::make_unique<Impl>()) {
     I.injected += 0.5 * I.model.mass[i] * scene.impulse.velocity * scene.impulse.velocity;
     ++kicked;
   }
+  // Symmetry probe: tiny random sideways displacements (physics.md: the 2D lattice is marginally stable).
+  if (scene.impulse.sideways_noise > 0 && I.model.dimension == 2) {
+    std::mt19937_64 rng(scene.defects.seed);
+    std::uniform_real_distribution<double> u(-scene.impulse.sideways_noise, scene.impulse.sideways_noise);
+    for (std::size_t i = 0; i < I.model.grain_count(); ++i)
+      if (I.model.inv_mass[i] > 0) I.state.ux[i] = u(rng);
+  }
   StepConfig cfg{scene.integrator.method, I.dt_choice.dt, scene.run.active_region, 32};
+  cfg.tolerance = scene.integrator.tolerance;
+  cfg.velocity_scale = scene.impulse.velocity;
+  cfg.omega_ref = I.dt_choice.omega_max;
+  cfg.gear_zero_start = scene.integrator.gear_zero_start;
   I.stepper = std::make_unique<Stepper>(I.model, cfg);
   I.stepper->prepare(I.state);
   I.tracker = std::make_unique<PulseTracker>(I.model, scene.analysis.track_window);
@@ -182,6 +213,7 @@ std::int64_t Simulation::advance(std::int64_t max_steps) {
       ++taken;
       I.stats.grain_steps += I.stepper->integrated_grains();
       I.stats.grain_steps_effective += effective;
+      if (I.step_observer) I.step_observer(I.state);
       if (I.state.step % I.sample_every == 0) I.check_sample(I.tracker->sample(I.state));
       if (I.state.step % I.energy_every == 0) I.sample_energy();
     }
@@ -223,7 +255,18 @@ double Simulation::c0_at_depth(double depth) const {
   return c0_pristine(impl_->model.dimension, impl_->law, impl_->model.g, impl_->scene.physics.mass, depth);
 }
 std::string Simulation::failure_reason() const { return impl_->failure; }
-SimulationStats Simulation::stats() const { return impl_->stats; }
+SimulationStats Simulation::stats() const {
+  SimulationStats st = impl_->stats;
+  st.force_evaluations = impl_->stepper->force_evaluations();
+  if (const Dopri5Integrator* a = impl_->stepper->adaptive()) {
+    st.substeps_accepted = a->counters().accepted;
+    st.substeps_rejected = a->counters().rejected;
+  }
+  return st;
+}
+void Simulation::set_step_observer(std::function<void(const ColumnState&)> observer) {
+  impl_->step_observer = std::move(observer);
+}
 
 double Simulation::current_speed() const {
   const auto& tr = impl_->tracker->track();

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -71,6 +72,8 @@ struct SimulationStats {
   double ground_state_residual = 0;       // max |net force| / max contact force on the prepared state
   double sideways_ke_max = 0;             // 2D symmetry watch
   double symmetry_broken_time = -1;       // first time sideways KE exceeded its threshold (−1: never)
+  std::int64_t force_evaluations = 0;     // calls of the force kernel by the integrator (machine-independent cost)
+  std::int64_t substeps_accepted = 0, substeps_rejected = 0;  // adaptive methods (dopri5)
 };
 
 class Simulation {
@@ -113,6 +116,8 @@ class Simulation {
   double predicted_slope() const;      // [1 − 1/(n−1)]/2
   SimulationStats stats() const;
   std::string failure_reason() const;
+  // Called with the state after every step (precision probes, error estimates). Empty = none.
+  void set_step_observer(std::function<void(const ColumnState&)> observer);
 
  private:
   struct Impl;

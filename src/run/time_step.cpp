@@ -5,57 +5,67 @@
 
 #include <fmt/format.h>
 
+#include "stepper/mode_analysis.hpp"
+#include "stepper/stiffness_bound.hpp"
+
 namespace gp {
 
 TimeStepChoice choose_time_step(const ColumnModel& m, const Scene& s) {
   TimeStepChoice t;
   const ContactLaw law{m.law.n, m.law.a};
   const double v = s.impulse.velocity;
-  double m_min = 1e300;
-  for (std::size_t i = 0; i < m.grain_count(); ++i)
-    if (m.inv_mass[i] > 0) m_min = std::min(m_min, m.mass[i]);
   // Head-on impact of the top grain on the column: all its kinetic energy into one contact.
   const double d_imp = std::pow(s.physics.mass * v * v / (2.0 * m.law.a), 1.0 / m.law.n);
 
-  std::vector<double> load(m.grain_count(), 0.0);
+  // The impact's compression matters at the surface, where it dominates the static overlap.
   const int surface_rows = 4;
-  for (std::size_t c = 0; c < m.contact_count(); ++c) {
-    const double d = m.delta0[c];
-    const double r = m.r_c - d;
-    double kn = std::max(law.stiffness(d), std::fabs(law.force(d)) / r);
-    t.k_static_max = std::max(t.k_static_max, law.stiffness(d));
-    // The impact's compression matters at the surface, where it dominates the static overlap.
+  auto overlap = [&](std::size_t c) {
+    const double d = std::max(m.delta0[c], 0.0);
     const int row = std::max(m.ca[c], m.cb[c]) / m.width;
     if (row >= m.rows - surface_rows) {
-      double ki = law.stiffness(std::max(d, 0.0) + d_imp);
-      t.k_impulse_max = std::max(t.k_impulse_max, ki);
-      kn = std::max(kn, ki);
+      t.k_impulse_max = std::max(t.k_impulse_max, law.stiffness(d + d_imp));
+      return std::max(d, d + d_imp);
     }
-    load[m.ca[c]] += kn;
-    load[m.cb[c]] += kn;
-  }
-  double w2 = 0.0;
-  for (std::size_t i = 0; i < m.grain_count(); ++i)
-    if (m.inv_mass[i] > 0) w2 = std::max(w2, 2.0 * load[i] * m.inv_mass[i]);
-  t.omega_max = std::sqrt(w2);
-  t.stability_dt = 2.0 / t.omega_max;
+    return d;
+  };
+  for (std::size_t c = 0; c < m.contact_count(); ++c) t.k_static_max = std::max(t.k_static_max, law.stiffness(m.delta0[c]));
+  t.omega_max = stiffness_bound(m, overlap).omega_max;
+
+  const Method method = s.integrator.method;
+  const double limit = stability_limit_omega_dt(method);  // +inf for dopri5
+  t.stability_dt = limit / t.omega_max;
   const bool impulse_dominates = t.k_impulse_max > t.k_static_max;
+  const char* source = impulse_dominates ? "impact-compressed surface" : "stiffest static";
   if (s.integrator.dt) {
     t.dt = *s.integrator.dt;
     t.automatic = false;
-    t.reason = fmt::format("given; {:.3g} of the Verlet stability limit 2/ω_max = {:.4g} (ω_max = {:.4g} from the {} contact)",
-                           t.dt / t.stability_dt, t.stability_dt, t.omega_max,
-                           impulse_dominates ? "impact-compressed surface" : "stiffest static");
-  } else {
-    t.automatic = true;
-    t.dt = std::sqrt(24.0 * s.integrator.tolerance) / t.omega_max;
+    if (method == Method::DormandPrince)
+      t.reason = fmt::format("given sampling interval; dopri5 picks its own substeps (ω_max = {:.4g} from the {} contact)",
+                             t.omega_max, source);
+    else
+      t.reason = fmt::format("given; {:.3g} of the {} stability limit {:.4g}/ω_max = {:.4g} (ω_max = {:.4g} from the {} contact)",
+                             t.dt / t.stability_dt, method_name(method), limit, t.stability_dt, t.omega_max, source);
+    return t;
+  }
+  t.automatic = true;
+  const double tol = s.integrator.tolerance;
+  double x = method == Method::DormandPrince ? kAdaptiveSamplingOmegaDt : omega_dt_for_tolerance(method, tol);
+  // Gear's linear-mode error (a slight damping) understates what it does to a strong, non-smooth impact:
+  // at its own x the energy error on 1d_hertz_strong was 10× tol (docs/numerics.md). Cap it at Verlet's.
+  if (method == Method::Gear3) x = std::min(x, omega_dt_for_tolerance(Method::Verlet, tol));
+  t.dt = x / t.omega_max;
+  if (method == Method::DormandPrince)
     t.reason = fmt::format(
-        "auto: dt = sqrt(24·tol)/ω_max with tol = {:g} (phase error of the fastest mode per period); "
+        "auto: sampling interval ω_max dt = {:.4g} (substeps never exceed it); dopri5's controller keeps each "
+        "substep's local error below tol·v_impact with tol = {:g}; ω_max = {:.4g} from the {} contact (k_static_max = {:.4g}, "
+        "k_impact = {:.4g}, δ_impact = {:.3g})",
+        x, tol, t.omega_max, source, t.k_static_max, t.k_impulse_max, d_imp);
+  else
+    t.reason = fmt::format(
+        "auto: ω_max dt = {:.4g}, where the fastest mode's {} error per radian |λ − e^(iωdt)|/(ωdt) equals tol = {:g}; "
         "ω_max = {:.4g} from the {} contact (k_static_max = {:.4g}, k_impact = {:.4g}, δ_impact = {:.3g}); "
         "dt = {:.3g} of the stability limit",
-        s.integrator.tolerance, t.omega_max, impulse_dominates ? "impact-compressed surface" : "stiffest static",
-        t.k_static_max, t.k_impulse_max, d_imp, t.dt / t.stability_dt);
-  }
+        x, method_name(method), tol, t.omega_max, source, t.k_static_max, t.k_impulse_max, d_imp, t.dt / t.stability_dt);
   return t;
 }
 

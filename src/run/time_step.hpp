@@ -1,11 +1,24 @@
-// Automatic time step from the stiffest contact.
+// Time step: stability limit and the automatic choice, per integrator.
 //
-// Velocity Verlet is stable for ω_max dt < 2; its phase error per period of a
-// mode of frequency ω is (ω dt)²/24. ω_max is bounded by Gershgorin's theorem
-// on the stiffness matrix, ω_max² ≤ max_i 2 Σ_c ‖K_c‖ / m_i (tight for a
-// chain: 2 sqrt(k/m)), using each contact's stiffness in the ground state and,
-// for the impact, the compression the kick causes: ½ m v² = a δ_imp^n added
-// to the surface overlaps. auto dt = sqrt(24 · tolerance) / ω_max.
+// ω_max is bounded by Gershgorin's theorem on the stiffness matrix
+// (stepper/stiffness_bound.hpp), using each contact's ground-state overlap
+// and, for the surface rows, the compression the kick causes: ½ m v² = a δ_imp^n
+// added to their overlaps (all the top grain's kinetic energy in one contact,
+// an upper bound on the first collision's overlap).
+//
+// Stability: dt < L/ω_max, with L = 2 (Verlet), 1.5736 (Yoshida4), 1.4148
+// (Gear3) from each method's amplification matrix (stepper/mode_analysis.hpp).
+//
+// integrator.tolerance = tol bounds the error of the *fastest* normal mode:
+// auto dt is the largest dt at which that mode's one-step error, relative to
+// the exact rotation and per radian of its phase, |λ − e^{iωdt}| / (ω dt), is
+// ≤ tol (Verlet: (ω dt)²/24, the relative phase error; Gear also counts its
+// damping). Every slower mode — the pulse's — is then more accurate still;
+// docs/numerics.md reports what this means for arrival times and energy on
+// the default scenes (Gear3 is capped at Verlet's dt: its linear-mode error
+// understates its energy error on strong impacts). dopri5 has no fixed step: its dt is only the sampling
+// interval (auto: ω_max dt = 0.5, which also caps its substeps), and tol is its
+// controller's local error target (stepper/dopri5.hpp).
 #pragma once
 
 #include "model/column.hpp"
@@ -13,6 +26,9 @@
 #include "scene/scene.hpp"
 
 namespace gp {
+
+// dopri5's auto sampling interval, ω_max dt (the precision study samples every run on this grid).
+inline constexpr double kAdaptiveSamplingOmegaDt = 0.5;
 
 TimeStepChoice choose_time_step(const ColumnModel& m, const Scene& s);
 

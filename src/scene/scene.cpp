@@ -204,9 +204,16 @@ const std::vector<KeyDef>& registry() {
     k.push_back(num("impulse.velocity", "0.01", "downward speed of the top grain/row at t = 0 (weak ≪ 0.1, strong ≥ 0.1)",
                     [](double x) { return (x > 0 && x <= 1e3) ? "" : std::string("must be in (0, 1000]"); },
                     [](Scene& s) -> double& { return s.impulse.velocity; }));
+    k.push_back(num("impulse.sideways_noise", "0",
+                    "2D: random sideways displacement in [−x, x] given to every free grain at t = 0 (probes the lattice's "
+                    "marginal stability; seed defects.seed)",
+                    in_range(0, 1e-3), [](Scene& s) -> double& { return s.impulse.sideways_noise; }));
     // integrator
     k.push_back(choice<Method>("integrator.method", "verlet", "time integrator",
-                               {{"verlet", Method::Verlet}, {"gear3", Method::Gear3}},
+                               {{"verlet", Method::Verlet},
+                                {"gear3", Method::Gear3},
+                                {"yoshida4", Method::Yoshida4},
+                                {"dopri5", Method::DormandPrince}},
                                [](Scene& s) -> Method& { return s.integrator.method; }));
     {
       KeyDef d{{"integrator.dt", "number or \"auto\"", "\"auto\"",
@@ -226,8 +233,15 @@ const std::vector<KeyDef>& registry() {
       k.push_back(d);
     }
     k.push_back(num("integrator.tolerance", "1e-3",
-                    "auto dt: target phase error per period of the fastest mode, (ω_max dt)²/24", in_range(1e-10, 0.1),
+                    "auto dt: bound on the fastest mode's error per radian, |λ − e^(iωdt)|/(ωdt) (Verlet: (ω_max dt)²/24); "
+                    "dopri5: local error per substep / v_impact",
+                    in_range(1e-12, 0.1),
                     [](Scene& s) -> double& { return s.integrator.tolerance; }));
+    k.push_back(choice<bool>("integrator.gear_start", "jerk",
+                             "gear3 start: \"jerk\" computes b = da/dt at t = 0; \"zero\" starts from b = 0 (textbook, "
+                             "which leaves an O(dt²) error after the kick)",
+                             {{"jerk", false}, {"zero", true}},
+                             [](Scene& s) -> bool& { return s.integrator.gear_zero_start; }));
     // run
     k.push_back(num("run.until_depth", "9000", "stop when the pulse front reaches this depth (grains/rows)", positive(),
                     [](Scene& s) -> double& { return s.run.until_depth; }));
@@ -363,6 +377,9 @@ toml::value parse_override_value(const std::string& text, const std::string& whe
   }
 }
 
+// Overlaps at or beyond this fraction of r_c are accepted with a warning (refused at 0.5).
+constexpr double kOverlapWarning = 0.1;
+
 double compaction_limit_overlap(const Scene& s) {
   // Largest ground-state overlap: the bottom contact carries every grain above.
   double weight = s.physics.mass * s.physics.g * double(s.column.grains - 1);
@@ -389,6 +406,21 @@ void validate(Scene& s) {
   require(dimp + dmax < 0.5, o, "impulse.velocity",
           fmt::format("the impact would push overlaps to ≈ {:.3g} ≥ r_c/2 (½ m v² = a δ^n); lower it or raise physics.a",
                       dimp + dmax));
+  // Warning band below the refusal: the paper's condition is δ_max ≪ r_c/2. At r_c/2 next-nearest grains
+  // would touch in 1D (centres 2(r_c − δ) apart) and the rows would flatten in 2D (sin θ = 1/(2 − 2δ/r_c) → 1);
+  // well before that the power-law contact (Hertz: small strain) is outside its range.
+  if (dmax >= kOverlapWarning)
+    s.warnings.push_back(fmt::format(
+        "{}: physics.a: static compaction δ_max = (m g N/(a n))^(1/(n−1)) = {:.3g} r_c is not ≪ r_c/2 (warning from "
+        "{} r_c, refused at 0.5 r_c); raise physics.a or lower column.grains to stay in the paper's regime",
+        s.source_name, dmax, kOverlapWarning));
+  else if (dimp + dmax >= kOverlapWarning)
+    s.warnings.push_back(fmt::format(
+        "{}: impulse.velocity: the impact compresses the surface contact to ≈ {:.3g} r_c (½ m v² = a δ^n), not ≪ r_c/2 "
+        "(warning from {} r_c, refused at 0.5 r_c); lower impulse.velocity or raise physics.a",
+        s.source_name, dimp + dmax, kOverlapWarning));
+  if (s.impulse.sideways_noise > 0 && c.dimension != 2)
+    s.warnings.push_back(fmt::format("{}: impulse.sideways_noise applies to 2D columns only (ignored)", s.source_name));
   if (c.dimension == 1) {
     require(s.defects.void_fraction == 0 && s.defects.void_every_rows == 0, o, "defects.void_fraction",
             "voids need a 2D column (column.dimension = 2)");
@@ -500,9 +532,10 @@ std::string scene_to_toml(const Scene& s) {
   std::string t;
   t += fmt::format("[column]\ndimension = {}\ngrains = {}\nwidth = {}\n\n", s.column.dimension, s.column.grains, s.column.width);
   t += fmt::format("[physics]\nn = {}\na = {}\ng = {}\nmass = {}\n\n", s.physics.n, s.physics.a, s.physics.g, s.physics.mass);
-  t += fmt::format("[impulse]\nvelocity = {}\n\n", s.impulse.velocity);
-  t += fmt::format("[integrator]\nmethod = {}\ndt = {}\ntolerance = {}\n\n", q(method_name(s.integrator.method)),
-                   s.integrator.dt ? fmt::format("{}", *s.integrator.dt) : q("auto"), s.integrator.tolerance);
+  t += fmt::format("[impulse]\nvelocity = {}\nsideways_noise = {}\n\n", s.impulse.velocity, s.impulse.sideways_noise);
+  t += fmt::format("[integrator]\nmethod = {}\ndt = {}\ntolerance = {}\ngear_start = {}\n\n", q(method_name(s.integrator.method)),
+                   s.integrator.dt ? fmt::format("{}", *s.integrator.dt) : q("auto"), s.integrator.tolerance,
+                   q(s.integrator.gear_zero_start ? "zero" : "jerk"));
   t += fmt::format("[run]\nuntil_depth = {}\nmax_time = {}\nsample_every = {}\nactive_region = {}\nenergy_every = {}\ncheckpoint_every = {}\n\n",
                    s.run.until_depth, s.run.max_time, s.run.sample_every, s.run.active_region ? "true" : "false",
                    s.run.energy_every, s.run.checkpoint_every);

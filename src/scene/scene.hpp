@@ -37,12 +37,14 @@ struct PhysicsDef {
 
 struct ImpulseDef {
   double velocity = 0.01;  // downward speed given to the top grain / top row at t = 0 (> 0)
+  double sideways_noise = 0.0;  // 2D: random sideways displacement in [−x, x] of every free grain at t = 0 (symmetry probe)
 };
 
 struct IntegratorDef {
   Method method = Method::Verlet;
   std::optional<double> dt;  // time step; empty = "auto" (from the stiffest contact)
-  double tolerance = 1e-3;   // auto dt: target relative error of the fastest oscillation's phase per period
+  double tolerance = 1e-3;   // auto dt: bound on the fastest mode's error per radian (see run/time_step.hpp)
+  bool gear_zero_start = false;  // gear3: start with jerk b = 0 (textbook; 2nd order after a kick) instead of b = da/dt
 };
 
 struct RunDef {
@@ -93,6 +95,7 @@ struct Scene {
   DefectsDef defects;
 
   std::string source_name = "<default>";  // file name (for messages)
+  std::vector<std::string> warnings;      // accepted but doubtful settings (printed, and listed in summary.json)
   std::string source_text;                // full TOML text after overrides (stored in run.h5)
 };
 

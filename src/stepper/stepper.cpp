@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "stepper/dopri5.hpp"
+#include "stepper/gear_start.hpp"
+#include "stepper/yoshida4.hpp"
+
 namespace gp {
 
 namespace {
@@ -77,7 +81,12 @@ bool row_at_rest(const ColumnModel& m, const ColumnState& s, int row) {
 
 }  // namespace
 
-Stepper::Stepper(const ColumnModel& m, StepConfig cfg) : m_(m), cfg_(cfg), df_(m.contact_count() + 1, 0.0) {}
+Stepper::Stepper(const ColumnModel& m, StepConfig cfg) : m_(m), cfg_(cfg), df_(m.contact_count() + 1, 0.0) {
+  if (cfg_.method == Method::DormandPrince)
+    dopri_ = std::make_unique<Dopri5Integrator>(m_, cfg_.tolerance, cfg_.velocity_scale, cfg_.omega_ref, cfg_.active_region,
+                                                cfg_.active_margin);
+}
+Stepper::~Stepper() = default;
 
 void Stepper::compute_accelerations(ColumnState& s, int from_row) {
   const int lo = std::max(from_row, 1);
@@ -98,6 +107,7 @@ void Stepper::prepare(ColumnState& s) {
   }
   if (!cfg_.active_region) s.active_from = 1;
   compute_accelerations(s, 1);
+  if (cfg_.method == Method::Gear3 && !cfg_.gear_zero_start) initialise_gear_jerk(*this, s);  // stepper/gear_start.hpp
   if (cfg_.active_region) {
     // Start just below the highest row that is not at rest.
     int top_moving = 0;
@@ -123,11 +133,16 @@ void Stepper::grow_active_region(ColumnState& s) {
 
 void Stepper::step(ColumnState& s) {
   grow_active_region(s);
-  const int lo = cfg_.active_region ? s.active_from : 1;
+  int lo = cfg_.active_region ? s.active_from : 1;
   if (cfg_.method == Method::Gear3)
     gear3_step(s, lo);
+  else if (cfg_.method == Method::Yoshida4)
+    force_evals_ += yoshida4_step(*this, s, lo, cfg_.dt) - 1;  // stepper/yoshida4.cpp
+  else if (cfg_.method == Method::DormandPrince)
+    force_evals_ += dopri_->advance(*this, s, lo, cfg_.dt) - 1;  // stepper/dopri5.cpp; may lower lo
   else
     verlet_step(s, lo);
+  force_evals_ += 1;
   last_integrated_ = long(m_.rows - lo) * m_.width;
   s.time = double(s.step + 1) * cfg_.dt;
   s.step += 1;
