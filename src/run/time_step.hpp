@@ -6,7 +6,7 @@
 // added to their overlaps (all the top grain's kinetic energy in one contact,
 // an upper bound on the first collision's overlap).
 //
-// Stability: dt < L/ω_max, with L = 2 (Verlet), 1.5736 (Yoshida4), 1.4148
+// Stability: dt < L/ω_max, with L = 2 (Verlet), 1.5734 (Yoshida4), 1.4142
 // (Gear3) from each method's amplification matrix (stepper/mode_analysis.hpp).
 //
 // integrator.tolerance = tol bounds the error of the *fastest* normal mode:

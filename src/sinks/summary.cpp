@@ -48,15 +48,23 @@ nlohmann::json make_summary(const Simulation& sim, const std::string& status, do
   j["grain_steps_effective"] = st.grain_steps_effective;
   j["grain_steps_per_s"] = st.wall_step_s > 0 ? st.grain_steps / st.wall_step_s : 0.0;
   j["grain_steps_per_s_effective"] = st.wall_step_s > 0 ? st.grain_steps_effective / st.wall_step_s : 0.0;
+  j["force_evaluations"] = st.force_evaluations;
+  if (sc.integrator.method == Method::DormandPrince) {
+    j["substeps_accepted"] = st.substeps_accepted;
+    j["substeps_rejected"] = st.substeps_rejected;
+  }
   // Accuracy.
   j["injected_energy"] = sim.injected_energy();
   j["energy_drift_rel"] = st.energy_drift_final;
   j["energy_drift_rel_max"] = st.energy_drift_max;
   j["ground_state_residual"] = st.ground_state_residual;
+  j["tolerance"] = sc.integrator.tolerance;
   if (m.dimension == 2) {
     j["sideways_kinetic_max"] = st.sideways_ke_max;
+    j["sideways_kinetic_max_rel"] = sim.injected_energy() > 0 ? st.sideways_ke_max / sim.injected_energy() : 0.0;
     j["symmetry_broken_time"] = st.symmetry_broken_time >= 0 ? nlohmann::json(st.symmetry_broken_time) : nlohmann::json(nullptr);
   }
+  j["warnings"] = sc.warnings;
   // Physics.
   j["slope"] = num(fit.points >= 3 ? fit.slope : NAN);
   j["slope_err"] = num(fit.points >= 3 ? fit.slope_err : NAN);
@@ -99,10 +107,35 @@ std::string human_summary(const nlohmann::json& j) {
   for (const auto& row : j["c_table"])
     s += fmt::format("    z = {:>6g}: c = {:.4f}  c0 = {:.4f}  c/c0 = {:.4f}\n", row["depth"].get<double>(),
                      row["c"].get<double>(), row["c0"].get<double>(), row["ratio"].get<double>());
-  s += fmt::format("  accuracy: energy drift {:.2e} (max {:.2e}) of injected energy; ground-state residual {:.1e}\n",
-                   d("energy_drift_rel"), d("energy_drift_rel_max"), d("ground_state_residual"));
-  s += fmt::format("  cost: {:.2f} s wall ({:.2f} s stepping), {:.3g} grain-steps/s ({:.3g} effective, as if all grains were integrated)\n",
-                   d("wall_s"), d("wall_step_s"), d("grain_steps_per_s"), d("grain_steps_per_s_effective"));
+  // Error next to cost, on one line.
+  std::string arrival;
+  if (j.contains("error_estimate") && j["error_estimate"].is_object()) {
+    const auto& ee = j["error_estimate"];
+    if (ee.contains("max_relative_error") && ee["max_relative_error"].is_number())
+      arrival = fmt::format(", arrival times ±{:.1e} (relative, dt/2 rerun)", ee["max_relative_error"].get<double>());
+    else if (ee.contains("failed"))
+      arrival = ", arrival-time estimate failed";
+  }
+  s += fmt::format("  accuracy: energy error {:.2e} final, {:.2e} max (of the injected energy), ground-state residual {:.1e}{} | "
+                   "cost: {:.2f} s wall ({:.2f} s stepping), {} force evaluations, {:.3g} grain-steps/s ({:.3g} effective)\n",
+                   d("energy_drift_rel"), d("energy_drift_rel_max"), d("ground_state_residual"), arrival, d("wall_s"),
+                   d("wall_step_s"), j.value("force_evaluations", 0L), d("grain_steps_per_s"), d("grain_steps_per_s_effective"));
+  if (j.contains("error_estimate") && j["error_estimate"].is_object() && j["error_estimate"].contains("depths"))
+    for (const auto& row : j["error_estimate"]["depths"])
+      if (row["t"].is_number() && row["error"].is_number())
+        s += fmt::format("    arrival at z = {:>5g}: t = {:.6f} ± {:.1e}\n", row["depth"].get<double>(), row["t"].get<double>(),
+                         row["error"].get<double>());
+  if (j.contains("sideways_kinetic_max")) {
+    if (j["symmetry_broken_time"].is_number())
+      s += fmt::format("  SYMMETRY LOST: the rows moved sideways from t = {:.4g} (sideways kinetic energy > 1e-3 of the injected "
+                       "energy; max {:.2e} of it): results after that time mix in sideways motion\n",
+                       j["symmetry_broken_time"].get<double>(), d("sideways_kinetic_max_rel"));
+    else
+      s += fmt::format("  symmetry: rows stayed symmetric (sideways kinetic energy max {:.2e} of the injected energy)\n",
+                       d("sideways_kinetic_max_rel"));
+  }
+  if (j.contains("warnings"))
+    for (const auto& w : j["warnings"]) s += fmt::format("  warning: {}\n", w.get<std::string>());
   for (const auto& o : j["outputs"])
     s += fmt::format("  {}: {} frames → {}  (render {:.1f} ms/frame, encode {:.1f} ms/frame)\n", o["kind"].get<std::string>(),
                      o["frames"].get<long>(), o["path"].get<std::string>(), o["render_ms_per_frame"].get<double>(),

@@ -86,11 +86,23 @@ struct Dopri5Integrator::Impl {
     return true;
   }
 
-  void rebuild(ColumnState& s, int new_lo) {
+  // (Re)builds y for rows >= new_lo. Growing keeps the old entries bit for bit and adds zeros for the
+  // new rows (at rest by construction): a round trip through s (ω·(y/ω)) would change the last bits.
+  void rebuild(const ColumnState& s, int new_lo) {
+    const bool extend = !y.empty() && new_lo < lo;
+    const std::size_t old_count = count;
+    const StateVec old = extend ? y : StateVec{};
     lo = new_lo;
     first = first_grain_of_row(m, lo);
     count = m.grain_count() - first;
-    gather(s);
+    if (extend) {
+      const std::size_t added = count - old_count;
+      y.assign(2 * parts() * count, 0.0);
+      for (int p = 0; p < 2 * parts(); ++p)
+        std::copy(old.begin() + p * old_count, old.begin() + (p + 1) * old_count, y.begin() + p * count + added);
+    } else {
+      gather(s);
+    }
     new_controller();
   }
 };
@@ -125,7 +137,6 @@ std::int64_t Dopri5Integrator::advance(Stepper& st, ColumnState& s, int& lo, dou
   std::int64_t substeps = 0;
   for (;;) {
     if (I.active_region && I.lo > 1 && !I.edge_quiet(quiet_rows)) {
-      I.scatter(I.y, s);
       I.rebuild(s, std::max(1, I.lo - I.margin));
       continue;
     }

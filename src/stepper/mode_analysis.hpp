@@ -28,7 +28,7 @@ struct ModeResponse {
 // Response of a fixed-step method (Verlet, Yoshida4, Gear3) at x = ω dt. Throws for DormandPrince.
 ModeResponse mode_response(Method m, double omega_dt);
 
-// Largest ω dt for which every mode stays bounded: Verlet 2, Yoshida4 ≈ 1.5736, Gear3 ≈ 1.4148.
+// Largest ω dt for which every mode stays bounded: Verlet 2, Yoshida4 ≈ 1.57340, Gear3 ≈ 1.41421 (= √2 to 1e-10).
 // DormandPrince: +inf (its substeps are chosen by the error controller, dt is only the sampling interval).
 double stability_limit_omega_dt(Method m);
 

@@ -5,7 +5,7 @@
 // symmetric composition cancels Verlet's dt³ local error (Yoshida, Phys.
 // Lett. A 150, 262, 1990). Each substep reuses the acceleration left by the
 // previous one, so a step costs three force evaluations. Stability: ω dt <
-// 1.5736 (stepper/mode_analysis.cpp), against Verlet's 2.
+// 1.5734 (stepper/mode_analysis.cpp), against Verlet's 2.
 //
 // The disturbance spreads at most one row per force evaluation, three per
 // step; the stepper's four quiet rows at the edge of the active region keep
