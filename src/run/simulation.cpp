@@ -81,6 +81,27 @@ struct Simulation::Impl {
     if (!std::isfinite(f.speed))
       fail(fmt::format("non-finite grain speed at t = {:.6g} (row {}): the integration blew up; lower integrator.dt", f.time,
                        f.row));
+    check_progress();
+  }
+
+  // Never a hang: a front that stops advancing (reflected from the bottom before run.until_depth, or lost by
+  // the tracker) would otherwise run to run.max_time. Patience: half the time taken so far plus the time to
+  // cross 50 rows at the mean speed so far (the fastest grain hops back by ~30 rows between lobes at depth).
+  double deepest_seen = 0.0, progress_time = 0.0;
+  void check_progress() {
+    const double d = tracker->deepest();
+    if (d > deepest_seen) {
+      deepest_seen = d;
+      progress_time = state.time;
+      return;
+    }
+    if (deepest_seen < 50.0 || progress_time <= 0.0) return;
+    const double patience = 0.5 * progress_time + 50.0 * progress_time / deepest_seen;
+    if (state.time - progress_time > patience)
+      fail(fmt::format("the pulse front has not gone deeper than {:.1f} since t = {:.4g} (now t = {:.4g}), so it cannot "
+                       "reach run.until_depth = {:g}: it reflected from the bottom (the deepest free grain is at depth {}) or "
+                       "the tracker lost it; lower run.until_depth or set analysis.track_window = 0 (whole column)",
+                       deepest_seen, progress_time, state.time, scene.run.until_depth, model.rows - 2));
   }
 
   void fail(const std::string& why) {
@@ -153,9 +174,12 @@ Simulation::Simulation(const Scene& scene) : impl_(std::make_unique<Impl>()) {
   I.dt_choice = choose_time_step(I.model, scene);
   if (I.dt_choice.dt >= I.dt_choice.stability_dt)
     throw NumericalFailure(fmt::format(
-        "integrator.dt = {:g} is beyond the stability limit 2/ω_max = {:.4g} of the stiffest contact "
-        "(ω_max = {:.4g}); use a smaller dt or \"auto\"",
-        I.dt_choice.dt, I.dt_choice.stability_dt, I.dt_choice.omega_max));
+        "integrator.dt = {:g} is beyond the {} stability limit {:.4g}/ω_max = {:.4g} of the stiffest contact "
+        "(ω_max = {:.4g}, from the {}); use a smaller dt or \"auto\"",
+        I.dt_choice.dt, method_name(scene.integrator.method), stability_limit_omega_dt(scene.integrator.method),
+        I.dt_choice.stability_dt, I.dt_choice.omega_max,
+        I.dt_choice.k_impulse_max > I.dt_choice.k_static_max ? "impact-compressed surface contact (½ μ v² = a δ^n)"
+                                                              : "stiffest static contact"));
 
   I.state = make_rest_state(I.model);
   // The impulse: the top grain (1D) or top row (2D) moves down at v_impact.

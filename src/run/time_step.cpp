@@ -14,8 +14,23 @@ TimeStepChoice choose_time_step(const ColumnModel& m, const Scene& s) {
   TimeStepChoice t;
   const ContactLaw law{m.law.n, m.law.a};
   const double v = s.impulse.velocity;
-  // Head-on impact of the top grain on the column: all its kinetic energy into one contact.
-  const double d_imp = std::pow(s.physics.mass * v * v / (2.0 * m.law.a), 1.0 / m.law.n);
+  // Head-on impact of the top grain on the (free) grain below: the collision's relative kinetic energy
+  // E = ½ μ v², μ = m/2, all stored in one contact pre-compressed to δ0, whose energy above the ground
+  // state is V(δ) − V(δ0) − f(δ0)(δ − δ0) (the potential of the forces integrated). An upper bound on the
+  // overlaps the pulse reaches (the grain below is pushed on, not held; tests/numerics/test_stability_matrix.cpp
+  // compares it with the stiffness actually reached); the run-time check catches anything beyond.
+  const double E = 0.5 * (0.5 * s.physics.mass) * v * v;
+  const double d_imp = std::pow(E / m.law.a, 1.0 / m.law.n);  // from an uncompressed contact
+  auto compressed = [&](double d0) {
+    // V convex with V'' nondecreasing (n ≥ 2) ⇒ the excess energy grows at least like V(δ − δ0): δ ≤ δ0 + d_imp.
+    auto excess = [&](double d) { return law.potential(d) - law.potential(d0) - law.force(d0) * (d - d0); };
+    double lo = d0, hi = d0 + d_imp;
+    for (int i = 0; i < 100; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (excess(mid) < E ? lo : hi) = mid;
+    }
+    return hi;
+  };
 
   // The impact's compression matters at the surface, where it dominates the static overlap.
   const int surface_rows = 4;
@@ -23,8 +38,9 @@ TimeStepChoice choose_time_step(const ColumnModel& m, const Scene& s) {
     const double d = std::max(m.delta0[c], 0.0);
     const int row = std::max(m.ca[c], m.cb[c]) / m.width;
     if (row >= m.rows - surface_rows) {
-      t.k_impulse_max = std::max(t.k_impulse_max, law.stiffness(d + d_imp));
-      return std::max(d, d + d_imp);
+      const double di = compressed(d);
+      t.k_impulse_max = std::max(t.k_impulse_max, law.stiffness(di));
+      return di;
     }
     return d;
   };

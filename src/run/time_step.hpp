@@ -2,9 +2,9 @@
 //
 // ω_max is bounded by Gershgorin's theorem on the stiffness matrix
 // (stepper/stiffness_bound.hpp), using each contact's ground-state overlap
-// and, for the surface rows, the compression the kick causes: ½ m v² = a δ_imp^n
-// added to their overlaps (all the top grain's kinetic energy in one contact,
-// an upper bound on the first collision's overlap).
+// and, for the surface rows, the compression the kick causes: the first
+// collision's relative kinetic energy ½ μ v² (μ = m/2) stored in one contact
+// on top of its static compression (an upper bound on the pulse's overlaps).
 //
 // Stability: dt < L/ω_max, with L = 2 (Verlet), 1.5734 (Yoshida4), 1.4142
 // (Gear3) from each method's amplification matrix (stepper/mode_analysis.hpp).
