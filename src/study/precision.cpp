@@ -155,7 +155,9 @@ PrecisionResult run_precision_study(const PrecisionOptions& opt, const std::func
     if (log) log(m);
   };
   PrecisionResult r;
-  Scene scene = load_scene(opt.scene_path, opt.overrides);
+  std::vector<std::string> overrides = opt.overrides;
+  if (opt.until_depth > 0) overrides.push_back(fmt::format("run.until_depth={:.17g}", opt.until_depth));  // validated with the rest
+  Scene scene = load_scene(opt.scene_path, overrides);
   // Probe depths and run length.
   std::vector<double> depths = opt.depths;
   const double deepest_allowed = std::min(scene.run.until_depth, double(scene.column.grains - 2));
