@@ -7,7 +7,7 @@ PACKAGES="
   libhdf5-dev libeigen3-dev libfmt-dev nlohmann-json3-dev libtoml11-dev libcli11-dev
   libosmesa6-dev libimgui-dev libstb-dev libglfw3-dev
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev
-  libfftw3-dev libplplot-dev libboost-dev
+  libfftw3-dev libplplot-dev plplot-driver-cairo libboost-dev
   catch2 libbenchmark-dev
   xvfb xauth
 "

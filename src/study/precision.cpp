@@ -11,7 +11,6 @@
 
 #include "run/simulation.hpp"
 #include "run/time_step.hpp"
-#include "builder/ground_state.hpp"
 #include "sinks/atomic_file.hpp"
 #include "stepper/mode_analysis.hpp"
 #include "study/loglog_plot.hpp"
@@ -185,14 +184,15 @@ PrecisionResult run_precision_study(const PrecisionOptions& opt, const std::func
       "arrival time at depth z = time of the first speed maximum (≥ half the largest) of the grain (2D: row-mean velocity) "
       "at z, located by the cubic root of its acceleration on the common sampling grid";
 
-  // ω_max of the scene (Verlet basis) sets the sweep: ω_max dt = 2^-1 … 2^-levels.
-  {
-    Scene sv = scene;
-    sv.integrator.method = Method::Verlet;
-    sv.integrator.dt.reset();
-    ColumnModel m = scene.column.dimension == 1 ? build_chain_1d(sv) : build_lattice_2d(sv);
-    r.omega_max = choose_time_step(m, sv).omega_max;
-  }
+  // ω_max of the scene sets the sweep: ω_max dt = 2^-1 … 2^-levels. Asked of a Simulation (the single code
+  // path), so the study sees whatever column the scene builds.
+  auto auto_choice = [&](Method m) {
+    Scene sa = scene;
+    sa.integrator.method = m;
+    sa.integrator.dt.reset();
+    return Simulation(sa).time_step();
+  };
+  r.omega_max = auto_choice(Method::Verlet).omega_max;
   const int levels = std::max(2, opt.levels);
   r.grid = kAdaptiveSamplingOmegaDt / r.omega_max;  // = dopri5's auto sampling interval
 
@@ -243,10 +243,6 @@ PrecisionResult run_precision_study(const PrecisionOptions& opt, const std::func
     sw.observed_order_energy = loglog_slope(dts, ee, [&](double e) { return e > 1e-13 && e < 1e-1; });
     // The scene's own auto dt (or tolerance) for this method, and the errors there.
     std::vector<std::pair<double, double>> xa, xe;
-    Scene sa = scene;
-    sa.integrator.method = m;
-    sa.integrator.dt.reset();
-    ColumnModel model = scene.column.dimension == 1 ? build_chain_1d(sa) : build_lattice_2d(sa);
     if (m == Method::DormandPrince) {
       sw.auto_dt = NAN;
       for (auto& p : sw.points) xa.push_back({p.tolerance, p.arrival_err}), xe.push_back({p.tolerance, p.energy_err});
@@ -261,7 +257,7 @@ PrecisionResult run_precision_study(const PrecisionOptions& opt, const std::func
         sw.auto_energy_err = loosest->energy_err;
       }
     } else {
-      sw.auto_dt = choose_time_step(model, sa).dt;
+      sw.auto_dt = auto_choice(m).dt;
       for (auto& p : sw.points) xa.push_back({p.dt, p.arrival_err}), xe.push_back({p.dt, p.energy_err});
       sw.auto_arrival_err = loglog_interpolate(xa, sw.auto_dt);
       sw.auto_energy_err = loglog_interpolate(xe, sw.auto_dt);
