@@ -149,9 +149,10 @@ ColumnModel build_lattice_2d(const Scene& s) {
     m.cb.push_back(b);
     m.d0x.push_back(dx);
     m.d0z.push_back(dz);
-    double r0 = std::sqrt(dx * dx + dz * dz);
-    m.r0.push_back(r0);
-    m.delta0.push_back(d0 == 0.0 ? 0.0 : m.r_c - r0);
+    // The solved overlap is the reference (not r_c − |d0|, which would lose
+    // ~1e-12 relative precision near the surface where δ ~ 1e-4).
+    m.r0.push_back(m.r_c - d0);
+    m.delta0.push_back(d0);
   };
   for (int r = 0; r < H; ++r) {
     if (r >= 1)
