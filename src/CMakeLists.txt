@@ -6,6 +6,11 @@ add_library(grainpulse_core STATIC
   builder/defects.cpp
   builder/relaxation.cpp
   stepper/stepper.cpp
+  stepper/yoshida4.cpp
+  stepper/gear_start.cpp
+  stepper/dopri5.cpp
+  stepper/mode_analysis.cpp
+  stepper/stiffness_bound.cpp
   observers/pulse_tracker.cpp
   observers/energy.cpp
   observers/speed_profile.cpp
@@ -32,3 +37,6 @@ target_link_libraries(grainpulse_core PUBLIC PkgConfig::FFTW3)
 target_compile_options(grainpulse_core PRIVATE -ffp-contract=off)
 
 add_subdirectory(figures)   # the figure generator (PLplot), linked by the CLI
+
+# Studies (work–precision, error estimates): src/study/.
+add_subdirectory(study)

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "cli/precision_command.hpp"
 #include "cli/render_command.hpp"
 #include "cli/run_command.hpp"
 #include "figures/figures.hpp"
@@ -27,6 +28,11 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--movie", run.movie, "write an MP4 movie (shortcut for render.movie)");
   run_cmd->add_option("--frames", run.frames, "write PNG frames into this folder (shortcut for render.frames)");
   run_cmd->add_flag("--quiet", run.quiet, "print nothing on success");
+  run_cmd->add_flag("--error-estimate", run.error_estimate,
+                    "rerun at dt/2 (step doubling) and report the arrival-time error at depths 100/300/1000/3000");
+
+  gp::PrecisionCliOptions prec;
+  auto* prec_cmd = gp::add_precision_command(app, prec);
 
   gp::figures::FiguresOptions figs;
   auto* figures_cmd = app.add_subcommand("figures", "regenerate the paper's Figs. 1–11 from fresh runs: DIR/fig*.png + DIR/figures.json");
@@ -65,6 +71,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*figures_cmd) return gp::figures::figures_command(figs);
+    if (*prec_cmd) return gp::precision_command(prec);
 #ifdef GRAINPULSE_HAVE_UI
     if (*ui_cmd) return gp::ui::run_ui_script(ui);
 #endif

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <random>
 
 #include <fmt/format.h>
 
@@ -18,7 +19,10 @@
 #include "observers/pulse_tracker.hpp"
 #include "observers/speed_profile.hpp"
 #include "run/time_step.hpp"
+#include "stepper/dopri5.hpp"
+#include "stepper/mode_analysis.hpp"
 #include "stepper/stepper.hpp"
+#include "stepper/stiffness_bound.hpp"
 
 namespace gp {
 
@@ -76,11 +80,33 @@ struct Simulation::Impl {
   std::unique_ptr<VelocityRecorder> velocities;       // only if analysis.spectra_depths is set
   std::unique_ptr<KineticProfileRecorder> ke_profiles;  // only if analysis.ke_profile_times is set
   double c0_mass = 1.0;  // mass in c0(z): the pristine m, or m̄ with mass defects (Eq. 18)
+  std::function<void(const ColumnState&)> step_observer;
 
   void check_sample(const FrontSample& f) {
     if (!std::isfinite(f.speed))
       fail(fmt::format("non-finite grain speed at t = {:.6g} (row {}): the integration blew up; lower integrator.dt", f.time,
                        f.row));
+    check_progress();
+  }
+
+  // Never a hang: a front that stops advancing (reflected from the bottom before run.until_depth, or lost by
+  // the tracker) would otherwise run to run.max_time. Patience: half the time taken so far plus the time to
+  // cross 50 rows at the mean speed so far (the fastest grain hops back by ~30 rows between lobes at depth).
+  double deepest_seen = 0.0, progress_time = 0.0;
+  void check_progress() {
+    const double d = tracker->deepest();
+    if (d > deepest_seen) {
+      deepest_seen = d;
+      progress_time = state.time;
+      return;
+    }
+    if (deepest_seen < 50.0 || progress_time <= 0.0) return;
+    const double patience = 0.5 * progress_time + 50.0 * progress_time / deepest_seen;
+    if (state.time - progress_time > patience)
+      fail(fmt::format("the pulse front has not gone deeper than {:.1f} since t = {:.4g} (now t = {:.4g}), so it cannot "
+                       "reach run.until_depth = {:g}: it reflected from the bottom (the deepest free grain is at depth {}) or "
+                       "the tracker lost it; lower run.until_depth or set analysis.track_window = 0 (whole column)",
+                       deepest_seen, progress_time, state.time, scene.run.until_depth, model.rows - 2));
   }
 
   void fail(const std::string& why) {
@@ -106,10 +132,25 @@ struct Simulation::Impl {
       fail(fmt::format("overlap {:.3g} reached r_c/2 at t = {:.6g}: the impact is too strong for physics.a "
                        "(lower impulse.velocity or raise physics.a)",
                        dmax, e.time));
+    check_stability_limit(e.time);
     if (model.dimension == 2) {
       stats.sideways_ke_max = std::max(stats.sideways_ke_max, e.sideways_kinetic);
       if (stats.symmetry_broken_time < 0 && e.sideways_kinetic > 1e-3 * injected) stats.symmetry_broken_time = e.time;
     }
+  }
+
+  // The stiffest contact of the *current* state (the pulse compresses contacts beyond the estimate
+  // choose_time_step() made at the start) must keep dt inside the method's stability limit.
+  void check_stability_limit(double t) {
+    const double L = stability_limit_omega_dt(scene.integrator.method);
+    if (!std::isfinite(L)) return;  // adaptive
+    const StiffnessBound b = stiffness_bound(model, state);
+    const double limit = L / b.omega_max;
+    if (dt_choice.dt >= limit)
+      fail(fmt::format("integrator.dt = {:g} is beyond the stability limit {:.4g}/ω_max = {:.4g} of the stiffest contact "
+                       "at t = {:.6g} (row {} from the bottom, overlap {:.3g}, stiffness {:.4g}): the pulse compressed it "
+                       "beyond the start-up estimate; lower integrator.dt (or use \"auto\")",
+                       dt_choice.dt, L, limit, t, b.row_at_k_max, b.overlap_at_k_max, b.k_max));
   }
 
   // Rough time for the front to reach a depth, from the analytic c0(z).
@@ -143,9 +184,12 @@ Simulation::Simulation(const Scene& scene) : impl_(std::make_unique<Impl>()) {
   I.dt_choice = choose_time_step(I.model, scene);
   if (I.dt_choice.dt >= I.dt_choice.stability_dt)
     throw NumericalFailure(fmt::format(
-        "integrator.dt = {:g} is beyond the stability limit 2/ω_max = {:.4g} of the stiffest contact "
-        "(ω_max = {:.4g}); use a smaller dt or \"auto\"",
-        I.dt_choice.dt, I.dt_choice.stability_dt, I.dt_choice.omega_max));
+        "integrator.dt = {:g} is beyond the {} stability limit {:.4g}/ω_max = {:.4g} of the stiffest contact "
+        "(ω_max = {:.4g}, from the {}); use a smaller dt or \"auto\"",
+        I.dt_choice.dt, method_name(scene.integrator.method), stability_limit_omega_dt(scene.integrator.method),
+        I.dt_choice.stability_dt, I.dt_choice.omega_max,
+        I.dt_choice.k_impulse_max > I.dt_choice.k_static_max ? "impact-compressed surface contact (½ μ v² = a δ^n)"
+                                                              : "stiffest static contact"));
 
   I.state = make_rest_state(I.model);
   // The impulse: the top grain (1D) or top row (2D) moves down at v_impact.
@@ -158,7 +202,18 @@ Simulation::Simulation(const Scene& scene) : impl_(std::make_unique<Impl>()) {
     I.injected += 0.5 * I.model.mass[i] * scene.impulse.velocity * scene.impulse.velocity;
     ++kicked;
   }
+  // Symmetry probe: tiny random sideways displacements (physics.md: the 2D lattice is marginally stable).
+  if (scene.impulse.sideways_noise > 0 && I.model.dimension == 2) {
+    std::mt19937_64 rng(scene.defects.seed);
+    std::uniform_real_distribution<double> u(-scene.impulse.sideways_noise, scene.impulse.sideways_noise);
+    for (std::size_t i = 0; i < I.model.grain_count(); ++i)
+      if (I.model.inv_mass[i] > 0) I.state.ux[i] = u(rng);
+  }
   StepConfig cfg{scene.integrator.method, I.dt_choice.dt, scene.run.active_region, 32};
+  cfg.tolerance = scene.integrator.tolerance;
+  cfg.velocity_scale = scene.impulse.velocity;
+  cfg.omega_ref = I.dt_choice.omega_max;
+  cfg.gear_zero_start = scene.integrator.gear_zero_start;
   I.stepper = std::make_unique<Stepper>(I.model, cfg);
   I.stepper->prepare(I.state);
   I.tracker = std::make_unique<PulseTracker>(I.model, scene.analysis.track_window);
@@ -205,6 +260,7 @@ std::int64_t Simulation::advance(std::int64_t max_steps) {
       ++taken;
       I.stats.grain_steps += I.stepper->integrated_grains();
       I.stats.grain_steps_effective += effective;
+      if (I.step_observer) I.step_observer(I.state);
       if (I.state.step % I.sample_every == 0) I.check_sample(I.tracker->sample(I.state));
       if (I.velocities) I.velocities->sample(I.state);
       if (I.ke_profiles) I.ke_profiles->sample(I.state);
@@ -257,7 +313,18 @@ const std::vector<KineticProfile>& Simulation::kinetic_profiles() const {
   return impl_->ke_profiles ? impl_->ke_profiles->profiles() : none;
 }
 std::string Simulation::failure_reason() const { return impl_->failure; }
-SimulationStats Simulation::stats() const { return impl_->stats; }
+SimulationStats Simulation::stats() const {
+  SimulationStats st = impl_->stats;
+  st.force_evaluations = impl_->stepper->force_evaluations();
+  if (const Dopri5Integrator* a = impl_->stepper->adaptive()) {
+    st.substeps_accepted = a->counters().accepted;
+    st.substeps_rejected = a->counters().rejected;
+  }
+  return st;
+}
+void Simulation::set_step_observer(std::function<void(const ColumnState&)> observer) {
+  impl_->step_observer = std::move(observer);
+}
 
 double Simulation::current_speed() const {
   const auto& tr = impl_->tracker->track();
