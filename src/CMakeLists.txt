@@ -4,6 +4,10 @@ add_library(grainpulse_core STATIC
   model/column.cpp
   builder/ground_state.cpp
   stepper/stepper.cpp
+  stepper/chain_kernel.cpp
+  stepper/lattice_bonds.cpp
+  stepper/lattice_kernel.cpp
+  stepper/contact_list_kernel.cpp
   observers/pulse_tracker.cpp
   observers/energy.cpp
   observers/speed_profile.cpp
@@ -19,3 +23,11 @@ target_include_directories(grainpulse_core SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(grainpulse_core PUBLIC ${HDF5_C_LIBRARIES} fmt::fmt nlohmann_json::nlohmann_json Eigen3::Eigen)
 target_compile_options(grainpulse_core PRIVATE -ffp-contract=off)
 
+
+# Step kernels: errno and FP-trap flags are never read, and dropping them lets
+# sqrt and the contact select vectorise. Neither changes a computed value.
+set_source_files_properties(stepper/chain_kernel.cpp stepper/lattice_kernel.cpp stepper/contact_list_kernel.cpp
+  PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(grainpulse_core PUBLIC OpenMP::OpenMP_CXX)
+endif()

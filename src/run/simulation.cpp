@@ -148,7 +148,7 @@ Simulation::Simulation(const Scene& scene) : impl_(std::make_unique<Impl>()) {
     I.injected += 0.5 * I.model.mass[i] * scene.impulse.velocity * scene.impulse.velocity;
     ++kicked;
   }
-  StepConfig cfg{scene.integrator.method, I.dt_choice.dt, scene.run.active_region, 32};
+  StepConfig cfg{scene.integrator.method, I.dt_choice.dt, scene.run.active_region, 32, scene.run.threads};
   I.stepper = std::make_unique<Stepper>(I.model, cfg);
   I.stepper->prepare(I.state);
   I.tracker = std::make_unique<PulseTracker>(I.model, scene.analysis.track_window);

@@ -241,6 +241,8 @@ const std::vector<KeyDef>& registry() {
                     [](Scene& s) -> double& { return s.run.energy_every; }));
     k.push_back(num("run.checkpoint_every", "0", "time between checkpoints in run.h5 (0 = none)", non_negative(),
                     [](Scene& s) -> double& { return s.run.checkpoint_every; }));
+    k.push_back(integer("run.threads", "1", "threads per step (bit-identical results for any count; small columns stay on one)",
+                        1, 256, [](Scene& s, long long x) { s.run.threads = int(x); }));
     // analysis
     k.push_back(num("analysis.fit_from", "100", "lower depth of the log–log fit of c(z)", positive(),
                     [](Scene& s) -> double& { return s.analysis.fit_from; }));
@@ -503,9 +505,9 @@ std::string scene_to_toml(const Scene& s) {
   t += fmt::format("[impulse]\nvelocity = {}\n\n", s.impulse.velocity);
   t += fmt::format("[integrator]\nmethod = {}\ndt = {}\ntolerance = {}\n\n", q(method_name(s.integrator.method)),
                    s.integrator.dt ? fmt::format("{}", *s.integrator.dt) : q("auto"), s.integrator.tolerance);
-  t += fmt::format("[run]\nuntil_depth = {}\nmax_time = {}\nsample_every = {}\nactive_region = {}\nenergy_every = {}\ncheckpoint_every = {}\n\n",
+  t += fmt::format("[run]\nuntil_depth = {}\nmax_time = {}\nsample_every = {}\nactive_region = {}\nenergy_every = {}\ncheckpoint_every = {}\nthreads = {}\n\n",
                    s.run.until_depth, s.run.max_time, s.run.sample_every, s.run.active_region ? "true" : "false",
-                   s.run.energy_every, s.run.checkpoint_every);
+                   s.run.energy_every, s.run.checkpoint_every, s.run.threads);
   t += fmt::format("[analysis]\nfit_from = {}\nfit_to = {}\nwindow = {}\ntrack_window = {}\nspectra_depths = {}\nke_profile_times = {}\n\n",
                    s.analysis.fit_from, s.analysis.fit_to, s.analysis.window, s.analysis.track_window,
                    list(s.analysis.spectra_depths), list(s.analysis.ke_profile_times));

@@ -52,6 +52,7 @@ struct RunDef {
   bool active_region = true;  // integrate only grains the disturbance has reached (bitwise identical)
   double energy_every = 0.0;  // time between energy samples; 0 = auto (~400 samples per run)
   double checkpoint_every = 0.0;  // time between checkpoints in run.h5 (0 = none)
+  int threads = 1;            // threads per step (results are bit-identical for any count)
 };
 
 struct AnalysisDef {

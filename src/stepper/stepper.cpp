@@ -3,67 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "stepper/chain_kernel.hpp"
+#include "stepper/contact_list_kernel.hpp"
+#include "stepper/thread_team.hpp"
+
 namespace gp {
 
 namespace {
-
-// 1D chain: contact c joins grains c and c+1.
-template <class Law>
-void accel_chain(const ColumnModel& m, ColumnState& s, int lo, const Law& law, double* __restrict df) {
-  const int N = m.rows;
-  const double* __restrict u = s.uz.data();
-  const double* __restrict d0 = m.delta0.data();
-  const double* __restrict f0 = m.f0.data();
-  const double* __restrict im = m.inv_mass.data();
-  double* __restrict a = s.az.data();
-  const int c0 = std::max(lo - 1, 0);
-  for (int c = c0; c < N - 1; ++c) {
-    double d = d0[c] - (u[c + 1] - u[c]);
-    df[c] = law.contact_force(d) - f0[c];
-  }
-  const int i0 = std::max(lo, 1);
-  for (int i = i0; i < N - 1; ++i) a[i] = (df[i - 1] - df[i]) * im[i];
-  a[N - 1] = df[N - 2] * im[N - 1];
-  if (!m.residual_fz.empty())
-    for (int i = i0; i < N; ++i) a[i] += m.residual_fz[i] * im[i];
-}
-
-// 2D lattice: general contact list (periodic images are pre-resolved in d0).
-template <class Law>
-void accel_lattice(const ColumnModel& m, ColumnState& s, int lo, const Law& law) {
-  const int W = m.width;
-  const int row0 = std::max(lo - 1, 0);
-  const std::size_t g0 = std::size_t(row0) * W, N = m.grain_count();
-  std::fill(s.ax.begin() + g0, s.ax.end(), 0.0);
-  std::fill(s.az.begin() + g0, s.az.end(), 0.0);
-  const double* __restrict ux = s.ux.data();
-  const double* __restrict uz = s.uz.data();
-  double* __restrict ax = s.ax.data();
-  double* __restrict az = s.az.data();
-  const double* __restrict im = m.inv_mass.data();
-  const std::size_t nc = m.contact_count();
-  for (std::size_t c = m.contact_row_begin[row0]; c < nc; ++c) {
-    const int a = m.ca[c], b = m.cb[c];
-    const double dx = ux[b] - ux[a], dz = uz[b] - uz[a];
-    const double bx = m.d0x[c] + dx, bz = m.d0z[c] + dz;
-    const double sq = 2.0 * (m.d0x[c] * dx + m.d0z[c] * dz) + dx * dx + dz * dz;
-    const double r0 = m.r0[c];
-    const double r = std::sqrt(r0 * r0 + sq);
-    const double d = m.delta0[c] - sq / (r + r0);
-    const double f = law.contact_force(d);
-    const double fx = f * bx / r - m.f0x[c];
-    const double fz = f * bz / r - m.f0z[c];
-    ax[b] += fx * im[b];
-    az[b] += fz * im[b];
-    ax[a] -= fx * im[a];
-    az[a] -= fz * im[a];
-  }
-  if (!m.residual_fz.empty())
-    for (std::size_t i = g0; i < N; ++i) {
-      ax[i] += m.residual_fx[i] * im[i];
-      az[i] += m.residual_fz[i] * im[i];
-    }
-}
 
 bool row_at_rest(const ColumnModel& m, const ColumnState& s, int row) {
   const std::size_t b = std::size_t(row) * m.width, e = b + m.width;
@@ -75,19 +21,84 @@ bool row_at_rest(const ColumnModel& m, const ColumnState& s, int row) {
   return true;
 }
 
+kernel::ChainView chain_view(const ColumnModel& m, ColumnState& s) {
+  kernel::ChainView c;
+  c.n = m.rows;
+  c.delta0 = m.delta0.data();
+  c.f0 = m.f0.data();
+  c.inv_mass = m.inv_mass.data();
+  c.residual = m.residual_fz.empty() ? nullptr : m.residual_fz.data();
+  c.u = s.uz.data();
+  c.v = s.vz.data();
+  c.a = s.az.data();
+  return c;
+}
+
+kernel::LatticeView lattice_view(const ColumnModel& m, const kernel::LatticeBonds& bonds, ColumnState& s) {
+  kernel::LatticeView L;
+  L.width = m.width;
+  L.rows = m.rows;
+  L.bonds = &bonds;
+  L.inv_mass = m.inv_mass.data();
+  L.residual_x = m.residual_fx.empty() ? nullptr : m.residual_fx.data();
+  L.residual_z = m.residual_fz.empty() ? nullptr : m.residual_fz.data();
+  L.ux = s.ux.data();
+  L.uz = s.uz.data();
+  L.vx = s.vx.data();
+  L.vz = s.vz.data();
+  L.ax = s.ax.data();
+  L.az = s.az.data();
+  return L;
+}
+
 }  // namespace
 
-Stepper::Stepper(const ColumnModel& m, StepConfig cfg) : m_(m), cfg_(cfg), df_(m.contact_count() + 1, 0.0) {}
+Stepper::Stepper(const ColumnModel& m, StepConfig cfg) : m_(m), cfg_(cfg) {
+  cfg_.threads = std::clamp(cfg_.threads, 1, 256);
+  cfg_.min_grains_per_thread = std::max(1, cfg_.min_grains_per_thread);
+  if (m_.dimension == 2) {
+    bonds_ = kernel::build_lattice_bonds(m_);
+    scratch_.assign(cfg_.threads, kernel::LatticeScratch(m_.width));
+  }
+}
+
+std::string Stepper::kernel_name() const {
+  if (m_.dimension == 1) return "chain";
+  if (use_lattice()) return "lattice rows";
+  return "contact list: " + (cfg_.force_contact_list ? std::string("requested") : bonds_.why_not);
+}
+
+// Threads worth starting for a step over rows [lo, rows).
+int Stepper::team_size(int lo) const {
+  if (cfg_.threads <= 1) return 1;
+  if (m_.dimension == 2 && !use_lattice()) return 1;  // the contact-list kernel is serial
+  const long grains = long(m_.rows - lo) * m_.width;
+  return int(std::clamp<long>(grains / cfg_.min_grains_per_thread, 1, cfg_.threads));
+}
+
+// The rows whose accelerations a step computes are [max(lo−1, 1), rows): the row
+// just below the active region too, as the contact-list kernel does (it is at
+// rest there, so its acceleration is exactly zero either way).
+void Stepper::accelerations_part(ColumnState& s, int lo, int t, int T, bool kick) {
+  const double h = 0.5 * cfg_.dt;
+  if (m_.dimension == 1) {
+    auto [b, e] = kernel::team_part(std::max(lo, 1), m_.rows, t, T);
+    kernel::chain_accelerations(chain_view(m_, s), m_.law, int(b), int(e), kick, h);
+  } else {
+    auto [b, e] = kernel::team_part(std::max(lo - 1, 1), m_.rows, t, T);
+    if (b < e)
+      kernel::lattice_accelerations(lattice_view(m_, bonds_, s), m_.law, scratch_[t], int(b), int(e), kick, lo, h);
+  }
+}
 
 void Stepper::compute_accelerations(ColumnState& s, int from_row) {
   const int lo = std::max(from_row, 1);
-  dispatch_force_law(m_.law, [&](const auto& law) {
-    if (m_.dimension == 1)
-      accel_chain(m_, s, lo, law, df_.data());
-    else
-      accel_lattice(m_, s, lo, law);
-    return 0;
-  });
+  if (m_.dimension == 2 && !use_lattice()) {
+    kernel::contact_list_accelerations(m_, s, lo - 1);
+    return;
+  }
+  const int T = team_size(lo);
+  kernel::run_team(T, [&](int t, int nt) { accelerations_part(s, lo, t, nt, false); });
 }
 
 void Stepper::prepare(ColumnState& s) {
@@ -133,25 +144,38 @@ void Stepper::step(ColumnState& s) {
   s.step += 1;
 }
 
+// Velocity Verlet: v += (dt/2) a; u += dt v; a = a(u); v += (dt/2) a.
+// On one thread the kernels fuse the three passes row by row; a team drifts its
+// part, waits for the rest, then computes forces and kicks.
 void Stepper::verlet_step(ColumnState& s, int lo) {
   const double dt = cfg_.dt, h = 0.5 * cfg_.dt;
-  const std::size_t b = first_grain_of_row(m_, lo), N = m_.grain_count();
-  double* __restrict uz = s.uz.data();
-  double* __restrict vz = s.vz.data();
-  const double* __restrict az = s.az.data();
-  for (std::size_t i = b; i < N; ++i) {
-    vz[i] += h * az[i];
-    uz[i] += dt * vz[i];
-  }
-  if (m_.dimension == 2)
-    for (std::size_t i = b; i < N; ++i) {
-      s.vx[i] += h * s.ax[i];
-      s.ux[i] += dt * s.vx[i];
-    }
-  compute_accelerations(s, lo);
-  for (std::size_t i = b; i < N; ++i) vz[i] += h * az[i];
-  if (m_.dimension == 2)
+  const int T = team_size(lo);
+  last_team_ = T;
+  if (m_.dimension == 2 && !use_lattice()) {
+    kernel::lattice_drift(lattice_view(m_, bonds_, s), h, dt, first_grain_of_row(m_, lo), m_.grain_count());
+    kernel::contact_list_accelerations(m_, s, lo - 1);
+    const std::size_t b = first_grain_of_row(m_, lo), N = m_.grain_count();
+    for (std::size_t i = b; i < N; ++i) s.vz[i] += h * s.az[i];
     for (std::size_t i = b; i < N; ++i) s.vx[i] += h * s.ax[i];
+    return;
+  }
+  if (T == 1) {
+    if (m_.dimension == 1)
+      kernel::chain_verlet_fused(chain_view(m_, s), m_.law, h, dt, lo);
+    else
+      kernel::lattice_verlet_fused(lattice_view(m_, bonds_, s), m_.law, scratch_[0], std::max(lo - 1, 1), lo, h, dt);
+    return;
+  }
+  const long g_lo = long(first_grain_of_row(m_, lo)), g_end = long(m_.grain_count());
+  kernel::run_team(T, [&](int t, int nt) {
+    auto [b, e] = kernel::team_part(g_lo, g_end, t, nt);
+    if (m_.dimension == 1)
+      kernel::chain_drift(chain_view(m_, s), h, dt, int(b), int(e));
+    else
+      kernel::lattice_drift(lattice_view(m_, bonds_, s), h, dt, std::size_t(b), std::size_t(e));
+    kernel::team_barrier();
+    accelerations_part(s, lo, t, nt, true);
+  });
 }
 
 // Gear's 4-value predictor–corrector for second-order equations (Allen &
@@ -159,18 +183,18 @@ void Stepper::verlet_step(ColumnState& s, int lo) {
 // (1/6, 5/6, 1, 1/3) applied to Δ = (dt²/2)(a_evaluated − a_predicted).
 void Stepper::gear3_step(ColumnState& s, int lo) {
   const double dt = cfg_.dt, dt2 = dt * dt / 2.0, dt3 = dt * dt * dt / 6.0;
-  const std::size_t b = first_grain_of_row(m_, lo), N = m_.grain_count();
+  const std::size_t N = m_.grain_count();
   auto predict = [&](std::vector<double>& u, std::vector<double>& v, std::vector<double>& a, std::vector<double>& j,
-                     std::vector<double>& a_pred) {
-    for (std::size_t i = b; i < N; ++i) {
+                     std::vector<double>& a_pred, std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i) {
       u[i] += dt * v[i] + dt2 * a[i] + dt3 * j[i];
       v[i] += dt * a[i] + dt2 * j[i];
       a_pred[i] = a[i] + dt * j[i];
     }
   };
   auto correct = [&](std::vector<double>& u, std::vector<double>& v, std::vector<double>& a, std::vector<double>& j,
-                     const std::vector<double>& a_pred) {
-    for (std::size_t i = b; i < N; ++i) {
+                     const std::vector<double>& a_pred, std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i) {
       if (m_.inv_mass[i] == 0.0) {
         a[i] = 0.0;
         continue;
@@ -181,17 +205,36 @@ void Stepper::gear3_step(ColumnState& s, int lo) {
       j[i] += (1.0 / 3.0) * (3.0 / dt) * da;
     }
   };
-  std::vector<double>& apz = a_pred_z_;
-  std::vector<double>& apx = a_pred_x_;
-  apz.resize(N);
-  predict(s.uz, s.vz, s.az, s.bz, apz);
-  if (m_.dimension == 2) {
-    apx.resize(N);
-    predict(s.ux, s.vx, s.ax, s.bx, apx);
+  a_pred_z_.resize(N);
+  if (m_.dimension == 2) a_pred_x_.resize(N);
+  const bool two_d = m_.dimension == 2;
+  const long g_lo = long(first_grain_of_row(m_, lo)), g_end = long(N);
+  auto predict_part = [&](int t, int nt) {
+    auto [b, e] = kernel::team_part(g_lo, g_end, t, nt);
+    predict(s.uz, s.vz, s.az, s.bz, a_pred_z_, b, e);
+    if (two_d) predict(s.ux, s.vx, s.ax, s.bx, a_pred_x_, b, e);
+  };
+  auto correct_part = [&](int t, int nt) {
+    auto [b, e] = kernel::team_part(g_lo, g_end, t, nt);
+    correct(s.uz, s.vz, s.az, s.bz, a_pred_z_, b, e);
+    if (two_d) correct(s.ux, s.vx, s.ax, s.bx, a_pred_x_, b, e);
+  };
+  if (two_d && !use_lattice()) {
+    last_team_ = 1;
+    predict_part(0, 1);
+    kernel::contact_list_accelerations(m_, s, lo - 1);
+    correct_part(0, 1);
+    return;
   }
-  compute_accelerations(s, lo);
-  correct(s.uz, s.vz, s.az, s.bz, apz);
-  if (m_.dimension == 2) correct(s.ux, s.vx, s.ax, s.bx, apx);
+  const int T = team_size(lo);
+  last_team_ = T;
+  kernel::run_team(T, [&](int t, int nt) {
+    predict_part(t, nt);
+    kernel::team_barrier();
+    accelerations_part(s, lo, t, nt, false);
+    kernel::team_barrier();
+    correct_part(t, nt);
+  });
 }
 
 }  // namespace gp

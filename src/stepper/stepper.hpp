@@ -4,13 +4,23 @@
 // F(δ) n̂ − f0 n̂0, and gravity is balanced by the f0 terms, so a grain whose
 // neighbourhood is at rest feels exactly zero force. That keeps weak pulses at
 // full precision and lets the active region skip the resting column with a
-// bitwise-identical result (see advance_active_region()).
+// bitwise-identical result (see grow_active_region()).
+//
+// The force kernels live beside this file: chain_kernel (1D), lattice_kernel
+// (2D, using the lattice's rows and fixed neighbours) and contact_list_kernel
+// (any 2D topology; the reference the lattice kernel is tested against). With
+// threads > 1 a step is split by rows over a team; every grain's force sum is
+// formed in the same order either way, so results are bit-identical whatever
+// the number of threads.
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "model/column.hpp"
 #include "scene/scene.hpp"
+#include "stepper/lattice_bonds.hpp"
+#include "stepper/lattice_kernel.hpp"
 
 namespace gp {
 
@@ -19,6 +29,12 @@ struct StepConfig {
   double dt = 1e-3;
   bool active_region = true;   // integrate only rows >= state.active_from
   int active_margin = 32;      // rows added each time the disturbance nears the edge
+  int threads = 1;             // threads per step (results do not depend on it)
+  // Grains per thread below which a step stays on one thread (start-up and join
+  // cost more than they save). Tests set it to 1 to exercise threads on small columns.
+  int min_grains_per_thread = 4096;
+  // 2D: use the general contact-list kernel even where the lattice kernel applies.
+  bool force_contact_list = false;
 };
 
 class Stepper {
@@ -33,17 +49,27 @@ class Stepper {
   const StepConfig& config() const { return cfg_; }
   // Free grains actually integrated in the last step.
   long integrated_grains() const { return last_integrated_; }
+  // Threads the last step ran on (≤ config().threads).
+  int last_team_size() const { return last_team_; }
+  // Which 2D kernel runs ("lattice rows" or "contact list: <reason>"); "chain" in 1D.
+  std::string kernel_name() const;
 
  private:
   void grow_active_region(ColumnState& s);
   void verlet_step(ColumnState& s, int lo);
   void gear3_step(ColumnState& s, int lo);
+  int team_size(int lo) const;
+  bool use_lattice() const { return m_.dimension == 2 && bonds_.usable && !cfg_.force_contact_list; }
+  // Accelerations of rows [max(lo−1, 1) …) on one thread of a team (t of T).
+  void accelerations_part(ColumnState& s, int lo, int t, int T, bool kick);
 
   const ColumnModel& m_;
   StepConfig cfg_;
-  std::vector<double> df_;  // per-contact scratch (1D dynamic force)
-  std::vector<double> a_pred_z_, a_pred_x_;  // Gear: predicted accelerations
+  kernel::LatticeBonds bonds_;                  // 2D: the contacts by lattice slot
+  std::vector<kernel::LatticeScratch> scratch_;  // one per thread
+  std::vector<double> a_pred_z_, a_pred_x_;     // Gear: predicted accelerations
   long last_integrated_ = 0;
+  int last_team_ = 1;
 };
 
 // Grains in rows [lo, rows): the index range a step touches.

@@ -1,0 +1,84 @@
+#include "stepper/chain_kernel.hpp"
+
+#include <algorithm>
+
+#include "stepper/kernel_law.hpp"
+
+namespace gp::kernel {
+
+namespace {
+
+GP_INLINE void drift(const ChainView& c, double h, double dt, int begin, int end) {
+  double* __restrict u = c.u;
+  double* __restrict v = c.v;
+  const double* __restrict a = c.a;
+  for (int i = begin; i < end; ++i) {
+    v[i] += h * a[i];
+    u[i] += dt * v[i];
+  }
+}
+
+// Grains [b, e) of one block (e − b ≤ kChainBlock): contacts b−1 … min(e, n−1)−1.
+template <class Law, bool Kick>
+GP_INLINE void block_accelerations(const ChainView& c, const Law& law, int b, int e, double h) {
+  const int n = c.n;
+  const double* __restrict u = c.u;
+  const double* __restrict d0 = c.delta0;
+  const double* __restrict f0 = c.f0;
+  const double* __restrict im = c.inv_mass;
+  double* __restrict a = c.a;
+  double df[kChainBlock + 1];
+  const int ce = std::min(e, n - 1);  // contacts [b−1, ce)
+  for (int k = 0, cc = b - 1; cc < ce; ++k, ++cc) df[k] = force_of_overlap(law, d0[cc] - (u[cc + 1] - u[cc])) - f0[cc];
+  const int inner_end = std::min(e, n - 1);
+  for (int i = b; i < inner_end; ++i) a[i] = (df[i - b] - df[i - b + 1]) * im[i];
+  if (e == n) a[n - 1] = df[n - 1 - b] * im[n - 1];  // the surface grain: nothing above it
+  if (c.residual) {
+    const double* __restrict res = c.residual;
+    for (int i = b; i < e; ++i) a[i] += res[i] * im[i];
+  }
+  if constexpr (Kick) {
+    double* __restrict v = c.v;
+    for (int i = b; i < e; ++i) v[i] += h * a[i];
+  }
+}
+
+template <class Law, bool Kick>
+GP_INLINE void accelerations(const ChainView& c, const Law& law, int begin, int end, double h) {
+  for (int b = begin; b < end; b += kChainBlock) block_accelerations<Law, Kick>(c, law, b, std::min(end, b + kChainBlock), h);
+}
+
+}  // namespace
+
+GP_SIMD_CLONES
+void chain_drift(const ChainView& c, double h, double dt, int begin, int end) { drift(c, h, dt, begin, end); }
+
+GP_SIMD_CLONES
+void chain_accelerations(const ChainView& c, const ForceLawParams& p, int begin, int end, bool kick, double h) {
+  if (begin >= end) return;
+  dispatch_kernel_law(p, [&](const auto& law) GP_INLINE_LAMBDA {
+    using Law = std::decay_t<decltype(law)>;
+    if (kick)
+      accelerations<Law, true>(c, law, begin, end, h);
+    else
+      accelerations<Law, false>(c, law, begin, end, h);
+  });
+}
+
+GP_SIMD_CLONES
+void chain_verlet_fused(const ChainView& c, const ForceLawParams& p, double h, double dt, int lo) {
+  const int n = c.n;
+  if (lo >= n) return;
+  dispatch_kernel_law(p, [&](const auto& law) GP_INLINE_LAMBDA {
+    using Law = std::decay_t<decltype(law)>;
+    // Block k's forces need u up to its first grain above, so drift runs one block ahead.
+    drift(c, h, dt, lo, std::min(n, lo + kChainBlock));
+    for (int b = lo; b < n; b += kChainBlock) {
+      const int e = std::min(n, b + kChainBlock);
+      drift(c, h, dt, e, std::min(n, e + kChainBlock));
+      block_accelerations<Law, true>(c, law, b, e, h);
+    }
+  });
+}
+
+}  // namespace gp::kernel
