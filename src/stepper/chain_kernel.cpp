@@ -19,8 +19,8 @@ GP_INLINE void drift(const ChainView& c, double h, double dt, int begin, int end
 }
 
 // Grains [b, e) of one block (e − b ≤ kChainBlock): contacts b−1 … min(e, n−1)−1.
-template <class Law, bool Kick>
-GP_INLINE void block_accelerations(const ChainView& c, const Law& law, int b, int e, double h) {
+template <class Law>
+GP_INLINE void block_accelerations(const ChainView& c, const Law& law, int b, int e, bool kick, double h) {
   const int n = c.n;
   const double* __restrict u = c.u;
   const double* __restrict d0 = c.delta0;
@@ -37,15 +37,15 @@ GP_INLINE void block_accelerations(const ChainView& c, const Law& law, int b, in
     const double* __restrict res = c.residual;
     for (int i = b; i < e; ++i) a[i] += res[i] * im[i];
   }
-  if constexpr (Kick) {
+  if (kick) {
     double* __restrict v = c.v;
     for (int i = b; i < e; ++i) v[i] += h * a[i];
   }
 }
 
-template <class Law, bool Kick>
-GP_INLINE void accelerations(const ChainView& c, const Law& law, int begin, int end, double h) {
-  for (int b = begin; b < end; b += kChainBlock) block_accelerations<Law, Kick>(c, law, b, std::min(end, b + kChainBlock), h);
+template <class Law>
+GP_INLINE void accelerations(const ChainView& c, const Law& law, int begin, int end, bool kick, double h) {
+  for (int b = begin; b < end; b += kChainBlock) block_accelerations(c, law, b, std::min(end, b + kChainBlock), kick, h);
 }
 
 }  // namespace
@@ -57,11 +57,7 @@ GP_SIMD_CLONES
 void chain_accelerations(const ChainView& c, const ForceLawParams& p, int begin, int end, bool kick, double h) {
   if (begin >= end) return;
   dispatch_kernel_law(p, [&](const auto& law) GP_INLINE_LAMBDA {
-    using Law = std::decay_t<decltype(law)>;
-    if (kick)
-      accelerations<Law, true>(c, law, begin, end, h);
-    else
-      accelerations<Law, false>(c, law, begin, end, h);
+    accelerations(c, law, begin, end, kick, h);
   });
 }
 
@@ -70,13 +66,12 @@ void chain_verlet_fused(const ChainView& c, const ForceLawParams& p, double h, d
   const int n = c.n;
   if (lo >= n) return;
   dispatch_kernel_law(p, [&](const auto& law) GP_INLINE_LAMBDA {
-    using Law = std::decay_t<decltype(law)>;
     // Block k's forces need u up to its first grain above, so drift runs one block ahead.
     drift(c, h, dt, lo, std::min(n, lo + kChainBlock));
     for (int b = lo; b < n; b += kChainBlock) {
       const int e = std::min(n, b + kChainBlock);
       drift(c, h, dt, e, std::min(n, e + kChainBlock));
-      block_accelerations<Law, true>(c, law, b, e, h);
+      block_accelerations(c, law, b, e, true, h);
     }
   });
 }

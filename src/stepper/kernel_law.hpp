@@ -5,9 +5,10 @@
 // turns into a vector max: an·(max(0,δ))^(n−1) equals ForceLaw::contact_force(δ)
 // bit for bit (both give +0 for δ ≤ 0 and for NaN, since δ^(n−1) of +0 is +0).
 //
-// Integer exponents are specialised at compile time (n = 4…10) so ipow's loop
-// unrolls into the same multiplications it performs at run time; the other
-// kinds come straight from model/force_law.hpp.
+// The paper's integer exponents n = 6 and 10 are specialised at compile time so
+// ipow's loop unrolls (and vectorises) into the same multiplications it performs
+// at run time; other integers run ipow's loop; the other kinds come straight
+// from model/force_law.hpp.
 //
 // GP_SIMD_CLONES compiles a kernel entry point for AVX-512, AVX2 and baseline
 // x86-64 and picks one at load time. Results are identical on every clone: the
@@ -53,12 +54,7 @@ template <class Fn>
 GP_INLINE void dispatch_kernel_law(const ForceLawParams& p, Fn&& fn) {
   if (law_kind_for(p.n) == LawKind::Integer) {
     switch (int(std::lround(p.n))) {
-      case 4: return fn(IntegerLaw<4>(p));
-      case 5: return fn(IntegerLaw<5>(p));
       case 6: return fn(IntegerLaw<6>(p));
-      case 7: return fn(IntegerLaw<7>(p));
-      case 8: return fn(IntegerLaw<8>(p));
-      case 9: return fn(IntegerLaw<9>(p));
       case 10: return fn(IntegerLaw<10>(p));
       default: break;
     }

@@ -1,20 +1,57 @@
 #include "stepper/lattice_kernel.hpp"
 
 #include <algorithm>
+#include <limits>
+#include <type_traits>
 #include <utility>
 
 #include "stepper/kernel_law.hpp"
 
 namespace gp::kernel {
 
-LatticeScratch::LatticeScratch(int w) : buf(std::size_t(16) * std::size_t(std::max(w, 0)), 0.0), width(w) {}
+// A thread's buffers: ring slots for the rows of a block of kBlockRows rows and
+// the row on each side. Each row is padded with one periodic ghost per side,
+// g[0] = x[W−1], g[1 … W] = x[0 … W−1], g[W+1] = x[0], so that x[j−1], x[j] and
+// x[j+1] (periodic) are plain loads at g + j, g + j + 1, g + j + 2. A slot holds a
+// row of displacements (x, z) and the row's bond forces (x, z for DL, DR, E).
+namespace {
+constexpr int kBlockRows = 8;
+constexpr int kSlots = kBlockRows + 2;
+constexpr int kArraysPerSlot = 2 + 6;
+}  // namespace
+
+LatticeScratch::LatticeScratch(int w)
+    : buf(std::size_t(kSlots) * kArraysPerSlot * std::size_t(std::max(w, 0) + 2), 0.0), width(w) {}
 
 namespace {
 
-// Bond forces of one row: 6 arrays of W (x and z for DL, DR, E).
+// A row of displacements (x, z), ghost-padded.
+struct RowDisp {
+  double *x, *z;
+};
+// A row's bond forces on b, ghost-padded: x and z for DL, DR, E.
 struct RowForces {
   double *x[3], *z[3];
 };
+
+GP_INLINE void pad(int W, double* g) {
+  g[0] = g[W];
+  g[W + 1] = g[1];
+}
+
+// Copies row r of (ux, uz) into a padded row.
+GP_INLINE void load_row(const LatticeView& L, int W, int r, const RowDisp& d) {
+  const double* __restrict x = L.ux + std::size_t(r) * W;
+  const double* __restrict z = L.uz + std::size_t(r) * W;
+  double* __restrict gx = d.x + 1;
+  double* __restrict gz = d.z + 1;
+  for (int j = 0; j < W; ++j) {
+    gx[j] = x[j];
+    gz[j] = z[j];
+  }
+  pad(W, d.x);
+  pad(W, d.z);
+}
 
 // Constants of a uniform row: the same for every bond of a kind (loop invariant).
 struct UniformConsts {
@@ -25,6 +62,7 @@ struct UniformConsts {
   GP_INLINE double delta0(int) const { return c->delta0; }
   GP_INLINE double f0x(int) const { return c->f0x; }
   GP_INLINE double f0z(int) const { return c->f0z; }
+  GP_INLINE bool alive(int) const { return true; }
 };
 
 // Constants of an irregular row: per bond, plus the alive mask.
@@ -36,14 +74,16 @@ struct BondConsts {
   GP_INLINE double delta0(int j) const { return delta0_[j]; }
   GP_INLINE double f0x(int j) const { return f0x_[j]; }
   GP_INLINE double f0z(int j) const { return f0z_[j]; }
+  GP_INLINE bool alive(int j) const { return alive_[j] != 0.0; }
 };
 
 // F(δ) n̂ − f0 n̂0 for W bonds from grains a to grains b, with the overlap taken
 // without cancellation against the ground-state geometry (as contact_overlap()).
+// The arithmetic is the contact-list kernel's, operation for operation.
 template <class Law, class K, bool Masked>
 GP_INLINE void bond_loop(int W, const Law& law, const K& k, const double* __restrict axp, const double* __restrict azp,
-                         const double* __restrict bxp, const double* __restrict bzp, const double* __restrict alive,
-                         double* __restrict fxo, double* __restrict fzo) {
+                         const double* __restrict bxp, const double* __restrict bzp, double* __restrict fxo,
+                         double* __restrict fzo) {
   for (int j = 0; j < W; ++j) {
     const double dx = bxp[j] - axp[j], dz = bzp[j] - azp[j];
     const double bx = k.d0x(j) + dx, bz = k.d0z(j) + dz;
@@ -55,136 +95,96 @@ GP_INLINE void bond_loop(int W, const Law& law, const K& k, const double* __rest
     double fx = f * bx / r - k.f0x(j);
     double fz = f * bz / r - k.f0z(j);
     if constexpr (Masked) {
-      fx = alive[j] != 0.0 ? fx : 0.0;
-      fz = alive[j] != 0.0 ? fz : 0.0;
+      fx = k.alive(j) ? fx : 0.0;
+      fz = k.alive(j) ? fz : 0.0;
     }
     fxo[j] = fx;
     fzo[j] = fz;
   }
 }
 
-// s[j] = x[(j + 1) mod W]
-GP_INLINE void rotate_left(int W, const double* __restrict x, double* __restrict s) {
-  for (int j = 0; j + 1 < W; ++j) s[j] = x[j + 1];
-  s[W - 1] = x[0];
-}
-// s[j] = x[(j − 1) mod W]
-GP_INLINE void rotate_right(int W, const double* __restrict x, double* __restrict s) {
-  s[0] = x[W - 1];
-  for (int j = 1; j < W; ++j) s[j] = x[j - 1];
-}
-
+// Bond forces of row r from the padded rows below (lo) and of r itself (me).
+// Odd rows rest on grains (j, j+1) of the row below, even rows on (j−1, j).
 template <class Law>
-GP_INLINE void row_bonds(const LatticeView& L, const Law& law, double* rot, int r, const RowForces& out) {
-  const int W = L.width;
-  const std::size_t lo = std::size_t(r - 1) * W, me = std::size_t(r) * W;
-  const double *lx = L.ux + lo, *lz = L.uz + lo, *cx = L.ux + me, *cz = L.uz + me;
-  double *sx = rot, *sz = rot + W, *ex = rot + 2 * W, *ez = rot + 3 * W;
+GP_INLINE void row_bonds(const LatticeView& L, int W, const Law& law, int r, const RowDisp& lo, const RowDisp& me,
+                         const RowForces& out) {
   const bool odd = r % 2 == 1;
-  // Odd rows rest on (j, j+1) of the row below, even rows on (j−1, j).
-  if (odd) {
-    rotate_left(W, lx, sx);
-    rotate_left(W, lz, sz);
-  } else {
-    rotate_right(W, lx, sx);
-    rotate_right(W, lz, sz);
-  }
-  rotate_left(W, cx, ex);
-  rotate_left(W, cz, ez);
-  const double *dlx = odd ? lx : sx, *dlz = odd ? lz : sz;
-  const double *drx = odd ? sx : lx, *drz = odd ? sz : lz;
+  const double *dlx = lo.x + (odd ? 1 : 0), *dlz = lo.z + (odd ? 1 : 0);
+  const double *drx = lo.x + (odd ? 2 : 1), *drz = lo.z + (odd ? 2 : 1);
+  const double *cx = me.x + 1, *cz = me.z + 1, *ex = me.x + 2, *ez = me.z + 2;
+  double* o[6] = {out.x[kDL] + 1, out.z[kDL] + 1, out.x[kDR] + 1, out.z[kDR] + 1, out.x[kE] + 1, out.z[kE] + 1};
   const std::int64_t off = L.bonds->row_offset[r];
   if (off < 0) {
     const auto& u = L.bonds->uniform[r];
-    bond_loop<Law, UniformConsts, false>(W, law, UniformConsts{&u[kDL]}, dlx, dlz, cx, cz, nullptr, out.x[kDL], out.z[kDL]);
-    bond_loop<Law, UniformConsts, false>(W, law, UniformConsts{&u[kDR]}, drx, drz, cx, cz, nullptr, out.x[kDR], out.z[kDR]);
-    bond_loop<Law, UniformConsts, false>(W, law, UniformConsts{&u[kE]}, cx, cz, ex, ez, nullptr, out.x[kE], out.z[kE]);
+    bond_loop<Law, UniformConsts, false>(W, law, UniformConsts{&u[kDL]}, dlx, dlz, cx, cz, o[0], o[1]);
+    bond_loop<Law, UniformConsts, false>(W, law, UniformConsts{&u[kDR]}, drx, drz, cx, cz, o[2], o[3]);
+    bond_loop<Law, UniformConsts, false>(W, law, UniformConsts{&u[kE]}, cx, cz, ex, ez, o[4], o[5]);
   } else {
     auto consts = [&](int kind) {
       const BondArrays& A = L.bonds->irregular[kind];
       return BondConsts{A.d0x.data() + off, A.d0z.data() + off, A.r0.data() + off,    A.delta0.data() + off,
                         A.f0x.data() + off, A.f0z.data() + off, A.alive.data() + off};
     };
-    const BondConsts dl = consts(kDL), dr = consts(kDR), e = consts(kE);
-    bond_loop<Law, BondConsts, true>(W, law, dl, dlx, dlz, cx, cz, dl.alive_, out.x[kDL], out.z[kDL]);
-    bond_loop<Law, BondConsts, true>(W, law, dr, drx, drz, cx, cz, dr.alive_, out.x[kDR], out.z[kDR]);
-    bond_loop<Law, BondConsts, true>(W, law, e, cx, cz, ex, ez, e.alive_, out.x[kE], out.z[kE]);
+    bond_loop<Law, BondConsts, true>(W, law, consts(kDL), dlx, dlz, cx, cz, o[0], o[1]);
+    bond_loop<Law, BondConsts, true>(W, law, consts(kDR), drx, drz, cx, cz, o[2], o[3]);
+    bond_loop<Law, BondConsts, true>(W, law, consts(kE), cx, cz, ex, ez, o[4], o[5]);
+  }
+  for (int k = 0; k < 3; ++k) {
+    pad(W, out.x[k]);
+    pad(W, out.z[k]);
   }
 }
 
-// One component of row r's accelerations. The order of the six terms is the
-// contact-list order: own DL, DR (grain is b); in-row bonds (j−1 → j as b, j → j+1
-// as a; at j = 0 the wrap bond comes last); then the bonds of the row above
-// resting on it (as a), whose order depends on that row's parity and wraps.
+// One component of row r's accelerations, from its padded bond rows (dl, dr, e)
+// and those of the row above (udl, udr; null at the surface). The six terms are
+// added in the contact-list kernel's order: own DL, DR (grain is b); the in-row
+// bonds j−1 → j (as b) and j → j+1 (as a), swapped at j = 0 where the wrap bond
+// comes last; then the two bonds of the row above resting on the grain (as a),
+// whose order follows that row's parity and swaps at its wrap column. The swaps
+// are lane selects, so the whole row is one vector loop; subtracting x equals
+// adding −x exactly.
 GP_INLINE void gather(int W, const double* __restrict im, const double* __restrict dl, const double* __restrict dr,
                       const double* __restrict e, const double* __restrict udl, const double* __restrict udr, bool up_odd,
                       const double* __restrict res, double* __restrict a) {
-  {
-    double s = 0.0;
-    s += dl[0] * im[0];
-    s += dr[0] * im[0];
-    s -= e[0] * im[0];
-    s += e[W - 1] * im[0];
-    if (udl) {
-      if (up_odd) {
-        s -= udl[0] * im[0];
-        s -= udr[W - 1] * im[0];
-      } else {
-        s -= udr[0] * im[0];
-        s -= udl[1] * im[0];
-      }
-    }
-    a[0] = s;
-  }
+  // Padded: v[j−1] = g[j], v[j] = g[j+1], v[j+1] = g[j+2].
   if (!udl) {
-    for (int j = 1; j < W - 1; ++j) {
+    for (int j = 0; j < W; ++j) {
+      const double t3 = e[j] * im[j], t4 = -(e[j + 1] * im[j]);  // E[j−1] (as b), E[j] (as a)
       double s = 0.0;
-      s += dl[j] * im[j];
-      s += dr[j] * im[j];
-      s += e[j - 1] * im[j];
-      s -= e[j] * im[j];
+      s += dl[j + 1] * im[j];
+      s += dr[j + 1] * im[j];
+      s += j == 0 ? t4 : t3;
+      s += j == 0 ? t3 : t4;
       a[j] = s;
     }
   } else if (up_odd) {
-    for (int j = 1; j < W - 1; ++j) {
+    // Odd row above: its grain j rests on (j, j+1), so grain j here carries DR[j−1] and DL[j].
+    for (int j = 0; j < W; ++j) {
+      const double t3 = e[j] * im[j], t4 = -(e[j + 1] * im[j]);
+      const double t5 = udr[j] * im[j], t6 = udl[j + 1] * im[j];
       double s = 0.0;
-      s += dl[j] * im[j];
-      s += dr[j] * im[j];
-      s += e[j - 1] * im[j];
-      s -= e[j] * im[j];
-      s -= udr[j - 1] * im[j];
-      s -= udl[j] * im[j];
+      s += dl[j + 1] * im[j];
+      s += dr[j + 1] * im[j];
+      s += j == 0 ? t4 : t3;
+      s += j == 0 ? t3 : t4;
+      s -= j == 0 ? t6 : t5;
+      s -= j == 0 ? t5 : t6;
       a[j] = s;
     }
   } else {
-    for (int j = 1; j < W - 1; ++j) {
+    // Even row above: its grain j rests on (j−1, j), so grain j here carries DR[j] and DL[j+1].
+    for (int j = 0; j < W; ++j) {
+      const double t3 = e[j] * im[j], t4 = -(e[j + 1] * im[j]);
+      const double t5 = udr[j + 1] * im[j], t6 = udl[j + 2] * im[j];
       double s = 0.0;
-      s += dl[j] * im[j];
-      s += dr[j] * im[j];
-      s += e[j - 1] * im[j];
-      s -= e[j] * im[j];
-      s -= udr[j] * im[j];
-      s -= udl[j + 1] * im[j];
+      s += dl[j + 1] * im[j];
+      s += dr[j + 1] * im[j];
+      s += j == 0 ? t4 : t3;
+      s += j == 0 ? t3 : t4;
+      s -= j == W - 1 ? t6 : t5;
+      s -= j == W - 1 ? t5 : t6;
       a[j] = s;
     }
-  }
-  {
-    const int j = W - 1;
-    double s = 0.0;
-    s += dl[j] * im[j];
-    s += dr[j] * im[j];
-    s += e[j - 1] * im[j];
-    s -= e[j] * im[j];
-    if (udl) {
-      if (up_odd) {
-        s -= udr[j - 1] * im[j];
-        s -= udl[j] * im[j];
-      } else {
-        s -= udl[0] * im[j];
-        s -= udr[j] * im[j];
-      }
-    }
-    a[j] = s;
   }
   if (res)
     for (int j = 0; j < W; ++j) a[j] += res[j] * im[j];
@@ -207,8 +207,8 @@ GP_INLINE void drift_range(const LatticeView& L, double h, double dt, std::size_
   }
 }
 
-GP_INLINE void kick_row(const LatticeView& L, double h, int r) {
-  const std::size_t b = std::size_t(r) * L.width, e = b + L.width;
+GP_INLINE void kick_row(const LatticeView& L, int W, double h, int r) {
+  const std::size_t b = std::size_t(r) * W, e = b + W;
   double* __restrict vz = L.vz;
   double* __restrict vx = L.vx;
   const double* __restrict az = L.az;
@@ -217,42 +217,63 @@ GP_INLINE void kick_row(const LatticeView& L, double h, int r) {
   for (std::size_t i = b; i < e; ++i) vx[i] += h * ax[i];
 }
 
-// The row pipeline: bonds of row r+1 are computed before row r is summed.
-template <class Law, bool Kick, bool Drift>
+// The row pipeline, a block of kBlockRows rows at a time: drift and copy the
+// block's rows, compute all their bonds, then sum and kick them. Within a phase
+// the rows are independent, so the long sqrt/div chains of one row overlap with
+// the next row's (one W = 8 row alone is a single vector per bond kind).
+// Rows ≥ kick_from are kicked and rows ≥ drift_from drifted (kNever: none).
+// WC > 0 fixes the width at compile time (the paper's W = 8), so every row loop
+// is a fixed number of whole vectors; WC = 0 reads it from L.
+template <int WC, class Law>
 GP_INLINE void rows_pipeline(const LatticeView& L, const Law& law, LatticeScratch& s, int r_begin, int r_end, int kick_from,
                              int drift_from, double h, double dt) {
-  const int W = L.width, H = L.rows;
-  double* p = s.buf.data();
-  RowForces cur, nxt;
-  for (int k = 0; k < 3; ++k) {
-    cur.x[k] = p + (2 * k) * W;
-    cur.z[k] = p + (2 * k + 1) * W;
-    nxt.x[k] = p + (6 + 2 * k) * W;
-    nxt.z[k] = p + (6 + 2 * k + 1) * W;
-  }
-  double* rot = p + 12 * W;
-  auto drift_row = [&](int r) GP_INLINE_LAMBDA {
-    if (Drift && r >= drift_from) drift_range(L, h, dt, std::size_t(r) * W, std::size_t(r + 1) * W);
+  const int W = WC > 0 ? WC : L.width, H = L.rows, P = W + 2;
+  double* const base = s.buf.data();
+  auto disp = [&](int r) GP_INLINE_LAMBDA {
+    double* p = base + std::size_t(r % kSlots) * kArraysPerSlot * P;
+    return RowDisp{p, p + P};
   };
+  auto forces = [&](int r) GP_INLINE_LAMBDA {
+    double* p = base + (std::size_t(r % kSlots) * kArraysPerSlot + 2) * P;
+    return RowForces{{p, p + 2 * P, p + 4 * P}, {p + P, p + 3 * P, p + 5 * P}};
+  };
+  auto drift_row = [&](int r) GP_INLINE_LAMBDA {
+    if (r >= drift_from) drift_range(L, h, dt, std::size_t(r) * W, std::size_t(r + 1) * W);
+  };
+  load_row(L, W, r_begin - 1, disp(r_begin - 1));
   drift_row(r_begin);
-  row_bonds(L, law, rot, r_begin, cur);
-  for (int r = r_begin; r < r_end; ++r) {
-    const bool up = r + 1 < H;
-    if (up) {
-      drift_row(r + 1);
-      row_bonds(L, law, rot, r + 1, nxt);
+  load_row(L, W, r_begin, disp(r_begin));
+  row_bonds(L, W, law, r_begin, disp(r_begin - 1), disp(r_begin), forces(r_begin));
+  for (int b = r_begin; b < r_end; b += kBlockRows) {
+    const int e = std::min(b + kBlockRows, r_end);  // sum rows [b, e)
+    const int top = std::min(e, H - 1);             // they need the bonds of rows up to e
+    for (int r = b + 1; r <= top; ++r) {
+      drift_row(r);
+      load_row(L, W, r, disp(r));
     }
-    const std::size_t g = std::size_t(r) * W;
-    const bool up_odd = (r + 1) % 2 == 1;
-    const double* rx = L.residual_x ? L.residual_x + g : nullptr;
-    const double* rz = L.residual_z ? L.residual_z + g : nullptr;
-    gather(W, L.inv_mass + g, cur.x[kDL], cur.x[kDR], cur.x[kE], up ? nxt.x[kDL] : nullptr, up ? nxt.x[kDR] : nullptr,
-           up_odd, rx, L.ax + g);
-    gather(W, L.inv_mass + g, cur.z[kDL], cur.z[kDR], cur.z[kE], up ? nxt.z[kDL] : nullptr, up ? nxt.z[kDR] : nullptr,
-           up_odd, rz, L.az + g);
-    if (Kick && r >= kick_from) kick_row(L, h, r);
-    std::swap(cur, nxt);
+    for (int r = b + 1; r <= top; ++r) row_bonds(L, W, law, r, disp(r - 1), disp(r), forces(r));
+    for (int r = b; r < e; ++r) {
+      const std::size_t g = std::size_t(r) * W;
+      const bool has_up = r + 1 < H, up_odd = (r + 1) % 2 == 1;
+      const RowForces cur = forces(r), up = forces(r + 1);
+      const double* rx = L.residual_x ? L.residual_x + g : nullptr;
+      const double* rz = L.residual_z ? L.residual_z + g : nullptr;
+      gather(W, L.inv_mass + g, cur.x[kDL], cur.x[kDR], cur.x[kE], has_up ? up.x[kDL] : nullptr,
+             has_up ? up.x[kDR] : nullptr, up_odd, rx, L.ax + g);
+      gather(W, L.inv_mass + g, cur.z[kDL], cur.z[kDR], cur.z[kE], has_up ? up.z[kDL] : nullptr,
+             has_up ? up.z[kDR] : nullptr, up_odd, rz, L.az + g);
+      if (r >= kick_from) kick_row(L, W, h, r);
+    }
   }
+}
+
+constexpr int kNever = std::numeric_limits<int>::max();
+
+// Calls fn(integral_constant<int, W>) for the widths with a fixed-width kernel, else fn(<0>).
+template <class Fn>
+GP_INLINE void with_width(int W, Fn&& fn) {
+  if (W == 8) return fn(std::integral_constant<int, 8>{});
+  return fn(std::integral_constant<int, 0>{});
 }
 
 }  // namespace
@@ -268,10 +289,9 @@ void lattice_accelerations(const LatticeView& L, const ForceLawParams& p, Lattic
   if (r_begin >= r_end) return;
   dispatch_kernel_law(p, [&](const auto& law) GP_INLINE_LAMBDA {
     using Law = std::decay_t<decltype(law)>;
-    if (kick)
-      rows_pipeline<Law, true, false>(L, law, s, r_begin, r_end, kick_from, 0, h, 0.0);
-    else
-      rows_pipeline<Law, false, false>(L, law, s, r_begin, r_end, kick_from, 0, h, 0.0);
+    with_width(L.width, [&](auto wc) GP_INLINE_LAMBDA {
+      rows_pipeline<decltype(wc)::value, Law>(L, law, s, r_begin, r_end, kick ? kick_from : kNever, kNever, h, 0.0);
+    });
   });
 }
 
@@ -281,7 +301,9 @@ void lattice_verlet_fused(const LatticeView& L, const ForceLawParams& p, Lattice
   if (r_begin >= L.rows) return;
   dispatch_kernel_law(p, [&](const auto& law) GP_INLINE_LAMBDA {
     using Law = std::decay_t<decltype(law)>;
-    rows_pipeline<Law, true, true>(L, law, s, r_begin, L.rows, lo, lo, h, dt);
+    with_width(L.width, [&](auto wc) GP_INLINE_LAMBDA {
+      rows_pipeline<decltype(wc)::value, Law>(L, law, s, r_begin, L.rows, lo, lo, h, dt);
+    });
   });
 }
 

@@ -1,0 +1,119 @@
+// Google Benchmark: the step kernels on whole columns (active region off, so
+// every free grain is integrated every step), reported as grain-steps/s.
+//
+//   ./build/bench/bench_step                                  # everything
+//   ./build/bench/bench_step --benchmark_filter='Lattice/8/10000' --benchmark_repetitions=5
+//
+// Arguments: 1D  /grains[/threads];  2D  /width/rows/threads. Single-thread
+// rates are per CPU second of the benchmark thread (the machine is shared, and
+// wall time would measure the neighbours); team rates are per wall second. The column carries a weak
+// pulse (v = 0.01 on the top grain/row) like the default scene; the cost of a
+// step does not depend on where the pulse is when every grain is integrated.
+#include <benchmark/benchmark.h>
+
+#include <string>
+#include <vector>
+
+#if defined(__SSE__)
+#include <xmmintrin.h>
+#endif
+
+#include "builder/ground_state.hpp"
+#include "model/column.hpp"
+#include "scene/scene.hpp"
+#include "stepper/stepper.hpp"
+
+namespace {
+
+using namespace gp;
+
+struct Column {
+  Scene scene;
+  ColumnModel model;
+  ColumnState state;
+};
+
+Column make_column(std::vector<std::string> overrides) {
+  Column c;
+  overrides.insert(overrides.begin(), {"run.until_depth=10", "analysis.fit_from=2", "analysis.fit_to=8"});
+  c.scene = parse_scene(default_scene_text(), "<bench>", overrides);
+  c.model = c.scene.column.dimension == 1 ? build_chain_1d(c.scene) : build_lattice_2d(c.scene);
+  c.state = make_rest_state(c.model);
+  const int W = c.model.width, top = c.model.rows - 1;
+  for (int j = 0; j < W; ++j) c.state.vz[std::size_t(top) * W + j] = -c.scene.impulse.velocity;
+  return c;
+}
+
+// FTZ/DAZ as in Simulation::advance.
+struct FlushDenormals {
+#if defined(__SSE__)
+  unsigned saved = _mm_getcsr();
+  FlushDenormals() { _mm_setcsr(saved | 0x8040); }
+  ~FlushDenormals() { _mm_setcsr(saved); }
+#endif
+};
+
+void run_steps(benchmark::State& st, Column& c, StepConfig cfg) {
+  FlushDenormals ftz;
+  Stepper stepper(c.model, cfg);
+  stepper.prepare(c.state);
+  for (auto _ : st) {
+    stepper.step(c.state);
+    benchmark::DoNotOptimize(c.state.uz.data());
+  }
+  const double grains = double(c.model.free_grain_count());
+  st.counters["grain_steps/s"] = benchmark::Counter(grains * double(st.iterations()), benchmark::Counter::kIsRate);
+  st.counters["threads_used"] = stepper.last_team_size();
+  st.SetLabel(stepper.kernel_name());
+}
+
+// 1D chain, n = 5/2, a = 1e4, dt = 1e-3: /grains
+// a = 1e5 keeps the deepest overlap below r_c/2 for a million grains (a = 1e4 would not).
+std::vector<std::string> chain_keys(long grains) {
+  return {"column.grains=" + std::to_string(grains), grains > 100000 ? "physics.a=1e5" : "physics.a=1e4"};
+}
+
+void BM_Chain(benchmark::State& st) {
+  Column c = make_column(chain_keys(st.range(0)));
+  run_steps(st, c, {Method::Verlet, 1e-3, false, 32, 1});
+}
+BENCHMARK(BM_Chain)->Arg(1000)->Arg(10000)->Arg(100000)->Arg(1000000);
+
+// 1D chain on a team: /grains/threads
+void BM_ChainThreads(benchmark::State& st) {
+  Column c = make_column(chain_keys(st.range(0)));
+  run_steps(st, c, {Method::Verlet, 1e-3, false, 32, int(st.range(1))});
+}
+BENCHMARK(BM_ChainThreads)->Args({100000, 1})->Args({100000, 2})->Args({1000000, 1})->Args({1000000, 2})->UseRealTime()->MeasureProcessCPUTime();
+
+// 2D lattice, row kernel: /width/rows/threads
+void BM_Lattice(benchmark::State& st) {
+  Column c = make_column({"column.dimension=2", "column.width=" + std::to_string(st.range(0)),
+                          "column.grains=" + std::to_string(st.range(1))});
+  run_steps(st, c, {Method::Verlet, 1e-3, false, 32, int(st.range(2))});
+}
+BENCHMARK(BM_Lattice)->Args({8, 2000, 1})->Args({8, 10000, 1})->Args({32, 2000, 1})->Args({128, 500, 1});
+// Threads: wall-clock rates (CPU time of the calling thread would hide the helpers' work).
+BENCHMARK(BM_Lattice)->Args({8, 10000, 1})->Args({8, 10000, 2})->UseRealTime()->MeasureProcessCPUTime();
+
+// 2D lattice, general contact-list kernel (the reference; what the row kernel replaced): /width/rows
+void BM_LatticeContactList(benchmark::State& st) {
+  Column c = make_column({"column.dimension=2", "column.width=" + std::to_string(st.range(0)),
+                          "column.grains=" + std::to_string(st.range(1))});
+  StepConfig cfg{Method::Verlet, 1e-3, false, 32, 1};
+  cfg.force_contact_list = true;
+  run_steps(st, c, cfg);
+}
+BENCHMARK(BM_LatticeContactList)->Args({8, 2000});
+
+// Gear predictor–corrector on the default 1D chain and a 2D column.
+void BM_Gear3(benchmark::State& st) {
+  const int dim = int(st.range(0));
+  Column c = make_column({"column.dimension=" + std::to_string(dim), dim == 1 ? "column.grains=10000" : "column.grains=2000"});
+  run_steps(st, c, {Method::Gear3, 1e-3, false, 32, 1});
+}
+BENCHMARK(BM_Gear3)->Arg(1)->Arg(2);
+
+}  // namespace
+
+BENCHMARK_MAIN();
