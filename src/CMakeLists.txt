@@ -11,6 +11,10 @@ add_library(grainpulse_core STATIC
   stepper/dopri5.cpp
   stepper/mode_analysis.cpp
   stepper/stiffness_bound.cpp
+  stepper/chain_kernel.cpp
+  stepper/lattice_bonds.cpp
+  stepper/lattice_kernel.cpp
+  stepper/contact_list_kernel.cpp
   observers/pulse_tracker.cpp
   observers/energy.cpp
   observers/speed_profile.cpp
@@ -40,3 +44,11 @@ add_subdirectory(figures)   # the figure generator (PLplot), linked by the CLI
 
 # Studies (work–precision, error estimates): src/study/.
 add_subdirectory(study)
+
+# Step kernels: errno and FP-trap flags are never read, and dropping them lets
+# sqrt and the contact select vectorise. Neither changes a computed value.
+set_source_files_properties(stepper/chain_kernel.cpp stepper/lattice_kernel.cpp stepper/contact_list_kernel.cpp
+  PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(grainpulse_core PUBLIC OpenMP::OpenMP_CXX)
+endif()

@@ -214,6 +214,7 @@ Simulation::Simulation(const Scene& scene) : impl_(std::make_unique<Impl>()) {
   cfg.velocity_scale = scene.impulse.velocity;
   cfg.omega_ref = I.dt_choice.omega_max;
   cfg.gear_zero_start = scene.integrator.gear_zero_start;
+  cfg.threads = scene.run.threads;
   I.stepper = std::make_unique<Stepper>(I.model, cfg);
   I.stepper->prepare(I.state);
   I.tracker = std::make_unique<PulseTracker>(I.model, scene.analysis.track_window);

@@ -4,7 +4,14 @@
 // F(δ) n̂ − f0 n̂0, and gravity is balanced by the f0 terms, so a grain whose
 // neighbourhood is at rest feels exactly zero force. That keeps weak pulses at
 // full precision and lets the active region skip the resting column with a
-// bitwise-identical result (see advance_active_region()).
+// bitwise-identical result (see grow_active_region()).
+//
+// The force kernels live beside this file: chain_kernel (1D), lattice_kernel
+// (2D, using the lattice's rows and fixed neighbours) and contact_list_kernel
+// (any 2D topology; the reference the lattice kernel is tested against). With
+// threads > 1 a step is split by rows over a team; every grain's force sum is
+// formed in the same order either way, so results are bit-identical whatever
+// the number of threads.
 #pragma once
 
 #include <memory>
@@ -12,6 +19,8 @@
 
 #include "model/column.hpp"
 #include "scene/scene.hpp"
+#include "stepper/lattice_bonds.hpp"
+#include "stepper/lattice_kernel.hpp"
 
 namespace gp {
 
@@ -25,6 +34,12 @@ struct StepConfig {
   // Adaptive methods (dopri5): local error target and its scales (see stepper/dopri5.hpp).
   double tolerance = 1e-3, velocity_scale = 1.0, omega_ref = 1.0;
   bool gear_zero_start = false;  // gear3: jerk b = 0 at the start instead of da/dt (stepper/gear_start.hpp)
+  int threads = 1;             // threads per step (results do not depend on it)
+  // Grains per thread below which a step stays on one thread (start-up and join
+  // cost more than they save). Tests set it to 1 to exercise threads on small columns.
+  int min_grains_per_thread = 4096;
+  // 2D: use the general contact-list kernel even where the lattice kernel applies.
+  bool force_contact_list = false;
 };
 
 class Stepper {
@@ -44,17 +59,27 @@ class Stepper {
   const Dopri5Integrator* adaptive() const { return dopri_.get(); }  // null unless dopri5
   // Free grains actually integrated in the last step.
   long integrated_grains() const { return last_integrated_; }
+  // Threads the last step ran on (≤ config().threads).
+  int last_team_size() const { return last_team_; }
+  // Which 2D kernel runs ("lattice rows" or "contact list: <reason>"); "chain" in 1D.
+  std::string kernel_name() const;
 
  private:
   void grow_active_region(ColumnState& s);
   void verlet_step(ColumnState& s, int lo);
   void gear3_step(ColumnState& s, int lo);
+  int team_size(int lo) const;
+  bool use_lattice() const { return m_.dimension == 2 && bonds_.usable && !cfg_.force_contact_list; }
+  // Accelerations of rows [max(lo−1, 1) …) on one thread of a team (t of T).
+  void accelerations_part(ColumnState& s, int lo, int t, int T, bool kick);
 
   const ColumnModel& m_;
   StepConfig cfg_;
-  std::vector<double> df_;  // per-contact scratch (1D dynamic force)
-  std::vector<double> a_pred_z_, a_pred_x_;  // Gear: predicted accelerations
+  kernel::LatticeBonds bonds_;                  // 2D: the contacts by lattice slot
+  std::vector<kernel::LatticeScratch> scratch_;  // one per thread
+  std::vector<double> a_pred_z_, a_pred_x_;     // Gear: predicted accelerations
   long last_integrated_ = 0;
+  int last_team_ = 1;
   long long force_evals_ = 0;
   std::unique_ptr<Dopri5Integrator> dopri_;
 };
