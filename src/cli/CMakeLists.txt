@@ -1,5 +1,5 @@
 # The command-line program links the core and, when present, the renderer and UI.
-add_executable(grainpulse main.cpp run_command.cpp progress.cpp)
+add_executable(grainpulse main.cpp run_command.cpp progress.cpp resume.cpp preflight.cpp)
 target_link_libraries(grainpulse PRIVATE grainpulse_core)
 if(TARGET grainpulse_render)
   target_link_libraries(grainpulse PRIVATE grainpulse_render)

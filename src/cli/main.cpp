@@ -21,6 +21,8 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--movie", run.movie, "write an MP4 movie (shortcut for render.movie)");
   run_cmd->add_option("--frames", run.frames, "write PNG frames into this folder (shortcut for render.frames)");
   run_cmd->add_flag("--quiet", run.quiet, "print nothing on success");
+  run_cmd->add_option("--resume", run.resume_dir,
+                      "continue the interrupted (or killed) run in DIR from its newest checkpoint, to the same results");
 
   auto* keys_cmd = app.add_subcommand("keys", "list every scene key with its type, default and meaning");
   auto* scene_cmd = app.add_subcommand("scene", "print the embedded default scene (a starting point for your own)");

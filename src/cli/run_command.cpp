@@ -1,15 +1,23 @@
 #include "cli/run_command.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <memory>
+#include <optional>
+#include <unistd.h>
 
 #include <fmt/format.h>
 
+#include "cli/preflight.hpp"
 #include "cli/progress.hpp"
+#include "cli/resume.hpp"
+#include "run/checkpoint.hpp"
+#include "sinks/checkpoint_io.hpp"
 #include "run/simulation.hpp"
 #include "scene/scene.hpp"
 #include "sinks/atomic_file.hpp"
@@ -23,92 +31,237 @@
 
 namespace gp {
 
+namespace fs = std::filesystem;
+
 namespace {
 std::atomic<int> g_stop_signal{0};
-extern "C" void on_stop_signal(int sig) { g_stop_signal.store(sig); }
-}  // namespace
 
-void install_stop_handlers() {
+// First signal: ask the loop to stop at the next step boundary and save.
+// Second signal: the user insists — leave at once (run.h5 is not written, so
+// nothing half-written appears; the hidden temporary keeps the last checkpoint).
+extern "C" void on_stop_signal(int sig) {
+  if (g_stop_signal.exchange(sig) != 0) {
+    static const char msg[] = "\ngrainpulse: second signal, leaving without saving\n";
+    ssize_t ignored = ::write(STDERR_FILENO, msg, sizeof msg - 1);
+    (void)ignored;
+    ::_exit(128 + sig);
+  }
+}
+
+void install(int sig) {
   struct sigaction sa {};
   sa.sa_handler = on_stop_signal;
   sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
+  sigaction(sig, &sa, nullptr);
+}
+}  // namespace
+
+void install_stop_handlers() {
+  install(SIGINT);
+  install(SIGTERM);
+  // A closed ssh session sends SIGHUP: save like SIGTERM, unless the user ran
+  // us under nohup (SIGHUP ignored), which must stay ignored.
+  struct sigaction old {};
+  if (sigaction(SIGHUP, nullptr, &old) == 0 && old.sa_handler != SIG_IGN) install(SIGHUP);
+  // Past a file-size limit (ulimit -f) a write fails with EFBIG, which we report
+  // by name, instead of the default SIGXFSZ killing us without a word.
+  std::signal(SIGXFSZ, SIG_IGN);
 }
 bool stop_requested() { return g_stop_signal.load() != 0; }
 int stop_signal() { return g_stop_signal.load(); }
 
+namespace {
+
+// The scene the frame sinks see: a resumed run's movie and PNG frames go to new
+// names, so the interrupted run's (finished, playable) movie is kept.
+[[maybe_unused]] Scene scene_for_frame_sinks(Scene s, std::int64_t resumed_from_step) {
+  if (resumed_from_step < 0) return s;
+  const std::string tag = fmt::format("resumed-{}", resumed_from_step);
+  if (!s.render.movie.empty()) {
+    fs::path m(s.render.movie);
+    s.render.movie = (m.parent_path() / (m.stem().string() + "." + tag + m.extension().string())).string();
+  }
+  if (!s.render.frames.empty()) s.render.frames = (fs::path(s.render.frames) / tag).string();
+  return s;
+}
+
+// Steps per advance() call: as many as take ~50 ms, so a stop request is
+// honoured promptly whatever the column size. Chunking never changes results.
+class ChunkSizer {
+ public:
+  std::int64_t next() const { return steps_; }
+  void took(std::int64_t steps, double seconds) {
+    if (steps < steps_ || seconds <= 0) return;
+    const double want = double(steps) * 0.05 / seconds;
+    steps_ = std::clamp<std::int64_t>(std::int64_t(want), 1, 2000);
+  }
+
+ private:
+  std::int64_t steps_ = 16;
+};
+
+// What a run starts from: a scene (fresh run) or a checkpoint (--resume).
+struct RunStart {
+  Scene scene;
+  fs::path out;
+  std::optional<ResumePoint> resume;
+  std::int64_t resumed_from() const { return resume ? resume->checkpoint.checkpoint.state.step : -1; }
+};
+
+// Everything that can be refused is refused here, before any work.
+RunStart prepare(const RunOptions& opt) {
+  RunStart r;
+  if (!opt.resume_dir.empty()) {
+    if (!opt.scene_path.empty() || !opt.overrides.empty() || !opt.movie.empty() || !opt.frames.empty())
+      throw std::runtime_error("--resume continues the stored scene unchanged: drop the scene file, --set, --movie and --frames");
+    r.out = opt.resume_dir;
+    r.resume = find_resume_point(r.out);
+    r.scene = r.resume->scene;
+  } else {
+    std::vector<std::string> overrides = opt.overrides;
+    if (!opt.movie.empty()) overrides.push_back("render.movie=\"" + opt.movie + "\"");
+    if (!opt.frames.empty()) overrides.push_back("render.frames=\"" + opt.frames + "\"");
+    r.scene = load_scene(opt.scene_path, overrides);  // throws SceneError
+    r.out = opt.out_dir;
+  }
+  ensure_writable_dir(r.out);
+  const fs::path stale = checkpoint_file_for(r.out / "run.h5");
+  std::error_code ec;
+  if (!r.resume && fs::exists(stale, ec)) {
+    // A fresh run replaces whatever ran here before, its checkpoint included.
+    std::fprintf(stderr, "grainpulse: note: replacing %s, left by an earlier run that did not finish "
+                         "(`grainpulse run --resume %s` would have continued it)\n", stale.c_str(), r.out.c_str());
+    fs::remove(stale, ec);
+  }
+  return r;
+}
+
+std::vector<std::unique_ptr<FrameSink>> frame_sinks(const RunStart& r) {
+#ifdef GRAINPULSE_HAVE_RENDER
+  return make_frame_sinks(scene_for_frame_sinks(r.scene, r.resumed_from()));
+#else
+  if (!r.scene.render.movie.empty() || !r.scene.render.frames.empty())
+    throw std::runtime_error("this build has no renderer (render.movie / render.frames need it)");
+  return {};
+#endif
+}
+
+}  // namespace
+
 int run_command(const RunOptions& opt) {
-  namespace fs = std::filesystem;
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
 
-  std::vector<std::string> overrides = opt.overrides;
-  if (!opt.movie.empty()) overrides.push_back("render.movie=\"" + opt.movie + "\"");
-  if (!opt.frames.empty()) overrides.push_back("render.frames=\"" + opt.frames + "\"");
-  Scene scene = load_scene(opt.scene_path, overrides);  // throws SceneError before any work
-  const fs::path out(opt.out_dir);
-  ensure_writable_dir(out);
-
+  RunStart start = prepare(opt);
+  const Scene& scene = start.scene;
+  const fs::path& out = start.out;
+  std::vector<std::unique_ptr<FrameSink>> sinks = frame_sinks(start);
   Simulation sim(scene);
-  H5mdWriter h5(out / "run.h5");
-  h5.write_static(sim);
+  if (start.resume) sim.restore(start.resume->checkpoint.checkpoint);
 
-  std::vector<std::unique_ptr<FrameSink>> sinks;
-#ifdef GRAINPULSE_HAVE_RENDER
-  sinks = make_frame_sinks(scene);
-#else
-  if (!scene.render.movie.empty() || !scene.render.frames.empty())
-    throw std::runtime_error("this build has no renderer (render.movie / render.frames need it)");
-#endif
-  const bool want_frames = !sinks.empty() || scene.render.snapshots;
+  const double dt = sim.time_step().dt;
   const double frame_dt = scene.render.every > 0 ? scene.render.every : sim.expected_duration() / 300.0;
-  const std::int64_t frame_steps = std::max<std::int64_t>(1, std::llround(frame_dt / sim.time_step().dt));
+  const std::int64_t frame_steps = std::max<std::int64_t>(1, std::llround(frame_dt / dt));
+  const std::int64_t checkpoint_steps =
+      scene.run.checkpoint_every > 0 ? std::max<std::int64_t>(1, std::llround(scene.run.checkpoint_every / dt)) : 0;
+  const std::int64_t expected_frames = scene.render.snapshots ? std::int64_t(sim.expected_duration() / frame_dt) + 2 : 0;
+  require_free_space(out, min_run_file_bytes(sim, expected_frames));
 
-  auto emit_frame = [&] {
-    if (!want_frames) return;
-    h5.append_snapshot(sim);
-    if (!sinks.empty()) {
-      ColumnSnapshot snap = sim.snapshot();
-      for (auto& s : sinks) s->on_frame(snap);
-    }
-  };
-
-  ProgressBar bar(!opt.quiet && stdout_is_terminal());
+  H5mdWriter h5(out / "run.h5");
+  const fs::path checkpoint_file = checkpoint_file_for(out / "run.h5");
   std::string status = "completed";
-  emit_frame();
+  nlohmann::json summary;
   try {
-    while (!sim.finished()) {
-      if (stop_requested()) {
-        sim.mark_interrupted();
-        break;
+    h5.write_static(sim);
+    if (start.resume && start.resume->frames) {
+      // The frames the interrupted run stored are part of this run's results.
+      for (std::int64_t i = 0; i < start.resume->checkpoint.snapshot_frames; ++i) {
+        const SnapshotFrame f = start.resume->frames->snapshot(i);
+        h5.append_snapshot_frame(f.step, f.time, f.position, f.velocity);
       }
-      const std::int64_t until_frame = frame_steps - sim.state().step % frame_steps;
-      sim.advance(std::min<std::int64_t>(until_frame, 2000));
-      if (sim.state().step % frame_steps == 0) emit_frame();
-      bar.update(sim.front_depth() / scene.run.until_depth,
-                 fmt::format("depth {:.0f}/{:.0f}  t = {:.2f}", sim.front_depth(), scene.run.until_depth, sim.state().time));
+      start.resume->frames.reset();
     }
-  } catch (const NumericalFailure& e) {
-    status = "failed";
+    if (start.resume && start.resume->frames_lost > 0)
+      std::fprintf(stderr, "grainpulse: warning: the %lld snapshot frames before step %lld died with the earlier run's file; "
+                           "run.h5 will start its snapshots there\n",
+                   (long long)start.resume->frames_lost, (long long)start.resumed_from());
+
+    auto emit_frame = [&] {
+      if (scene.render.snapshots) h5.append_snapshot(sim);
+      if (!sinks.empty()) {
+        ColumnSnapshot snap = sim.snapshot();
+        for (auto& s : sinks) s->on_frame(snap);
+      }
+    };
+    auto steps_to_next = [&](std::int64_t every) { return every > 0 ? every - sim.state().step % every : INT64_MAX; };
+
+    ProgressBar bar(!opt.quiet && stdout_is_terminal());
+    if (!start.resume) emit_frame();  // a resumed run's earlier frames were copied above
+    ChunkSizer chunk;
+    try {
+      while (!sim.finished()) {
+        if (stop_requested()) {
+          sim.mark_interrupted();
+          break;
+        }
+        const std::int64_t n = std::min({steps_to_next(frame_steps), steps_to_next(checkpoint_steps), chunk.next()});
+        const auto c0 = Clock::now();
+        const std::int64_t taken = sim.advance(n);
+        chunk.took(taken, std::chrono::duration<double>(Clock::now() - c0).count());
+        if (taken == 0) continue;  // the run ended exactly at a boundary already handled
+        if (sim.state().step % frame_steps == 0) emit_frame();
+        if (checkpoint_steps > 0 && sim.state().step % checkpoint_steps == 0 && !sim.finished()) {
+          h5.flush();  // snapshot frames so far reach the disk before the checkpoint that counts them
+          write_checkpoint_file(checkpoint_file, scene, sim.checkpoint(), h5.snapshot_frames());
+        }
+        bar.update(sim.front_depth() / scene.run.until_depth,
+                   fmt::format("depth {:.0f}/{:.0f}  t = {:.2f}", sim.front_depth(), scene.run.until_depth, sim.state().time));
+      }
+    } catch (const NumericalFailure&) {
+      status = "failed";
+    }
+    bar.done();
+    if (sim.status() == RunStatus::Interrupted) status = "interrupted";
+    std::vector<FrameSinkReport> reports;
+    for (auto& s : sinks) {
+      s->finish();
+      reports.push_back(s->report());
+    }
+    const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+    summary = make_summary(sim, status, wall, reports);
+    summary["state_hash"] = fmt::format("{:016x}", state_hash(sim.state()));
+    if (start.resume) {
+      summary["resumed_from_step"] = start.resumed_from();
+      if (start.resume->frames_lost > 0) summary["snapshot_frames_lost"] = start.resume->frames_lost;
+    }
+    if (status == "interrupted") {
+      summary["interrupted_by"] = strsignal(stop_signal());
+      summary["resume_with"] = fmt::format("grainpulse run --resume {}", out.string());
+    }
+    h5.close(sim, status, summary.dump());
+  } catch (const std::runtime_error& e) {
+    // An output error (full disk, ...) after a checkpoint: say how to continue.
+    std::error_code ec;
+    if (!fs::exists(checkpoint_file, ec)) throw;
+    throw std::runtime_error(fmt::format("{}\n  the last checkpoint is kept in {}; once the cause is fixed: grainpulse run --resume {}",
+                                         e.what(), checkpoint_file.string(), out.string()));
   }
-  bar.done();
-  if (sim.status() == RunStatus::Interrupted) status = "interrupted";
-  std::vector<FrameSinkReport> reports;
-  for (auto& s : sinks) {
-    s->finish();
-    reports.push_back(s->report());
-  }
-  const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
-  nlohmann::json summary = make_summary(sim, status, wall, reports);
-  h5.close(sim, status, summary.dump());
   write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
+  {
+    std::error_code ec;
+    fs::remove(checkpoint_file, ec);  // run.h5 is in place: it supersedes any periodic checkpoint
+  }
+  if (start.resume) finish_resume(*start.resume);
   if (!opt.quiet) std::fputs(human_summary(summary).c_str(), stdout);
   if (status == "failed") {
     std::fprintf(stderr, "grainpulse: run failed: %s\n", sim.failure_reason().c_str());
     return 3;
   }
-  if (status == "interrupted") return stop_signal() == SIGTERM ? 143 : 130;
+  if (status == "interrupted") {
+    std::fprintf(stderr, "grainpulse: interrupted at step %lld (t = %.6g); run.h5 holds a checkpoint: grainpulse run --resume %s\n",
+                 (long long)sim.state().step, sim.state().time, out.c_str());
+    return 128 + stop_signal();
+  }
   return 0;
 }
 

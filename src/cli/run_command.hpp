@@ -12,12 +12,15 @@ struct RunOptions {
   std::string out_dir = "out";
   std::string movie, frames;           // shortcuts for render.movie / render.frames
   bool quiet = false;
+  std::string resume_dir;              // --resume DIR: continue the run in DIR from its newest checkpoint
 };
 
-// Returns the process exit code: 0 completed, 3 numerical failure, 130/143 interrupted by SIGINT/SIGTERM.
+// Returns the process exit code: 0 completed, 3 numerical failure, 128 + signal when interrupted
+// (130 SIGINT, 143 SIGTERM, 129 SIGHUP). Throws SceneError / std::runtime_error for refused input.
 int run_command(const RunOptions& opt);
 
-// Installs SIGINT/SIGTERM handlers that ask running loops to stop at the next step boundary.
+// Installs SIGINT/SIGTERM/SIGHUP handlers that ask running loops to stop at the next step
+// boundary; a second signal exits at once.
 void install_stop_handlers();
 bool stop_requested();
 int stop_signal();

@@ -7,6 +7,7 @@
 // staircase of integer rows into a smooth track for the derivative.
 #pragma once
 
+#include <utility>
 #include <vector>
 
 #include "model/column.hpp"
@@ -20,6 +21,11 @@ class PulseTracker {
   FrontSample sample(const ColumnState& s);
   const std::vector<FrontSample>& track() const { return track_; }
   double deepest() const { return deepest_; }  // deepest front depth seen so far
+  int front_row() const { return front_row_; }  // centre of the next search window
+  // Continues from a checkpoint (run/checkpoint.hpp).
+  void restore(std::vector<FrontSample> track, int front_row, double deepest) {
+    track_ = std::move(track), front_row_ = front_row, deepest_ = deepest;
+  }
 
  private:
   double row_speed2(const ColumnState& s, int row) const;

@@ -15,6 +15,7 @@
 #include "observers/energy.hpp"
 #include "observers/pulse_tracker.hpp"
 #include "observers/speed_profile.hpp"
+#include "run/checkpoint.hpp"
 #include "run/time_step.hpp"
 #include "stepper/stepper.hpp"
 
@@ -268,6 +269,34 @@ PowerLawFit Simulation::fit() const {
   std::vector<double> z = log_spaced_depths(a.fit_from, hi, 16), c;
   for (double zz : z) c.push_back(local_speed(impl_->tracker->track(), zz, a.window));
   return fit_power_law(z, c);
+}
+
+Checkpoint Simulation::checkpoint() const {
+  const Impl& I = *impl_;
+  Checkpoint c;
+  c.state = I.state;
+  c.front_track = I.tracker->track();
+  c.front_row = I.tracker->front_row();
+  c.deepest = I.tracker->deepest();
+  c.energies = I.energies;
+  c.stats = I.stats;
+  c.model_hash = model_hash(I.model, I.dt_choice.dt);
+  c.state_hash = state_hash(c.state);
+  c.observer_hash = observer_hash(c.front_track, c.energies);
+  return c;
+}
+
+void Simulation::restore(const Checkpoint& c) {
+  Impl& I = *impl_;
+  check_checkpoint_fits(c, I.model, I.dt_choice.dt, I.scene.integrator.method);
+  I.state = c.state;
+  I.tracker->restore(c.front_track, c.front_row, c.deepest);
+  I.energies = c.energies;
+  // Costs keep accumulating across the interruption; the build cost is this process's.
+  const double build = I.stats.wall_build_s;
+  I.stats = c.stats;
+  I.stats.wall_build_s = build;
+  I.status = RunStatus::Running;  // advance() completes it, exactly as an uninterrupted run would
 }
 
 ColumnSnapshot Simulation::snapshot() const {

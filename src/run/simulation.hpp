@@ -17,6 +17,8 @@
 
 namespace gp {
 
+struct Checkpoint;
+
 struct FrontSample {
   std::int64_t step;
   double time;
@@ -113,6 +115,12 @@ class Simulation {
   double predicted_slope() const;      // [1 − 1/(n−1)]/2
   SimulationStats stats() const;
   std::string failure_reason() const;
+
+  // Checkpoint / resume (run/checkpoint.hpp): a copy of everything the run
+  // needs to continue, and continuing from one. restore() throws
+  // std::runtime_error if the checkpoint does not fit this scene's column.
+  Checkpoint checkpoint() const;
+  void restore(const Checkpoint& c);
 
  private:
   struct Impl;

@@ -5,9 +5,11 @@
 // docs and setter; parsing walks the TOML tree and dispatches leaves to it, so
 // unknown keys, wrong types and out-of-range values are caught in one place.
 #include "scene/scene.hpp"
+#include "scene/utf8.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -371,6 +373,26 @@ double compaction_limit_overlap(const Scene& s) {
   return std::pow(per_contact / (s.physics.a * s.physics.n), 1.0 / (s.physics.n - 1.0));
 }
 
+// Voids are placed "semirandomly", one grain removed every i rows (i ≥ 1), so
+// a W-wide column holds at most ε = 1/W; and the rows must be enough for one.
+void validate_void_density(const Scene& s, const Origin& o) {
+  const auto& c = s.column;
+  const int free_rows = c.grains - 1;  // the bottom row is fixed
+  if (s.defects.void_fraction > 0) {
+    const double most = 1.0 / c.width;
+    require(s.defects.void_fraction <= most, o, "defects.void_fraction",
+            fmt::format("{} is more than a {}-wide column holds: one void per row at most, ε ≤ 1/W = {:.4g}",
+                        s.defects.void_fraction, c.width, most));
+    require(s.defects.void_fraction * c.width * free_rows >= 1.0, o, "defects.void_fraction",
+            fmt::format("{} of {} free grains is less than one void; raise it or column.grains", s.defects.void_fraction,
+                        c.width * free_rows));
+  }
+  if (s.defects.void_every_rows > 0)
+    require(s.defects.void_every_rows <= free_rows, o, "defects.void_every_rows",
+            fmt::format("one void every {} rows places none in a column of {} free rows", s.defects.void_every_rows,
+                        free_rows));
+}
+
 void validate(Scene& s) {
   Origin o{s.source_name};
   auto& c = s.column;
@@ -395,6 +417,7 @@ void validate(Scene& s) {
   }
   require(!(s.defects.void_fraction > 0 && s.defects.void_every_rows > 0), o, "defects.void_every_rows",
           "give either defects.void_fraction or defects.void_every_rows, not both");
+  if (c.dimension == 2) validate_void_density(s, o);
   if (!s.render.movie.empty())
     require(s.render.width % 2 == 0 && s.render.height % 2 == 0, o, "render.size",
             fmt::format("MP4 (yuv420p) needs even width and height (got {}x{})", s.render.width, s.render.height));
@@ -436,6 +459,9 @@ fit_to = 8000
 Scene parse_scene(const std::string& text, const std::string& source_name, const std::vector<std::string>& overrides) {
   Scene s;
   s.source_name = source_name;
+  if (auto bad = find_invalid_utf8(text))
+    throw SceneError(fmt::format("{}:{}: not valid UTF-8 (byte 0x{:02x} at column {}); TOML files must be UTF-8",
+                                 source_name, bad->line, bad->byte, bad->column));
   toml::value root;
   try {
     std::istringstream ss(text);
@@ -454,6 +480,7 @@ Scene parse_scene(const std::string& text, const std::string& source_name, const
     std::string key = ov.substr(0, eq), value = ov.substr(eq + 1);
     key.erase(0, key.find_first_not_of(" \t"));
     key.erase(key.find_last_not_of(" \t") + 1);
+    if (find_invalid_utf8(ov)) throw SceneError(fmt::format("--set '{}': not valid UTF-8", ov));
     Origin o{fmt::format("--set {}", ov)};
     const KeyDef* def = find_key(key);
     if (!def) fail(o, key, "unknown key" + did_you_mean(key) + "; `grainpulse keys` lists them all");
@@ -466,6 +493,9 @@ Scene parse_scene(const std::string& text, const std::string& source_name, const
 
 Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
   if (path.empty()) return parse_scene(default_scene_text(), "<default scene>", overrides);
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))  // an ifstream "opens" a folder and reads nothing
+    throw SceneError(fmt::format("{}: cannot read scene file: it is a folder", path));
   std::ifstream in(path, std::ios::binary);
   if (!in) throw SceneError(fmt::format("{}: cannot read scene file: {}", path, std::strerror(errno)));
   std::stringstream ss;
@@ -484,11 +514,17 @@ const std::vector<SceneKeyInfo>& scene_keys() {
 }
 
 std::string scene_to_toml(const Scene& s) {
+  // A TOML basic string: quotes, backslashes and control characters escaped
+  // (a raw control character would make the canonical scene unreadable).
   auto q = [](const std::string& x) {
     std::string out = "\"";
     for (char ch : x) {
-      if (ch == '"' || ch == '\\') out += '\\';
-      out += ch;
+      const auto u = static_cast<unsigned char>(ch);
+      if (ch == '"' || ch == '\\') out += '\\', out += ch;
+      else if (ch == '\n') out += "\\n";
+      else if (ch == '\t') out += "\\t";
+      else if (u < 0x20 || u == 0x7F) out += fmt::format("\\u{:04X}", unsigned(u));
+      else out += ch;
     }
     return out + "\"";
   };

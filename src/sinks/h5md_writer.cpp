@@ -6,19 +6,25 @@
 #include <fmt/format.h>
 #include <hdf5.h>
 
+#include "model/column.hpp"
+#include "run/checkpoint.hpp"
 #include "run/simulation.hpp"
 #include "sinks/atomic_file.hpp"
+#include "sinks/checkpoint_io.hpp"
+#include "sinks/h5_util.hpp"
 
 namespace gp {
 
 namespace {
 
+// Failures carry HDF5's reason (e.g. "No space left on device"); the public
+// methods prefix the file's path.
 void check(herr_t rc, const std::string& what) {
-  if (rc < 0) throw std::runtime_error("HDF5: " + what + " failed");
+  if (rc < 0) throw std::runtime_error(what + " failed: " + h5::error_detail());
 }
 
 hid_t checked(hid_t id, const std::string& what) {
-  if (id < 0) throw std::runtime_error("HDF5: " + what + " failed");
+  if (id < 0) throw std::runtime_error(what + " failed: " + h5::error_detail());
   return id;
 }
 
@@ -167,6 +173,16 @@ struct H5mdWriter::Impl {
   hid_t file = -1;
   SnapshotElement position, velocity;
   bool snapshots_open = false;
+
+  // Runs f, naming this file in any error.
+  template <class F>
+  void guarded(F&& f) {
+    try {
+      f();
+    } catch (const std::exception& e) {
+      throw std::runtime_error(fmt::format("{}: {}", final_path.string(), e.what()));
+    }
+  }
 };
 
 H5mdWriter::H5mdWriter(const std::filesystem::path& final_path) : impl_(std::make_unique<Impl>()) {
@@ -174,7 +190,25 @@ H5mdWriter::H5mdWriter(const std::filesystem::path& final_path) : impl_(std::mak
   impl_->final_path = final_path;
   impl_->tmp_path = temp_path_for(final_path);
   impl_->file = H5Fcreate(impl_->tmp_path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (impl_->file < 0) throw std::runtime_error(fmt::format("{}: cannot create HDF5 file", impl_->tmp_path.string()));
+  if (impl_->file < 0)
+    throw std::runtime_error(fmt::format("{}: cannot create HDF5 file: {}", impl_->tmp_path.string(), h5::error_detail()));
+}
+
+const std::filesystem::path& H5mdWriter::temp_path() const { return impl_->tmp_path; }
+
+std::int64_t H5mdWriter::snapshot_frames() const { return std::int64_t(impl_->position.frames); }
+
+void H5mdWriter::flush() {
+  impl_->guarded([&] { check(H5Fflush(impl_->file, H5F_SCOPE_GLOBAL), "flush"); });
+}
+
+void H5mdWriter::append_snapshot_frame(std::int64_t step, double time, const std::vector<double>& position,
+                                       const std::vector<double>& velocity) {
+  if (!impl_->snapshots_open) return;
+  impl_->guarded([&] {
+    impl_->position.append(step, time, position);
+    impl_->velocity.append(step, time, velocity);
+  });
 }
 
 H5mdWriter::~H5mdWriter() {
@@ -188,6 +222,10 @@ H5mdWriter::~H5mdWriter() {
 }
 
 void H5mdWriter::write_static(const Simulation& sim) {
+  impl_->guarded([&] { write_static_impl(sim); });
+}
+
+void H5mdWriter::write_static_impl(const Simulation& sim) {
   const hid_t f = impl_->file;
   const auto& m = sim.model();
   {
@@ -260,12 +298,17 @@ void H5mdWriter::append_snapshot(const Simulation& sim) {
       vel[i] = s.vz[i];
     }
   }
-  impl_->position.append(s.step, s.time, pos);
-  impl_->velocity.append(s.step, s.time, vel);
+  append_snapshot_frame(s.step, s.time, pos, vel);
 }
 
 void H5mdWriter::close(const Simulation& sim, const std::string& status, const std::string& summary_json) {
+  impl_->guarded([&] { close_impl(sim, status, summary_json); });
+}
+
+void H5mdWriter::close_impl(const Simulation& sim, const std::string& status, const std::string& summary_json) {
   const hid_t f = impl_->file;
+  // An interrupted run ends on a checkpoint of exactly where it stopped: `--resume` loses nothing.
+  if (status == "interrupted") write_checkpoint_group(f, sim.checkpoint(), snapshot_frames());
   {
     const auto& tr = sim.front_track();
     std::vector<std::int64_t> step;
@@ -325,6 +368,8 @@ void H5mdWriter::close(const Simulation& sim, const std::string& status, const s
     Handle root(H5Gopen2(f, "/", H5P_DEFAULT), H5Gclose);
     attr_string(root, "status", status);
     attr_ints(root, "interrupted", {status == "interrupted" ? 1 : 0});
+    // Equal hashes ⇔ bit-identical final states (tests/reliability compare runs by it).
+    h5::write_attr(root, "state_hash", std::uint64_t(state_hash(sim.state())));
     Handle params = group(f, "parameters");
     attr_string(params, "summary", summary_json);
   }

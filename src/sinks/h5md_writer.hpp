@@ -11,6 +11,8 @@
 //   /observables/energy/{kinetic,contact,gravitational,total,sideways_kinetic}  step/time/value
 //   /observables/c_of_z/{depth,c,c0,arrival}              time-independent
 //   /observables/arrival_time                              [deepest+1] arrival at each depth
+//   /checkpoint/...                 interrupted runs: the state to resume from (sinks/checkpoint_io.hpp)
+//   /  attrs status, interrupted, state_hash (FNV-1a of the final state's bits)
 //
 // The file is written under a temporary name and renamed by close(), so a
 // run.h5 that exists is always complete; status says completed/interrupted/failed.
@@ -20,6 +22,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace gp {
 
@@ -37,10 +40,20 @@ class H5mdWriter {
   void write_static(const Simulation& sim);
   // Appends a position/velocity snapshot (time-dependent H5MD elements).
   void append_snapshot(const Simulation& sim);
-  // Observables and status; then close and rename into place.
+  // Appends a snapshot frame read back from an earlier file (resume).
+  void append_snapshot_frame(std::int64_t step, double time, const std::vector<double>& position,
+                             const std::vector<double>& velocity);
+  std::int64_t snapshot_frames() const;
+  // Writes everything so far to disk (snapshot frames survive a kill up to here).
+  void flush();
+  // Observables and status (an interrupted run also gets a final checkpoint);
+  // then close and rename into place.
   void close(const Simulation& sim, const std::string& status, const std::string& summary_json);
+  const std::filesystem::path& temp_path() const;
 
  private:
+  void write_static_impl(const Simulation& sim);
+  void close_impl(const Simulation& sim, const std::string& status, const std::string& summary_json);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

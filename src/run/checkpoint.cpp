@@ -1,0 +1,66 @@
+#include "run/checkpoint.hpp"
+
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace gp {
+
+namespace {
+
+struct Fnv {
+  std::uint64_t h = 1469598103934665603ull;
+  void bytes(const void* p, std::size_t n) {
+    const auto* b = static_cast<const unsigned char*>(p);
+    for (std::size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 1099511628211ull;
+  }
+  template <class T>
+  void value(const T& x) { bytes(&x, sizeof x); }
+  template <class T>
+  void vec(const std::vector<T>& v) {
+    value(std::uint64_t(v.size()));
+    if (!v.empty()) bytes(v.data(), v.size() * sizeof(T));
+  }
+};
+
+}  // namespace
+
+std::uint64_t model_hash(const ColumnModel& m, double dt) {
+  Fnv f;
+  f.value(m.dimension), f.value(m.width), f.value(m.rows), f.value(dt);
+  f.vec(m.mass), f.vec(m.present), f.vec(m.x0), f.vec(m.z0), f.vec(m.delta0), f.vec(m.f0), f.vec(m.residual_fz);
+  return f.h;
+}
+
+std::uint64_t observer_hash(const std::vector<FrontSample>& track, const std::vector<EnergySample>& energies) {
+  Fnv f;
+  f.value(std::uint64_t(track.size()));
+  for (const auto& s : track) f.value(s.step), f.value(s.time), f.value(s.depth), f.value(s.row), f.value(s.speed);
+  f.value(std::uint64_t(energies.size()));
+  for (const auto& e : energies)
+    f.value(e.step), f.value(e.time), f.value(e.kinetic), f.value(e.contact), f.value(e.gravitational), f.value(e.total),
+        f.value(e.sideways_kinetic);
+  return f.h;
+}
+
+void check_checkpoint_fits(const Checkpoint& c, const ColumnModel& m, double dt, Method method) {
+  if (c.model_hash != model_hash(m, dt))
+    throw std::runtime_error(
+        "the column this grainpulse builds from the stored scene differs from the checkpoint's "
+        "(another version or build of grainpulse?): it cannot continue bit-identically");
+  const std::size_t N = m.grain_count();
+  const auto& s = c.state;
+  const bool two_d = m.dimension == 2, gear = method == Method::Gear3;
+  auto sized = [&](const std::vector<double>& v, bool wanted) { return v.size() == (wanted ? N : 0); };
+  if (!sized(s.uz, true) || !sized(s.vz, true) || !sized(s.az, true) || !sized(s.ux, two_d) || !sized(s.vx, two_d) ||
+      !sized(s.ax, two_d) || !sized(s.bz, gear) || !sized(s.bx, gear && two_d))
+    throw std::runtime_error(fmt::format("checkpoint arrays do not match the column ({} grains)", N));
+  if (s.active_from < 1 || s.active_from >= m.rows || c.front_row < 0 || c.front_row >= m.rows)
+    throw std::runtime_error("checkpoint rows lie outside the column");
+  if (state_hash(s) != c.state_hash)
+    throw std::runtime_error("checkpoint state does not match its stored hash (torn or corrupt write)");
+  if (observer_hash(c.front_track, c.energies) != c.observer_hash)
+    throw std::runtime_error("checkpoint front track / energies do not match their stored hash (torn or corrupt write)");
+}
+
+}  // namespace gp

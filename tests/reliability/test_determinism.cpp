@@ -1,0 +1,145 @@
+// Determinism: the same scene and seed give bit-identical trajectories and
+// run.h5 datasets — in one process, across processes, across thread counts
+// (when the scene has run.threads) and across a checkpoint/restore. Compared,
+// as in Box2D's determinism test, by hashes of the state's bits.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "child_process.hpp"
+#include "h5_compare.hpp"
+#include "run/checkpoint.hpp"
+#include "run/simulation.hpp"
+#include "scene/scene.hpp"
+#include "scenes.hpp"
+#include "sinks/checkpoint_io.hpp"
+
+using namespace gp;
+using namespace gp::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+Scene scene_with(std::vector<std::string> sets) { return parse_scene(default_scene_text(), "<test>", sets); }
+
+// 2D lattice with Gear3: the most state (u, v, a, b in x and z).
+const std::vector<std::string> kSmall2D = {"column.dimension=2", "column.width=8",  "column.grains=300",
+                                           "run.until_depth=250", "analysis.fit_from=20", "analysis.fit_to=200",
+                                           "integrator.method=gear3"};
+
+// The thread counts to compare: run.threads exists once the performance work
+// lands; until then the same single-threaded run twice.
+std::vector<int> thread_counts() {
+  const auto& keys = scene_keys();
+  const bool threaded = std::any_of(keys.begin(), keys.end(), [](const SceneKeyInfo& k) { return k.key == "run.threads"; });
+  return threaded ? std::vector<int>{1, 2, 4} : std::vector<int>{1, 1};
+}
+
+std::vector<std::string> with_threads(std::vector<std::string> sets, int threads) {
+  const auto& keys = scene_keys();
+  if (std::any_of(keys.begin(), keys.end(), [](const SceneKeyInfo& k) { return k.key == "run.threads"; }))
+    sets.push_back("run.threads=" + std::to_string(threads));
+  return sets;
+}
+
+// State hash after every chunk of `chunk` steps, to the end.
+std::vector<std::uint64_t> hash_trace(const Scene& s, std::int64_t chunk) {
+  Simulation sim(s);
+  std::vector<std::uint64_t> h{state_hash(sim.state())};
+  while (!sim.finished()) {
+    sim.advance(chunk);
+    h.push_back(state_hash(sim.state()));
+  }
+  return h;
+}
+
+}  // namespace
+
+TEST_CASE("The same scene gives bit-identical state hashes step by step, whatever the thread count") {
+  const auto threads = thread_counts();
+  for (const auto& sets : {kSmall2D, std::vector<std::string>(kChain1D)}) {
+    const auto reference = hash_trace(scene_with(with_threads(sets, threads[0])), 500);
+    REQUIRE(reference.size() > 10);
+    for (std::size_t k = 1; k < threads.size(); ++k) {
+      INFO("threads = " << threads[k]);
+      CHECK(hash_trace(scene_with(with_threads(sets, threads[k])), 500) == reference);
+    }
+  }
+}
+
+TEST_CASE("How a run is split into advance() calls does not change a bit") {
+  const Scene s = scene_with(kSmall2D);
+  Simulation a(s), b(s);
+  while (!a.finished()) a.advance(1000000);
+  std::int64_t n = 1;
+  while (!b.finished()) b.advance(n), n = n % 97 + 1;  // ragged chunks
+  CHECK(a.state().step == b.state().step);
+  CHECK(state_hash(a.state()) == state_hash(b.state()));
+}
+
+TEST_CASE("Checkpoint and restore in memory continue the exact trajectory, with the observers' memory") {
+  for (const auto& sets : {kSmall2D, std::vector<std::string>{"column.grains=1500", "run.until_depth=1400", "analysis.fit_to=1000"}}) {
+    const Scene s = scene_with(sets);
+    Simulation whole(s);
+    while (!whole.finished()) whole.advance(1000000);
+
+    Simulation first(s);
+    first.advance(whole.state().step / 3);
+    Checkpoint c = first.checkpoint();
+    Simulation second(s);
+    second.restore(c);
+    while (!second.finished()) second.advance(1000000);
+
+    CHECK(state_hash(second.state()) == state_hash(whole.state()));
+    CHECK(second.front_track().size() == whole.front_track().size());
+    CHECK(observer_hash(second.front_track(), second.energies()) == observer_hash(whole.front_track(), whole.energies()));
+    CHECK(second.fit().slope == whole.fit().slope);
+    CHECK(second.stats().grain_steps == whole.stats().grain_steps);
+    CHECK(second.stats().energy_drift_max == whole.stats().energy_drift_max);
+  }
+}
+
+TEST_CASE("A checkpoint read back from its file restores the same trajectory") {
+  const Scene s = scene_with(kSmall2D);
+  Simulation whole(s);
+  while (!whole.finished()) whole.advance(1000000);
+
+  const fs::path file = fresh_dir("ckpt_h5") / ".checkpoint.h5";
+  Simulation first(s);
+  first.advance(whole.state().step / 2);
+  write_checkpoint_file(file, s, first.checkpoint(), 0);
+  CheckpointFile stored = read_checkpoint_file(file);
+  CHECK(stored.scene_toml == scene_to_toml(s));
+  Simulation second(parse_scene(stored.scene_toml, stored.scene_name));
+  second.restore(stored.checkpoint.checkpoint);
+  while (!second.finished()) second.advance(1000000);
+  CHECK(state_hash(second.state()) == state_hash(whole.state()));
+}
+
+TEST_CASE("Two processes running the same scene write bit-identical run.h5 datasets") {
+  const auto threads = thread_counts();
+  const fs::path a = fresh_dir("det_a"), b = fresh_dir("det_b");
+  auto sets = kLattice2D;
+  REQUIRE(run_child({with_sets({"run", "--quiet", "--out", a.string()}, with_threads(sets, threads.front()))}).code == 0);
+  REQUIRE(run_child({with_sets({"run", "--quiet", "--out", b.string()}, with_threads(sets, threads.back()))}).code == 0);
+  CHECK(stored_state_hash(a / "run.h5") == stored_state_hash(b / "run.h5"));
+  CHECK(compare_datasets(a / "run.h5", b / "run.h5") == "");
+}
+
+TEST_CASE("A restored checkpoint that does not belong to the column is refused") {
+  const Scene s = scene_with(kSmall2D);
+  Simulation a(s);
+  a.advance(100);
+  Checkpoint c = a.checkpoint();
+  SECTION("another column") {
+    Simulation other(scene_with({"column.dimension=2", "column.width=8", "column.grains=301", "run.until_depth=250",
+                                 "analysis.fit_from=20", "analysis.fit_to=200", "integrator.method=gear3"}));
+    CHECK_THROWS_WITH(other.restore(c), Catch::Matchers::Contains("differs from the checkpoint"));
+  }
+  SECTION("a flipped bit in the state") {
+    c.state.uz[c.state.uz.size() - 1] = std::nextafter(c.state.uz.back(), 1.0);
+    Simulation same(s);
+    CHECK_THROWS_WITH(same.restore(c), Catch::Matchers::Contains("does not match its stored hash"));
+  }
+}
