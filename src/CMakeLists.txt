@@ -13,6 +13,7 @@ add_library(grainpulse_core STATIC
   run/simulation.cpp
   run/checkpoint.cpp
   sinks/h5md_writer.cpp
+  sinks/h5md_reader.cpp
   sinks/summary.cpp
   sinks/atomic_file.cpp
   sinks/h5_util.cpp

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "sinks/atomic_file.hpp"
+#include "sinks/run_file.hpp"
 
 namespace gp {
 
@@ -39,8 +40,8 @@ void recover_frames(ResumePoint& p, const fs::path& dir) {
     throw std::runtime_error(fmt::format("{}: cannot move aside to {}", tmp.string(), aside.string()));
   if (present(aside)) p.moved_aside = aside;
   try {
-    auto f = std::make_unique<RunFile>(aside, /*unfinished=*/true);
-    if (f->info().snapshot_frames >= needed) {
+    auto f = std::make_unique<RunFile>(aside);
+    if (std::int64_t(f->snapshot_count()) >= needed) {
       p.frames = std::move(f);
       return;
     }
@@ -72,19 +73,18 @@ ResumePoint find_resume_point(const fs::path& dir) {
   }
   if (present(run_h5)) {
     try {
-      auto file = std::make_unique<RunFile>(run_h5);
-      const auto& info = file->info();
+      const RunFileInfo info = validate_run_file(run_h5);
       if (info.status == "completed") throw std::runtime_error(run_h5.string() + ": the run completed; there is nothing to resume");
       if (info.status == "failed")
         throw std::runtime_error(run_h5.string() + ": the run failed numerically; resuming would fail again (see summary.json)");
       std::string reason;
-      auto ck = file->checkpoint(&reason);
+      auto ck = read_run_checkpoint(run_h5, &reason);
       if (!ck) throw std::runtime_error(run_h5.string() + ": " + reason);
       ResumePoint p;
       p.scene = stored_scene(run_h5, info.scene_toml, info.scene_name, info.scene_source);
       p.checkpoint = std::move(*ck);
       p.from = run_h5;
-      p.frames = std::move(file);
+      if (p.checkpoint.snapshot_frames > 0) p.frames = std::make_unique<RunFile>(run_h5);
       return p;
     } catch (const std::exception& e) {
       why += "\n  " + std::string(e.what());

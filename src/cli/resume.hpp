@@ -15,7 +15,7 @@
 
 #include "scene/scene.hpp"
 #include "sinks/checkpoint_io.hpp"
-#include "sinks/run_file.hpp"
+#include "sinks/h5md_reader.hpp"
 
 namespace gp {
 

@@ -26,6 +26,7 @@
 #include "sinks/summary.hpp"
 
 #ifdef GRAINPULSE_HAVE_RENDER
+#include "frame_pipeline.hpp"
 #include "frame_sinks.hpp"
 #endif
 
@@ -118,9 +119,10 @@ RunStart prepare(const RunOptions& opt) {
     r.resume = find_resume_point(r.out);
     r.scene = r.resume->scene;
   } else {
+    // Command-line paths are relative to the working directory; scene paths to --out.
     std::vector<std::string> overrides = opt.overrides;
-    if (!opt.movie.empty()) overrides.push_back("render.movie=\"" + opt.movie + "\"");
-    if (!opt.frames.empty()) overrides.push_back("render.frames=\"" + opt.frames + "\"");
+    if (!opt.movie.empty()) overrides.push_back("render.movie=\"" + fs::absolute(opt.movie).string() + "\"");
+    if (!opt.frames.empty()) overrides.push_back("render.frames=\"" + fs::absolute(opt.frames).string() + "\"");
     r.scene = load_scene(opt.scene_path, overrides);  // throws SceneError
     r.out = opt.out_dir;
   }
@@ -136,15 +138,24 @@ RunStart prepare(const RunOptions& opt) {
   return r;
 }
 
-std::vector<std::unique_ptr<FrameSink>> frame_sinks(const RunStart& r) {
 #ifdef GRAINPULSE_HAVE_RENDER
-  return make_frame_sinks(scene_for_frame_sinks(r.scene, r.resumed_from()));
+// Frames are drawn and encoded on a worker thread, overlapping the stepping.
+std::unique_ptr<render::FramePipeline> frame_pipeline(const RunStart& r) {
+  if (r.scene.render.movie.empty() && r.scene.render.frames.empty()) return nullptr;
+  const RenderDef render = scene_for_frame_sinks(r.scene, r.resumed_from()).render;
+  return std::make_unique<render::FramePipeline>([render, out = r.out] {
+    render::SinkOptions o;
+    o.base_dir = out;  // scene paths are relative to --out
+    return render::make_frame_sinks(render, o);
+  });
+}
 #else
+std::nullptr_t frame_pipeline(const RunStart& r) {
   if (!r.scene.render.movie.empty() || !r.scene.render.frames.empty())
     throw std::runtime_error("this build has no renderer (render.movie / render.frames need it)");
-  return {};
-#endif
+  return nullptr;
 }
+#endif
 
 }  // namespace
 
@@ -155,7 +166,6 @@ int run_command(const RunOptions& opt) {
   RunStart start = prepare(opt);
   const Scene& scene = start.scene;
   const fs::path& out = start.out;
-  std::vector<std::unique_ptr<FrameSink>> sinks = frame_sinks(start);
   Simulation sim(scene);
   if (start.resume) sim.restore(start.resume->checkpoint.checkpoint);
 
@@ -168,6 +178,7 @@ int run_command(const RunOptions& opt) {
   require_free_space(out, min_run_file_bytes(sim, expected_frames));
 
   H5mdWriter h5(out / "run.h5");
+  auto pictures = frame_pipeline(start);  // sinks are created (and may refuse) before the first step
   const fs::path checkpoint_file = checkpoint_file_for(out / "run.h5");
   std::string status = "completed";
   nlohmann::json summary;
@@ -176,8 +187,11 @@ int run_command(const RunOptions& opt) {
     if (start.resume && start.resume->frames) {
       // The frames the interrupted run stored are part of this run's results.
       for (std::int64_t i = 0; i < start.resume->checkpoint.snapshot_frames; ++i) {
-        const SnapshotFrame f = start.resume->frames->snapshot(i);
-        h5.append_snapshot_frame(f.step, f.time, f.position, f.velocity);
+        double time = 0;
+        std::int64_t step = 0;
+        std::vector<double> position, velocity;
+        start.resume->frames->read_snapshot(std::size_t(i), time, step, position, velocity);
+        h5.append_snapshot_frame(step, time, position, velocity);
       }
       start.resume->frames.reset();
     }
@@ -188,10 +202,9 @@ int run_command(const RunOptions& opt) {
 
     auto emit_frame = [&] {
       if (scene.render.snapshots) h5.append_snapshot(sim);
-      if (!sinks.empty()) {
-        ColumnSnapshot snap = sim.snapshot();
-        for (auto& s : sinks) s->on_frame(snap);
-      }
+#ifdef GRAINPULSE_HAVE_RENDER
+      if (pictures) pictures->submit(sim.snapshot());
+#endif
     };
     auto steps_to_next = [&](std::int64_t every) { return every > 0 ? every - sim.state().step % every : INT64_MAX; };
 
@@ -223,10 +236,12 @@ int run_command(const RunOptions& opt) {
     bar.done();
     if (sim.status() == RunStatus::Interrupted) status = "interrupted";
     std::vector<FrameSinkReport> reports;
-    for (auto& s : sinks) {
-      s->finish();
-      reports.push_back(s->report());
+#ifdef GRAINPULSE_HAVE_RENDER
+    if (pictures) {
+      pictures->finish();  // the movie is completed and playable, interrupted or not
+      reports = pictures->reports();
     }
+#endif
     const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
     summary = make_summary(sim, status, wall, reports);
     summary["state_hash"] = fmt::format("{:016x}", state_hash(sim.state()));

@@ -106,62 +106,9 @@ RunFileInfo validate_run_file(const fs::path& path, bool unfinished) {
   return inspect(f, path, unfinished);
 }
 
-RunFile::RunFile(const fs::path& path, bool unfinished) : path_(path) {
-  file_ = open_checked(path);
-  try {
-    info_ = inspect(hid_t(file_), path, unfinished);
-  } catch (...) {
-    H5Fclose(hid_t(file_));
-    throw;
-  }
-}
-
-RunFile::~RunFile() {
-  if (file_ >= 0) H5Fclose(hid_t(file_));
-}
-
-std::optional<StoredCheckpoint> RunFile::checkpoint(std::string* why) const { return read_checkpoint_group(hid_t(file_), why); }
-
-namespace {
-// Element `index` of a 1-D dataset.
-template <class T>
-T read_at(hid_t parent, const std::string& name, hsize_t index) {
-  Id ds(h5::checked(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), "open " + name));
-  Id fspace(H5Dget_space(ds));
-  const hsize_t one = 1;
-  h5::check(H5Sselect_hyperslab(fspace, H5S_SELECT_SET, &index, nullptr, &one, nullptr), "select " + name);
-  Id mspace(H5Screate_simple(1, &one, nullptr));
-  T value{};
-  h5::check(H5Dread(ds, h5::type_of<T>(), mspace, fspace, H5P_DEFAULT, &value), fmt::format("read {}[{}]", name, index));
-  return value;
-}
-
-// Frame `index` of a [T][N][dim] dataset.
-std::vector<double> read_frame(hid_t parent, const std::string& name, hsize_t index, hsize_t n, hsize_t dim) {
-  Id ds(h5::checked(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), "open " + name));
-  Id fspace(H5Dget_space(ds));
-  const hsize_t start[3] = {index, 0, 0}, count[3] = {1, n, dim};
-  h5::check(H5Sselect_hyperslab(fspace, H5S_SELECT_SET, start, nullptr, count, nullptr), "select " + name);
-  Id mspace(H5Screate_simple(3, count, nullptr));
-  std::vector<double> v(static_cast<std::size_t>(n * dim));
-  h5::check(H5Dread(ds, H5T_NATIVE_DOUBLE, mspace, fspace, H5P_DEFAULT, v.data()), fmt::format("read {} frame {}", name, index));
-  return v;
-}
-}  // namespace
-
-SnapshotFrame RunFile::snapshot(std::int64_t frame) const {
-  const hid_t f = hid_t(file_);
-  const hsize_t i = hsize_t(frame), n = info_.grains, dim = hsize_t(info_.dimension);
-  SnapshotFrame out;
-  try {
-    out.step = read_at<std::int64_t>(f, "/particles/column/position/step", i);
-    out.time = read_at<double>(f, "/particles/column/position/time", i);
-    out.position = read_frame(f, "/particles/column/position/value", i, n, dim);
-    out.velocity = read_frame(f, "/particles/column/velocity/value", i, n, dim);
-  } catch (const std::exception& e) {
-    bad(path_, e.what());
-  }
-  return out;
+std::optional<StoredCheckpoint> read_run_checkpoint(const fs::path& path, std::string* why) {
+  Id f(open_checked(path));
+  return read_checkpoint_group(f, why);
 }
 
 }  // namespace gp

@@ -1,26 +1,21 @@
-// Reading run.h5 back: validation (is this a complete grainpulse H5MD file?),
-// and what `--resume` needs (scene, newest checkpoint, snapshot frames).
+// Validating run.h5 (is this a complete grainpulse H5MD file?) and reading the
+// checkpoint `--resume` continues from. sinks/h5md_reader.hpp reads the rest
+// (snapshots, for `grainpulse render`) and calls validate_run_file first.
 //
 // Every failure is a RunFileError whose message starts with the path and says
 // what is wrong in words a user can act on ("not an HDF5 file", "written by
-// 'lammps', not grainpulse", "truncated or corrupt", ...).
+// 'LAMMPS', not grainpulse", "truncated or corrupt", ...).
 #pragma once
 
 #include <cstdint>
 #include <filesystem>
-#include <memory>
 #include <optional>
-#include <stdexcept>
 #include <string>
-#include <vector>
 
 #include "sinks/checkpoint_io.hpp"
+#include "sinks/h5md_reader.hpp"
 
 namespace gp {
-
-struct RunFileError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 struct RunFileInfo {
   std::string status;           // completed | interrupted | failed | "" (file still being written)
@@ -39,30 +34,8 @@ struct RunFileInfo {
 // crashed run's hidden temporary), which has no status yet.
 RunFileInfo validate_run_file(const std::filesystem::path& path, bool unfinished = false);
 
-struct SnapshotFrame {
-  std::int64_t step = 0;
-  double time = 0;
-  std::vector<double> position, velocity;  // [N][dim], flattened
-};
-
-// A validated run.h5 opened read-only.
-class RunFile {
- public:
-  explicit RunFile(const std::filesystem::path& path, bool unfinished = false);
-  ~RunFile();
-  RunFile(const RunFile&) = delete;
-  RunFile& operator=(const RunFile&) = delete;
-
-  const RunFileInfo& info() const { return info_; }
-  const std::filesystem::path& path() const { return path_; }
-  // Newest intact checkpoint; why says why there is none.
-  std::optional<StoredCheckpoint> checkpoint(std::string* why = nullptr) const;
-  SnapshotFrame snapshot(std::int64_t frame) const;
-
- private:
-  std::filesystem::path path_;
-  RunFileInfo info_;
-  long long file_ = -1;  // hid_t
-};
+// The checkpoint an interrupted run's run.h5 ends on (sinks/checkpoint_io.hpp);
+// nothing, with the reason in why, when it holds none or it is damaged.
+std::optional<StoredCheckpoint> read_run_checkpoint(const std::filesystem::path& path, std::string* why = nullptr);
 
 }  // namespace gp

@@ -71,8 +71,7 @@ TEST_CASE("SIGINT stops a run at a step boundary, leaving a valid run.h5 and sum
   CHECK(info.has_checkpoint);
   CHECK(root_string_attr(out / "run.h5", "status") == "interrupted");
   // The checkpoint is exactly where the run stopped.
-  RunFile f(out / "run.h5");
-  auto ck = f.checkpoint();
+  auto ck = read_run_checkpoint(out / "run.h5");
   REQUIRE(ck);
   CHECK(ck->checkpoint.state.step == s["steps"].get<long>());
 }
