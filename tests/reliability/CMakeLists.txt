@@ -11,4 +11,19 @@ add_executable(reliability_tests
 target_link_libraries(reliability_tests PRIVATE grainpulse_core gp_catch_main)
 target_compile_definitions(reliability_tests PRIVATE GP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GP_BINARY="$<TARGET_FILE:grainpulse>")
 add_dependencies(reliability_tests grainpulse)
-catch_discover_tests(reliability_tests TEST_PREFIX "reliability: " PROPERTIES TIMEOUT 300)
+# Under the sanitizers, HDF5's own leak after a failed close is suppressed (lsan.supp).
+set(REL_TEST_ENV "")
+if(GRAINPULSE_SANITIZE)
+  set(REL_TEST_ENV "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+endif()
+catch_discover_tests(reliability_tests TEST_PREFIX "reliability: " PROPERTIES TIMEOUT 300 ENVIRONMENT "${REL_TEST_ENV}")
+
+# With the renderer: movies across interruption and resume.
+if(TARGET grainpulse_render)
+  pkg_check_modules(REL_LIBAV REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil)
+  add_executable(reliability_movie_tests child_process.cpp h5_compare.cpp test_movie_interrupt.cpp test_render_ui_refusals.cpp)
+  target_link_libraries(reliability_movie_tests PRIVATE grainpulse_core gp_catch_main PkgConfig::REL_LIBAV)
+  target_compile_definitions(reliability_movie_tests PRIVATE GP_BINARY="$<TARGET_FILE:grainpulse>")
+  add_dependencies(reliability_movie_tests grainpulse)
+  catch_discover_tests(reliability_movie_tests TEST_PREFIX "reliability: " PROPERTIES TIMEOUT 300 ENVIRONMENT "${REL_TEST_ENV}")
+endif()
