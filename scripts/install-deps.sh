@@ -9,6 +9,7 @@ PACKAGES="
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev
   libfftw3-dev libplplot-dev libboost-dev
   catch2 libbenchmark-dev
+  clang libclang-rt-14-dev
   xvfb xauth
 "
 missing=""

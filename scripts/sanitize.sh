@@ -1,0 +1,18 @@
+#!/bin/sh
+# Builds build-asan/ with AddressSanitizer + UndefinedBehaviorSanitizer
+# (GRAINPULSE_SANITIZE, at -O1 to keep the build short) and runs the unit
+# tests under it. Any sanitizer report fails the run. docs/reliability.md.
+#
+#   scripts/sanitize.sh [EXTRA CTEST ARGS...]
+set -eu
+cd "$(dirname "$0")/.."
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1" \
+  -DGRAINPULSE_SANITIZE=ON -DGRAINPULSE_BENCH=OFF
+cmake --build build-asan -j"$(nproc)"
+export ASAN_OPTIONS="detect_leaks=1:strict_string_checks=1:check_initialization_order=1"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+# Long physics runs add nothing a short run does not already exercise under the
+# sanitizers, and at ASan speed they would cost minutes: excluded by name.
+SLOW='core:(1D|2D) weak pulse|core:Strong pulse'
+ctest --test-dir build-asan --output-on-failure -j"$(nproc)" -E "$SLOW" "$@"
