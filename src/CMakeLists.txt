@@ -1,6 +1,7 @@
 # Simulation core: scene → builder → stepper → observers → sinks. No GL here.
 add_library(grainpulse_core STATIC
   scene/scene.cpp
+  scene/utf8.cpp
   model/column.cpp
   builder/ground_state.cpp
   builder/defects.cpp
@@ -22,6 +23,7 @@ add_library(grainpulse_core STATIC
   observers/grain_recorders.cpp
   run/time_step.cpp
   run/simulation.cpp
+  run/checkpoint.cpp
   sinks/h5md_writer.cpp
   sinks/h5md_reader.cpp
   sinks/summary.cpp
@@ -31,6 +33,9 @@ add_library(grainpulse_core STATIC
   analysis/spectrum.cpp
   analysis/scaling_fits.cpp
   analysis/harmonic_chain.cpp
+  sinks/h5_util.cpp
+  sinks/checkpoint_io.cpp
+  sinks/run_file.cpp
 )
 target_include_directories(grainpulse_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(grainpulse_core SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})

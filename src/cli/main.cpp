@@ -30,6 +30,8 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--quiet", run.quiet, "print nothing on success");
   run_cmd->add_flag("--error-estimate", run.error_estimate,
                     "rerun at dt/2 (step doubling) and report the arrival-time error at depths 100/300/1000/3000");
+  run_cmd->add_option("--resume", run.resume_dir,
+                      "continue the interrupted (or killed) run in DIR from its newest checkpoint, to the same results");
 
   gp::PrecisionCliOptions prec;
   auto* prec_cmd = gp::add_precision_command(app, prec);

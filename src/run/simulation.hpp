@@ -19,6 +19,7 @@
 namespace gp {
 
 struct DefectReport;  // builder/defects.hpp
+struct Checkpoint;
 
 struct FrontSample {
   std::int64_t step;
@@ -143,6 +144,12 @@ class Simulation {
   const std::vector<KineticProfile>& kinetic_profiles() const;
   // Called with the state after every step (precision probes, error estimates). Empty = none.
   void set_step_observer(std::function<void(const ColumnState&)> observer);
+
+  // Checkpoint / resume (run/checkpoint.hpp): a copy of everything the run
+  // needs to continue, and continuing from one. restore() throws
+  // std::runtime_error if the checkpoint does not fit this scene's column.
+  Checkpoint checkpoint() const;
+  void restore(const Checkpoint& c);
 
  private:
   struct Impl;

@@ -1,4 +1,5 @@
 #include "sinks/h5md_reader.hpp"
+#include "sinks/run_file.hpp"
 
 #include <fmt/format.h>
 #include <hdf5.h>
@@ -66,6 +67,7 @@ RunFile::RunFile(const fs::path& path) : impl_(std::make_unique<Impl>()) {
   Impl& I = *impl_;
   I.path = path;
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  validate_run_file(path, /*unfinished=*/true);  // the detailed refusals: sinks/run_file.hpp
   if (!fs::exists(path)) I.fail("no such file");
   if (H5Fis_hdf5(path.c_str()) <= 0) I.fail("not an HDF5 file (corrupt, truncated or another format)");
   I.file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
