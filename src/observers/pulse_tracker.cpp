@@ -26,8 +26,11 @@ double PulseTracker::row_speed2(const ColumnState& s, int row) const {
 FrontSample PulseTracker::sample(const ColumnState& s) {
   int lo = std::max(1, s.active_from), hi = m_.rows - 1;
   if (window_ > 0) {
+    // Ahead of the front the window is wide (a strong pulse can move many rows
+    // between samples); behind it only kBehindRows, so grains left rattling
+    // near voids or the surface cannot capture the tracker once the pulse has gone.
     lo = std::max(lo, front_row_ - window_);
-    hi = std::min(hi, front_row_ + window_);
+    hi = std::min(hi, front_row_ + std::min(window_, kBehindRows));
   }
   int best = hi;
   double best_v2 = -1.0;

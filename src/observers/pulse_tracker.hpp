@@ -17,6 +17,9 @@ namespace gp {
 
 class PulseTracker {
  public:
+  // The search covers track_window rows ahead of the last front and at most
+  // kBehindRows behind it (a pulse is narrower than that; rattlers behind it are not the front).
+  static constexpr int kBehindRows = 16;
   PulseTracker(const ColumnModel& m, int track_window);
   FrontSample sample(const ColumnState& s);
   const std::vector<FrontSample>& track() const { return track_; }

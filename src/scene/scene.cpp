@@ -266,7 +266,7 @@ const std::vector<KeyDef>& registry() {
                     [](Scene& s) -> double& { return s.analysis.fit_to; }));
     k.push_back(num("analysis.window", "0.05", "c(z) = median secant slope of front depth vs time inside z·(1 ± window)",
                     in_range(0.005, 0.5), [](Scene& s) -> double& { return s.analysis.window; }));
-    k.push_back(integer("analysis.track_window", "256", "front search half-width (rows) around the last front; 0 = whole column",
+    k.push_back(integer("analysis.track_window", "256", "front search: rows ahead of the last front (and at most 16 behind it); 0 = whole column",
                         0, 1000000, [](Scene& s, long long x) { s.analysis.track_window = int(x); }));
     k.push_back(number_list("analysis.spectra_depths", "record these depths' velocities for power spectra",
                             [](Scene& s) -> std::vector<double>& { return s.analysis.spectra_depths; }));

@@ -61,7 +61,7 @@ struct AnalysisDef {
   double fit_from = 100;  // depth range of the log–log fit of c(z)
   double fit_to = 8000;
   double window = 0.05;   // c(z): least-squares slope of front position vs time over z·(1 ± window)
-  int track_window = 256; // front search half-width in rows around the last front (0 = whole column)
+  int track_window = 256; // front search: rows ahead of the last front, at most 16 behind (0 = whole column)
   std::vector<double> spectra_depths;     // record these grains' velocities for power spectra
   std::vector<double> ke_profile_times;   // kinetic energy vs depth profiles at these times
 };

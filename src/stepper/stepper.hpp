@@ -31,15 +31,15 @@ struct StepConfig {
   double dt = 1e-3;
   bool active_region = true;   // integrate only rows >= state.active_from
   int active_margin = 32;      // rows added each time the disturbance nears the edge
-  // Adaptive methods (dopri5): local error target and its scales (see stepper/dopri5.hpp).
-  double tolerance = 1e-3, velocity_scale = 1.0, omega_ref = 1.0;
-  bool gear_zero_start = false;  // gear3: jerk b = 0 at the start instead of da/dt (stepper/gear_start.hpp)
   int threads = 1;             // threads per step (results do not depend on it)
   // Grains per thread below which a step stays on one thread (start-up and join
   // cost more than they save). Tests set it to 1 to exercise threads on small columns.
   int min_grains_per_thread = 4096;
   // 2D: use the general contact-list kernel even where the lattice kernel applies.
   bool force_contact_list = false;
+  // Adaptive methods (dopri5): local error target and its scales (see stepper/dopri5.hpp).
+  double tolerance = 1e-3, velocity_scale = 1.0, omega_ref = 1.0;
+  bool gear_zero_start = false;  // gear3: jerk b = 0 at the start instead of da/dt (stepper/gear_start.hpp)
 };
 
 class Stepper {
