@@ -68,6 +68,7 @@ units lj
 dimension 2
 boundary f f p
 atom_style sphere
+atom_modify map array
 comm_modify vel yes
 read_data pair.data
 set type 1 mass 1.0

@@ -40,7 +40,7 @@ def main():
     ap.add_argument("run_h5")
     ap.add_argument("outdir")
     ap.add_argument("--steps", type=int, required=True)
-    ap.add_argument("--sample-every", type=int, default=20)
+    ap.add_argument("--sample-every", type=int, default=10)
     ap.add_argument("--trace", action="store_true", help="write the fastest grain every K steps to front.txt")
     ap.add_argument("--neighbor-skin", type=float, default=0.05)
     args = ap.parse_args()
