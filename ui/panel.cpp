@@ -9,6 +9,7 @@
 #include <GL/gl.h>
 #include <backends/imgui_impl_opengl2.h>
 
+#include "builder/defects.hpp"
 #include "draw_list.hpp"
 #include "gl_backend.hpp"
 
@@ -329,19 +330,14 @@ void Panel::draw_controls() {
   }
   reg.record("error", WidgetKind::Readout);
 
-  // What the simulation was built with may differ from what was asked (voids
-  // and mass defects come from another part of the core): say so.
-  if (sim_) {
-    const Scene& sc = sim_->scene();
-    const auto& present = sim_->model().present;
-    const long voids = std::count(present.begin(), present.end(), 0);
-    if (sc.defects.void_fraction > 0 && voids == 0)
-      ImGui::TextColored(kAmber, "note: the core built no voids (asked %.2f %%)", 100 * sc.defects.void_fraction);
-    if (sc.defects.mass_fraction > 0) {
-      const auto& m = sim_->model().mass;
-      const long defects = std::count_if(m.begin(), m.end(), [&](double x) { return x != sc.physics.mass; });
-      if (defects == 0) ImGui::TextColored(kAmber, "note: the core built no mass defects (asked %.1f %%)", 100 * sc.defects.mass_fraction);
-    }
+  // What the core built from the scene (the grains removed or replaced, and the
+  // relaxation), so the user sees the column the numbers belong to.
+  if (sim_ && sim_->defects().any) {
+    const DefectReport& d = sim_->defects();
+    ImGui::TextDisabled("built: %d voids (%.2f %%), %d mass defects, mean mass %.4f", d.voids, 100 * d.void_fraction,
+                        d.mass_defects, d.mean_mass);
+    if (d.relaxed && (d.relaxation.void_closed || d.relaxation.reorganised))
+      ImGui::TextColored(kAmber, "relaxation: %s", d.relaxation.void_closed ? "a void closed" : "the column reorganised");
   }
 }
 
@@ -499,7 +495,7 @@ void Panel::draw(ImVec2 pos, ImVec2 size) {
 const std::vector<std::string>& Panel::readout_labels() {
   static const std::vector<std::string> labels = {
       "time", "front depth", "c", "c/c0", "energy error", "column type", "grains", "W", "H", "void fraction", "voids",
-      "mass ratio", "defect fraction", "n", "a", "v_impact", "integrator", "dt", "steps", "status", "error"};
+      "mass ratio", "defect fraction", "mass defects", "mean mass", "n", "a", "v_impact", "integrator", "dt", "steps", "status", "error"};
   return labels;
 }
 
@@ -535,6 +531,8 @@ std::optional<Readout> Panel::readout(const std::string& label) const {
   if (label == "void fraction") return num(100.0 * sc.defects.void_fraction, " %");
   if (label == "mass ratio") return num(sc.defects.mass_ratio);
   if (label == "defect fraction") return num(100.0 * sc.defects.mass_fraction, " %");
+  if (label == "mass defects") return num(double(sim.defects().mass_defects));
+  if (label == "mean mass") return num(sim.defects().any ? sim.defects().mean_mass : sc.physics.mass);
   if (label == "n") return num(sc.physics.n);
   if (label == "a") return num(sc.physics.a);
   if (label == "v_impact") return num(sc.impulse.velocity);

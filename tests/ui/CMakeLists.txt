@@ -13,7 +13,7 @@ set(UI_OUT ${CMAKE_CURRENT_BINARY_DIR}/ui_out)
 set(UI_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
 # Scripts that must pass; they leave screenshots for ui_screenshot_tests.
-foreach(name voids_run invalid_values controls)
+foreach(name voids_run mass_defects_run invalid_values controls)
   add_test(NAME ui_script_${name}
            COMMAND grainpulse ui --script ${UI_DIR}/${name}.gpscript --out ${UI_OUT})
   set_tests_properties(ui_script_${name} PROPERTIES TIMEOUT 300 FIXTURES_SETUP ui_screenshots)
