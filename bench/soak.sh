@@ -20,9 +20,10 @@ SCENE=assets/scenes/2d_movie.toml
 rm -rf "$OUT"
 mkdir -p "$OUT"
 
-# "To the bottom": the front runs to the last free row above the fixed bottom.
+# "To the bottom": the front runs to within 8 rows of the fixed bottom row (the
+# tracker cannot resolve the last few rows, where the pulse reflects).
 ROWS=$(sed -n 's/^grains *= *\([0-9]*\).*/\1/p' "$SCENE" | head -1)
-DEPTH=$((ROWS - 2))
+DEPTH=$((ROWS - 10))
 set -- run "$SCENE" --quiet --out "$OUT" --set run.until_depth=$DEPTH --set analysis.fit_to=$((DEPTH * 8 / 10)) \
   --set render.size=[1280,720]
 MOVIE=yes
