@@ -12,6 +12,7 @@ option(GRAINPULSE_SANITIZE "Build with AddressSanitizer + UBSan" OFF)
 option(GRAINPULSE_NATIVE "Tune for this CPU (-march=native)" OFF)
 option(GRAINPULSE_BENCH "Build Google Benchmark targets" ON)
 option(GRAINPULSE_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+option(GRAINPULSE_WINDOW "Build grainpulse-window (GLFW + libGL), where they exist" ON)
 
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)

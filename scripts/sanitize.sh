@@ -8,7 +8,7 @@ set -eu
 cd "$(dirname "$0")/.."
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1" \
-  -DGRAINPULSE_SANITIZE=ON -DGRAINPULSE_BENCH=OFF
+  -DGRAINPULSE_SANITIZE=ON -DGRAINPULSE_BENCH=OFF -DGRAINPULSE_WINDOW=OFF
 cmake --build build-asan -j"$(nproc)"
 export ASAN_OPTIONS="detect_leaks=1:strict_string_checks=1:check_initialization_order=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
