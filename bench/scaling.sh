@@ -67,6 +67,7 @@ for ((r = 1; r <= REPS; ++r)); do
   # C. front to the bottom, default settings (active region on, auto dt)
   for N in 1000 10000 100000 1000000; do
     [[ $N -le $MAXFRONT ]] || continue
+    [[ $N -ge 100000 && $r -gt 1 ]] && continue  # the long ones once
     run front-N$N "$r" column.dimension=1 column.grains=$N physics.a=$(a_for $N) run.until_depth=$((N - 10)) \
       analysis.fit_from=10 analysis.fit_to=$((N * 8 / 10))
   done
