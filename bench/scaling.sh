@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Scaling table (issue 7 item 5), measured with the grainpulse program itself:
 #   A. cost per step vs N (1D, 1e3 … 1e6 grains), every grain integrated (run.active_region=false),
+#      energy sampled only at the start and end (run.energy_every: the default ~400 samples per run would
+#      be every step in these short runs and measure the energy sum, not the step),
 #      a fixed stretch of simulated time (enough steps for ≥ ~0.3 s of stepping);
 #   B. cost per step vs W (H = 2000) and vs H (W = 8) in 2D, the same way;
 #   C. total time to take the front to the bottom (run.until_depth = rows − 10) vs N, 1D, default
@@ -52,7 +54,7 @@ for ((r = 1; r <= REPS; ++r)); do
   for N in 1000 10000 100000 1000000; do
     steps=$(( 300000000 / N )); [[ $steps -lt 200 ]] && steps=200
     run 1d-N$N "$r" column.dimension=1 column.grains=$N physics.a=$(a_for $N) integrator.dt=1e-3 \
-      run.active_region=false run.until_depth=$((N - 10)) run.max_time=$(awk "BEGIN{print $steps * 0.001}") \
+      run.active_region=false run.energy_every=1e6 run.until_depth=$((N - 10)) run.max_time=$(awk "BEGIN{print $steps * 0.001}") \
       analysis.fit_from=2 analysis.fit_to=8
   done
   # B. 2D per-step cost vs W (H = 2000) and vs H (W = 8)
@@ -61,7 +63,7 @@ for ((r = 1; r <= REPS; ++r)); do
     steps=$(( 200000000 / (W * H) )); [[ $steps -lt 200 ]] && steps=200
     a=1e4
     run 2d-W${W}-H$H "$r" column.dimension=2 column.width=$W column.grains=$H physics.a=$a integrator.dt=1e-3 \
-      run.active_region=false run.until_depth=$((H - 10)) run.max_time=$(awk "BEGIN{print $steps * 0.001}") \
+      run.active_region=false run.energy_every=1e6 run.until_depth=$((H - 10)) run.max_time=$(awk "BEGIN{print $steps * 0.001}") \
       analysis.fit_from=2 analysis.fit_to=8
   done
   # C. front to the bottom, default settings (active region on, auto dt)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Thread speedup on the 2D column of issue 7: W = 8, H = 10 000 rows, every grain integrated
-# (run.active_region=false), n = 5/2, a = 1e4, dt = 1e-3, a fixed stretch of simulated time.
+# (run.active_region=false; energy sampled only at the ends, so the step is what is timed), n = 5/2, a = 1e4, dt = 1e-3, a fixed stretch of simulated time.
 # Runs run.threads=1 and run.threads=2 alternately (1 2 1 2 …, P pairs, one invocation) and prints
 # the grain-steps/s of each run (over the stepping loop, wall clock), the medians, the ratio of the
 # medians and the median of the per-pair ratios, with the machine's load before and after.
@@ -21,7 +21,7 @@ GP=${GRAINPULSE:-$PWD/build/grainpulse}
 [[ -x $GP ]] || { echo "threads: $GP not built" >&2; exit 2; }
 mkdir -p "$OUT"
 KEYS=(column.dimension=2 column.width=8 column.grains=10000 physics.n=2.5 physics.a=1e4 physics.g=0.01
-      integrator.method=verlet integrator.dt=1e-3 run.active_region=false run.until_depth=9990 run.max_time=$T)
+      integrator.method=verlet integrator.dt=1e-3 run.active_region=false run.energy_every=1e6 run.until_depth=9990 run.max_time=$T)
 SETS=(); for k in "${KEYS[@]}"; do SETS+=(--set "$k"); done
 echo "2D column W = 8, H = 10000, active region off, t = 0 … $T (dt = 1e-3), $PAIRS pairs"
 echo "load before: $(uptime)"
