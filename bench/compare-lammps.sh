@@ -13,7 +13,9 @@
 # so every program runs once per pair, interleaved (A B C A B C …). Both run serially (run.threads=1,
 # one MPI rank). Rates are grain-steps/s over the stepping loop (LAMMPS: "Loop time"; grainpulse:
 # wall_step_s), counting free grains. Arrival times at depths 1000 and 3000 (1D), 300 and 1000 (2D)
-# must agree to 0.5 %; the script exits 1 if they do not.
+# must agree to 0.5 %; the script exits 1 if they do not. On a shared machine the wall-clock rates
+# follow the neighbours' load, so the report adds a CPU-time ratio: LAMMPS's loop time × its reported
+# CPU use against grainpulse's whole-process CPU time (set-up and output included, so it favours LAMMPS).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 PAIRS=3 OUT=out/compare-lammps ONLY=""
@@ -43,7 +45,7 @@ echo "load before: $(uptime)"
 
 mkdir -p "$OUT"; OUT=$(cd "$OUT" && pwd)
 RES=$OUT/results.tsv ARR=$OUT/arrivals.tsv
-echo "# case variant pair real_rate effective_rate steps step_s" >"$RES"
+echo "# case variant pair real_rate effective_rate steps step_s cpu_s" >"$RES"
 echo "# case depth t_lammps t_grainpulse" >"$ARR"
 
 # --- the force law, checked on one overlapping pair: LAMMPS must give a n δ^1.5 ------------------
@@ -89,7 +91,10 @@ ours() {  # ours CASE_DIR active(true|false) KEYS...
   local dir=$1 active=$2; shift 2
   local sets=()
   for k in "${COMMON[@]}" "$@" "run.active_region=$active"; do sets+=(--set "$k"); done
-  "$GP" run "${sets[@]}" --out "$dir" --quiet >"$dir.log" 2>&1 || { cat "$dir.log" >&2; exit 3; }
+  # CPU seconds of the whole process (set-up and output included: an upper bound on the stepping's)
+  local TIMEFORMAT='%3U %3S'
+  { time "$GP" run "${sets[@]}" --out "$dir" --quiet >"$dir.log" 2>&1 || { cat "$dir.log" >&2; exit 3; }; } 2>"$dir.cpu"
+  awk '{print $1 + $2}' "$dir.cpu" >"$dir.cpu_s"
 }
 
 run_case() {  # run_case NAME UNTIL "DEPTHS" KEYS...
@@ -102,7 +107,7 @@ run_case() {  # run_case NAME UNTIL "DEPTHS" KEYS...
   for ((p = 1; p <= PAIRS; ++p)); do
     ours "$d/ours-active-$p" true "${keys[@]}"
     read -r real eff s ws < <($PY "$HERE/compare_lammps_stats.py" ours-rate "$d/ours-active-$p/summary.json")
-    echo "$name ours-active $p $real $eff $s $ws" >>"$RES"
+    echo "$name ours-active $p $real $eff $s $ws $(cat "$d/ours-active-$p.cpu_s")" >>"$RES"
     if [[ -z $steps ]]; then
       steps=$s
       # LAMMPS input from this run's ground state and scene; the same number of steps
@@ -111,11 +116,11 @@ run_case() {  # run_case NAME UNTIL "DEPTHS" KEYS...
     [[ $s == "$steps" ]] || { echo "compare-lammps: step count changed between runs ($s vs $steps)" >&2; exit 3; }
     (cd "$d/lammps" && "$LMP" -in in.column -log "log.$p" -echo none -screen none)
     cp "$d/lammps/front.txt" "$d/lammps/front.$p.txt"
-    read -r lrate lsteps lloop < <($PY "$HERE/compare_lammps_stats.py" lammps-rate "$d/lammps/log.$p" "$d/lammps/meta.txt")
-    echo "$name lammps $p $lrate $lrate $lsteps $lloop" >>"$RES"
+    read -r lrate lsteps lloop lcpu < <($PY "$HERE/compare_lammps_stats.py" lammps-rate "$d/lammps/log.$p" "$d/lammps/meta.txt")
+    echo "$name lammps $p $lrate $lrate $lsteps $lloop $lcpu" >>"$RES"
     ours "$d/ours-full-$p" false "${keys[@]}"
     read -r freal feff fs fws < <($PY "$HERE/compare_lammps_stats.py" ours-rate "$d/ours-full-$p/summary.json")
-    echo "$name ours-full $p $freal $feff $fs $fws" >>"$RES"
+    echo "$name ours-full $p $freal $feff $fs $fws $(cat "$d/ours-full-$p.cpu_s")" >>"$RES"
     printf '  pair %d: ours-active %.3e real / %.3e eff (%.2f s)   LAMMPS %.3e (%.2f s)   ours-full %.3e (%.2f s)\n' \
       "$p" "$real" "$eff" "$ws" "$lrate" "$lloop" "$freal" "$fws"
   done

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Helpers for compare-lammps.sh (parsing and statistics only; no timing happens here).
 
-  compare_lammps_stats.py lammps-rate LOG META          -> "rate steps loop_s" (free grains × steps / loop time)
+  compare_lammps_stats.py lammps-rate LOG META          -> "rate steps loop_s cpu_s" (free grains × steps / loop time)
   compare_lammps_stats.py ours-rate SUMMARY.json        -> "real effective steps wall_step_s"
   compare_lammps_stats.py arrival-lammps FRONT META D…  -> arrival times at depths D (tracker's definition)
   compare_lammps_stats.py arrival-ours RUN.h5 D…        -> arrival times at depths D from /observables/arrival_time
@@ -30,7 +30,9 @@ def lammps_rate(log, meta_path):
     loop_s, procs, steps, atoms = hits[-1]
     loop_s, steps = float(loop_s), int(steps)
     free = int(mt["free"])
-    print(f"{free * steps / loop_s:.6e} {steps} {loop_s:.6f}")
+    cpu = re.findall(r"([0-9.]+)% CPU use with", text)
+    cpu_s = loop_s * float(cpu[-1]) / 100.0 if cpu else loop_s
+    print(f"{free * steps / loop_s:.6e} {steps} {loop_s:.6f} {cpu_s:.6f}")
 
 
 def ours_rate(summary):
@@ -90,9 +92,12 @@ def report(results, arrivals):
     ok = True
     for case in cases:
         R = [r for r in rows if r[0] == case]
-        by = {}
-        for case_, variant, pair, real, eff in (r[:5] for r in R):
-            by.setdefault(variant, {})[int(pair)] = (float(real), float(eff))
+        by, cpu = {}, {}
+        for r in R:
+            variant, pair, real, eff, steps = r[1], int(r[2]), float(r[3]), float(r[4]), int(r[5])
+            by.setdefault(variant, {})[pair] = (real, eff)
+            if len(r) > 7:
+                cpu.setdefault(variant, {})[pair] = float(r[7]) / steps  # CPU seconds per step
         lam = by["lammps"]
         pairs = sorted(lam)
         print(f"\n== {case}: grain-steps/s per run (pair: " + ", ".join(map(str, pairs)) + ")")
@@ -114,6 +119,11 @@ def report(results, arrivals):
             qe = statistics.median(by["ours-active"][p][1] / lam[p][0] for p in pairs)
             print(f"    active region, grains actually integrated per second:          {q:7.1f}x")
             print(f"    active region, effective (as if all grains integrated):        {qe:7.1f}x   (time-to-answer ratio)")
+        if "lammps" in cpu and "ours-full" in cpu:
+            q = statistics.median(cpu["lammps"][p] / cpu["ours-full"][p] for p in pairs)
+            qa = statistics.median(cpu["lammps"][p] / cpu["ours-active"][p] for p in pairs) if "ours-active" in cpu else float("nan")
+            print("  median CPU-time ratios (LAMMPS loop CPU / grainpulse whole-process CPU, per step; load-independent-ish):")
+            print(f"    like for like (run.active_region=false): {q:7.1f}x     active region: {qa:7.1f}x")
     print("\n== pulse arrival times (front = fastest grain/row, first arrival, same definition on both sides)")
     for l in open(arrivals):
         if not l.strip() or l.startswith("#"):
