@@ -85,6 +85,18 @@ for m in verlet gear3 yoshida4 dopri5; do
 done
 run_case "strong_gear3_zero_start" $COL --set impulse.velocity=0.5 --set integrator.method=gear3 --set integrator.dt=4e-3 --set integrator.gear_start=zero
 
+echo "== mass ratios (1D, $N grains, 30 % of the grains replaced by grains of mass ratio·m)"
+for r in 1e-2 1e-1 10 1e2; do
+  run_case "mass_ratio_${r}" $COL --set defects.mass_fraction=0.3 --set defects.mass_ratio="$r" --set impulse.velocity=0.05
+done
+run_case "mass_ratio_1e2_all" $COL --set defects.mass_fraction=1 --set defects.mass_ratio=1e2
+
+echo "== voids at the 12.5 % limit (2D, W = 8, 2000 rows), weak and strong"
+V2="--set column.dimension=2 --set column.grains=2000 --set run.until_depth=1800 --set analysis.fit_to=1500"
+run_case "2d_voids_0.125" $V2 --set defects.void_fraction=0.125
+run_case "2d_voids_0.125_v1" $V2 --set defects.void_fraction=0.125 --set impulse.velocity=1
+run_case "2d_voids_0.13" $V2 --set defects.void_fraction=0.13
+
 echo "== long columns"
 if [ "$FULL" = 1 ]; then DEEP=90000; else DEEP=20000; fi
 run_case "1d_1e5_grains" --set column.grains=100000 --set run.until_depth=$DEEP --set analysis.fit_to=$((DEEP * 8 / 10))

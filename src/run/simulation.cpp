@@ -180,6 +180,23 @@ Simulation::Simulation(const Scene& scene) : impl_(std::make_unique<Impl>()) {
     I.model = std::move(built.model);
     I.defects = std::move(built.report);
   }
+  // The scene's compaction check assumes pristine masses; heavy defects (or the extra load voids put on
+  // their neighbours) can push the ground state itself past r_c/2, where the run-time overlap check —
+  // which only looks at the active rows near the front — never sees it. Check the built column exactly.
+  {
+    const ColumnModel& m = I.model;
+    std::size_t worst = 0;
+    for (std::size_t c = 1; c < m.contact_count(); ++c)
+      if (m.delta0[c] > m.delta0[worst]) worst = c;
+    if (m.contact_count() > 0 && !(m.delta0[worst] < 0.5 * m.r_c))
+      throw NumericalFailure(fmt::format(
+          "the ground state's overlap {:.3g} at row {} from the bottom reaches r_c/2 (the column's own weight{} "
+          "compresses it beyond the power law's range); raise physics.a or lower column.grains{}",
+          m.delta0[worst], std::min(m.ca[worst], m.cb[worst]) / m.width,
+          I.defects.mass_defects > 0 ? fmt::format(", with {} grains of mass {:g} m", I.defects.mass_defects, scene.defects.mass_ratio)
+                                     : std::string(),
+          I.defects.mass_defects > 0 ? ", defects.mass_ratio or defects.mass_fraction" : ""));
+  }
   I.c0_mass = I.defects.mass_defects > 0 ? I.defects.mean_mass : scene.physics.mass;
   I.stats.ground_state_residual = ground_state_residual(I.model);
   I.dt_choice = choose_time_step(I.model, scene);

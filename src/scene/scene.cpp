@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -385,11 +386,34 @@ toml::value parse_override_value(const std::string& text, const std::string& whe
 constexpr double kOverlapWarning = 0.1;
 
 double compaction_limit_overlap(const Scene& s) {
-  // Largest ground-state overlap: the bottom contact carries every grain above.
-  double weight = s.physics.mass * s.physics.g * double(s.column.grains - 1);
-  double per_contact = s.column.dimension == 1 ? weight : weight / 2.0;  // two bonds per grain in 2D (cos θ ≈ √3/2)
-  if (s.column.dimension == 2) per_contact /= std::sqrt(3.0) / 2.0;
-  return std::pow(per_contact / (s.physics.a * s.physics.n), 1.0 / (s.physics.n - 1.0));
+  // Largest ground-state overlap: the bottom contact carries every grain above, mass defects included
+  // at their expected share (the exact check on the built column is in Simulation).
+  const double mean_mass = s.physics.mass * (1.0 + s.defects.mass_fraction * (s.defects.mass_ratio - 1.0));
+  double weight = mean_mass * s.physics.g * double(s.column.grains - 1);
+  const double an = s.physics.a * s.physics.n;
+  if (s.column.dimension == 1) return std::pow(weight / an, 1.0 / (s.physics.n - 1.0));
+  // 2D: each grain rests on two bonds whose vertical force a n δ^(n−1) cos θ carries half the load, with
+  // sin θ = (r_c/2)/(r_c − δ): compression flattens the rows, so the bonds' vertical capacity peaks and falls
+  // to zero at δ = r_c/2. A load beyond the peak has no ground state at all (the lattice collapses): +inf.
+  const double load = weight / 2.0, n = s.physics.n;
+  auto carried = [&](double d) {
+    const double sn = 0.5 / (1.0 - d);
+    return an * std::pow(d, n - 1.0) * std::sqrt(std::max(0.0, 1.0 - sn * sn));
+  };
+  double lo = 0.0, hi = 0.5;  // golden-section search for the peak of carried() (unimodal on (0, r_c/2))
+  const double phi = 0.5 * (std::sqrt(5.0) - 1.0);
+  for (int i = 0; i < 200; ++i) {
+    const double x1 = hi - phi * (hi - lo), x2 = lo + phi * (hi - lo);
+    (carried(x1) < carried(x2) ? lo : hi) = carried(x1) < carried(x2) ? x1 : x2;
+  }
+  const double peak = 0.5 * (lo + hi);
+  if (!(carried(peak) >= load)) return std::numeric_limits<double>::infinity();
+  lo = 0.0, hi = peak;
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (carried(mid) < load ? lo : hi) = mid;
+  }
+  return hi;
 }
 
 // Voids are placed "semirandomly", one grain removed every i rows (i ≥ 1), so
@@ -422,9 +446,13 @@ void validate(Scene& s) {
           fmt::format("must be below analysis.fit_to ({} ≥ {})", s.analysis.fit_from, s.analysis.fit_to));
   double dmax = compaction_limit_overlap(s);
   require(dmax < 0.5, o, "physics.a",
-          fmt::format("compaction beyond r_c/2: the bottom contact's overlap would be {:.3g} ≥ 0.5 "
-                      "(δ_max = (m g N / (a n))^(1/(n−1))); raise physics.a or lower column.grains",
-                      dmax));
+          fmt::format("compaction beyond r_c/2: the bottom contact's overlap would be {:.3g} ≥ 0.5{} "
+                      "(δ_max = (m̄ g N / (a n))^(1/(n−1)), m̄ the mean grain mass); raise physics.a or lower column.grains{}",
+                      dmax,
+                      c.dimension == 2 ? " (2D: a n δ^(n−1) cos θ per bond, sin θ = (r_c/2)/(r_c − δ); inf = the rows flatten, "
+                                         "no ground state)"
+                                       : "",
+                      s.defects.mass_fraction > 0 && s.defects.mass_ratio > 1 ? " (or defects.mass_ratio)" : ""));
   // Peak overlap of the first collision: ½ m v² = a δ^n against the (nearly free) grain below.
   double dimp = std::pow(s.physics.mass * s.impulse.velocity * s.impulse.velocity / (2 * s.physics.a), 1.0 / s.physics.n);
   require(dimp + dmax < 0.5, o, "impulse.velocity",

@@ -236,3 +236,34 @@ TEST_CASE("Matrix: a run that cannot reach its depth stops, naming the cause, in
                                             "analysis.fit_to=200"});
   CHECK_THAT(why, Contains("cannot reach run.until_depth") && Contains("lower run.until_depth"));
 }
+
+TEST_CASE("Matrix: heavy mass defects that would compact the ground state beyond r_c/2 are refused, naming defects.mass_ratio") {
+  // 300 grains, n = 5/2, a = 1e4: δ_max = 0.0024 pristine; every grain 1e4 times heavier gives
+  // (1e4)^(2/3) × 0.0024 ≈ 1.1 r_c. Before the mean mass entered the check this column ran to the end.
+  CHECK_THAT(scene_error(with({"defects.mass_fraction=1", "defects.mass_ratio=1e4"})),
+             Contains("compaction beyond r_c/2") && Contains("defects.mass_ratio"));
+  // 100 times heavier: δ ≈ 0.052, below the warning band, and the run completes bounded.
+  Simulation sim(test::scene_with(with({"defects.mass_fraction=1", "defects.mass_ratio=100"})));
+  REQUIRE(test::run_to_end(sim) == "");
+  CHECK(sim.stats().energy_drift_max < kEnergyBound);
+}
+
+TEST_CASE("Matrix 2D: a load the flattening rows cannot carry is refused by the scene, not by the lattice builder") {
+  // W = 8, 300 rows, n = 5/2: with cos θ fixed at √3/2 a = 4 looked like δ_max = 0.31 (warned); the rows' real
+  // capacity a n δ^(n−1) cos θ(δ), sin θ = (r_c/2)/(r_c − δ), peaks below the bottom load, so no ground state
+  // exists (the builder used to throw a bare domain_error).
+  const std::vector<std::string> col = {"column.dimension=2", "column.grains=300", "run.until_depth=50",
+                                        "analysis.fit_from=5", "analysis.fit_to=40"};
+  auto with_a = [&](const char* a) {
+    auto ov = col;
+    ov.push_back(a);
+    return ov;
+  };
+  CHECK_THAT(scene_error(with_a("physics.a=4")), Contains("physics.a") && Contains("compaction beyond r_c/2"));
+  // a = 6 is carried (δ ≈ 0.26): warned, citing the condition, and the run completes.
+  Scene s = test::scene_with(with_a("physics.a=6"));
+  REQUIRE(s.warnings.size() == 1);
+  CHECK_THAT(s.warnings[0], Contains("≪ r_c/2"));
+  Simulation sim(s);
+  CHECK(test::run_to_end(sim) == "");
+}
