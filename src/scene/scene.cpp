@@ -463,7 +463,7 @@ void validate(Scene& s) {
   // well before that the power-law contact (Hertz: small strain) is outside its range.
   if (dmax >= kOverlapWarning)
     s.warnings.push_back(fmt::format(
-        "{}: physics.a: static compaction δ_max = (m g N/(a n))^(1/(n−1)) = {:.3g} r_c is not ≪ r_c/2 (warning from "
+        "{}: physics.a: static compaction δ_max = (m̄ g N/(a n))^(1/(n−1)) = {:.3g} r_c is not ≪ r_c/2 (warning from "
         "{} r_c, refused at 0.5 r_c); raise physics.a or lower column.grains to stay in the paper's regime",
         s.source_name, dmax, kOverlapWarning));
   else if (dimp + dmax >= kOverlapWarning)
