@@ -72,11 +72,12 @@ for a in 1e8 1e12 1e16; do run_case "stiff_a${a}" $COL --set physics.a="$a"; don
 echo "== time step at and beyond the stability limit (default chain; limit printed in dt_reason)"
 LIMIT=$("$BIN" run $COL --set run.until_depth=10 --set analysis.fit_from=2 --set analysis.fit_to=8 --quiet --out "$OUT/probe" 2>/dev/null; field "$OUT/probe/summary.json" dt_stability_limit)
 for f in 0.5 0.9 0.99 1.0 1.5; do
-  dt=$(awk -v l="$LIMIT" -v f="$f" 'BEGIN { printf "%.10g", l * f }')
+  # %.17g: at f = 1 the dt must be the limit itself (with %.10g it came out 2e-12 below it and ran).
+  dt=$(awk -v l="$LIMIT" -v f="$f" 'BEGIN { printf "%.17g", l * f }')
   run_case "dt_${f}_of_limit" $COL --set integrator.dt="$dt"
 done
 for m in gear3 yoshida4; do
-  run_case "dt_0.99_${m}" $COL --set integrator.method=$m --set integrator.dt=$(awk -v l="$LIMIT" -v m=$m 'BEGIN { L = (m == "gear3") ? 1.41421 : 1.57340; printf "%.10g", 0.99 * l * L / 2 }')
+  run_case "dt_0.99_${m}" $COL --set integrator.method=$m --set integrator.dt=$(awk -v l="$LIMIT" -v m=$m 'BEGIN { L = (m == "gear3") ? 1.41421 : 1.57340; printf "%.17g", 0.99 * l * L / 2 }')
 done
 
 echo "== integrators on the strong pulse (v = 0.5), long run"
