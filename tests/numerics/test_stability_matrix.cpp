@@ -267,3 +267,21 @@ TEST_CASE("Matrix 2D: a load the flattening rows cannot carry is refused by the 
   Simulation sim(s);
   CHECK(test::run_to_end(sim) == "");
 }
+
+TEST_CASE("Matrix 2D: voids at the 12.5 % limit complete with a bounded error and report the symmetry they break") {
+  // W = 8: one void per row, the most the key allows; the voids break left–right symmetry from the start,
+  // so the run must say so (symmetry_broken_time ≥ 0) rather than pass for a symmetric lattice.
+  for (double v : {0.01, 1.0}) {
+    Simulation sim(test::scene_with({"column.dimension=2", "column.grains=150", "run.until_depth=120", "analysis.fit_from=10",
+                                     "analysis.fit_to=100", "defects.void_fraction=0.125", fmt::format("impulse.velocity={}", v)}));
+    INFO("v = " << v);
+    REQUIRE(test::run_to_end(sim) == "");
+    CHECK(sim.stats().energy_drift_max < kEnergyBound);
+    CHECK(sim.stats().energy_drift_max > 0);
+    CHECK(sim.stats().sideways_ke_max > 0);
+    CHECK(sim.stats().symmetry_broken_time >= 0);
+  }
+  CHECK_THAT(scene_error({"column.dimension=2", "column.grains=150", "run.until_depth=120", "analysis.fit_from=10",
+                          "analysis.fit_to=100", "defects.void_fraction=0.13"}),
+             Contains("defects.void_fraction"));
+}
