@@ -62,6 +62,9 @@ struct ColumnState {
   std::vector<double> bx, bz;
   // Rows below active_from are exactly at rest in the ground state and are not integrated.
   int active_from = 1;
+  // Adaptive integrators (dopri5): the controller's proposed substep, carried from one
+  // interval to the next (0 = none yet). Part of the state so a checkpoint resumes exactly.
+  double substep = 0.0;
 };
 
 // A state at rest in the ground state, sized for the model.

@@ -391,6 +391,12 @@ Checkpoint Simulation::checkpoint() const {
 void Simulation::restore(const Checkpoint& c) {
   Impl& I = *impl_;
   check_checkpoint_fits(c, I.model, I.dt_choice.dt, I.scene.integrator.method);
+  // The grain recorders' samples are not part of a checkpoint: a resumed run would
+  // silently lose the spectra's or profiles' first part.
+  if (c.state.step > 0 && (I.velocities || I.ke_profiles))
+    throw std::runtime_error(
+        "cannot resume this run: analysis.spectra_depths / analysis.ke_profile_times record from t = 0 and their "
+        "samples are not kept in checkpoints; run the scene again from the start");
   I.state = c.state;
   I.tracker->restore(c.front_track, c.front_row, c.deepest);
   I.energies = c.energies;

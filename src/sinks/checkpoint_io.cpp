@@ -91,6 +91,7 @@ StoredCheckpoint read_group(hid_t root) {
   c.state.step = h5::read_attr<std::int64_t>(root, "step");
   c.state.time = h5::read_attr<double>(root, "time");
   c.state.active_from = h5::read_attr<int>(root, "active_from");
+  c.state.substep = h5::read_attr<double>(root, "substep");
   c.front_row = h5::read_attr<int>(root, "front_row");
   c.deepest = h5::read_attr<double>(root, "deepest");
   c.model_hash = h5::read_attr<std::uint64_t>(root, "model_hash");
@@ -175,6 +176,7 @@ void write_checkpoint_group(hid_t file, const Checkpoint& c, std::int64_t snapsh
   h5::write_attr(root, "step", std::int64_t(c.state.step));
   h5::write_attr(root, "time", c.state.time);
   h5::write_attr(root, "active_from", c.state.active_from);
+  h5::write_attr(root, "substep", c.state.substep);
   h5::write_attr(root, "front_row", c.front_row);
   h5::write_attr(root, "deepest", c.deepest);
   h5::write_attr(root, "front_samples", std::int64_t(c.front_track.size()));

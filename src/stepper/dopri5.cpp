@@ -26,14 +26,15 @@ struct Dopri5Integrator::Impl {
   // buffers only once.
   std::unique_ptr<Controlled> controller;
   StateVec y;
-  double h = 0;      // the controller's proposed substep (kept across intervals)
   int lo = -1;       // first row of the current state vector
   std::size_t first = 0, count = 0;  // grain range [first, first + count)
 
   Impl(const ColumnModel& model, double tol, double v_scale, double omega_ref, bool active, int mg)
       : m(model),
         eps_abs(tol * v_scale),
-        omega(omega_ref),
+        // A power of two, so that u = y/ω and y = ω·u are exact both ways: a state
+        // gathered again from the column (after a checkpoint) is bit for bit the same y.
+        omega(std::exp2(std::round(std::log2(omega_ref)))),
         active_region(active),
         margin(mg) {}
 
@@ -116,7 +117,8 @@ std::int64_t Dopri5Integrator::advance(Stepper& st, ColumnState& s, int& lo, dou
   Impl& I = *impl_;
   const std::int64_t evals0 = counters_.evaluations;
   if (I.lo != lo) I.rebuild(s, lo);
-  if (I.h <= 0) I.h = dt;
+  double& proposal = s.substep;  // the controller's proposed substep, kept across intervals
+  if (proposal <= 0) proposal = dt;
 
   auto system = [&](const StateVec& x, StateVec& dxdt, double) {
     const std::size_t n = I.count;
@@ -140,25 +142,25 @@ std::int64_t Dopri5Integrator::advance(Stepper& st, ColumnState& s, int& lo, dou
       I.rebuild(s, std::max(1, I.lo - I.margin));
       continue;
     }
-    const bool last = t + I.h >= dt;
-    double h = last ? dt - t : I.h;
+    const bool last = t + proposal >= dt;
+    double h = last ? dt - t : proposal;
     const double h_tried = h;
     if (I.controller->try_step(system, I.y, t, h) == odeint::success) {
       ++counters_.accepted;
       counters_.smallest = counters_.accepted == 1 ? h_tried : std::min(counters_.smallest, h_tried);
       counters_.largest = std::max(counters_.largest, h_tried);
       // A substep clipped to land on dt says nothing about the next one: keep the previous proposal.
-      if (!last || h < I.h) I.h = h;
+      if (!last || h < proposal) proposal = h;
       guard = 0;
       if (last) break;  // landed on dt (t is not compared: its rounding could leave a sliver)
       if (++substeps > 10000000)
         throw NumericalFailure(fmt::format(
             "dopri5: more than 1e7 substeps in one interval of {:.3g} (substep {:.3g}): the problem is too stiff for "
             "integrator.tolerance = {:g}; raise it or use verlet/yoshida4",
-            dt, I.h, I.eps_abs));
+            dt, proposal, I.eps_abs));
     } else {
       ++counters_.rejected;
-      I.h = h;
+      proposal = h;
       if (++guard > 200 || !(h > 1e-14 * dt))
         throw NumericalFailure(fmt::format(
             "dopri5: the error controller rejected {} substeps in a row (substep {:.3g}): the state is not smooth "

@@ -3,7 +3,7 @@
 //
 // Stepper::step() asks for one interval dt (the sampling interval of the
 // run); inside it the controller picks its own substeps. The odeint state is
-// y = [ω_ref u, v] over the active rows (x parts too in 2D): scaling the
+// y = [ω u, v] over the active rows (x parts too in 2D), ω = ω_ref rounded to a power of two: scaling the
 // displacements by the fastest mode's frequency gives both halves velocity
 // units, so one absolute tolerance serves both. The controller keeps every
 // substep's local error estimate below

@@ -143,3 +143,49 @@ TEST_CASE("A restored checkpoint that does not belong to the column is refused")
     CHECK_THROWS_WITH(same.restore(c), Catch::Matchers::Contains("does not match its stored hash"));
   }
 }
+
+TEST_CASE("Checkpoint and restore continue the exact trajectory with every integrator") {
+  for (const char* method : {"verlet", "gear3", "yoshida4", "dopri5"}) {
+    INFO(method);
+    const Scene s = scene_with({"column.grains=1500", "run.until_depth=1400", "analysis.fit_to=1000",
+                                std::string("integrator.method=") + method});
+    Simulation whole(s);
+    while (!whole.finished()) whole.advance(1000000);
+    Simulation first(s);
+    first.advance(whole.state().step / 3);
+    Simulation second(s);
+    second.restore(first.checkpoint());
+    while (!second.finished()) second.advance(1000000);
+    CHECK(state_hash(second.state()) == state_hash(whole.state()));
+    CHECK(observer_hash(second.front_track(), second.energies()) == observer_hash(whole.front_track(), whole.energies()));
+  }
+}
+
+TEST_CASE("A dopri5 checkpoint read back from its file restores the same trajectory") {
+  const Scene s = scene_with({"column.grains=1500", "run.until_depth=1400", "analysis.fit_to=1000", "integrator.method=dopri5"});
+  Simulation whole(s);
+  while (!whole.finished()) whole.advance(1000000);
+  const fs::path file = fresh_dir("ckpt_dopri5") / ".checkpoint.h5";
+  Simulation first(s);
+  first.advance(whole.state().step / 2);
+  REQUIRE(first.state().substep > 0);
+  write_checkpoint_file(file, s, first.checkpoint(), 0);
+  Simulation second(parse_scene(read_checkpoint_file(file).scene_toml, "<stored>"));
+  second.restore(read_checkpoint_file(file).checkpoint.checkpoint);
+  while (!second.finished()) second.advance(1000000);
+  CHECK(state_hash(second.state()) == state_hash(whole.state()));
+}
+
+TEST_CASE("Restoring a run that records spectra is refused, saying why") {
+  const Scene s = scene_with({"column.grains=1500", "run.until_depth=1400", "analysis.fit_to=1000",
+                              "analysis.spectra_depths=[100, 200]"});
+  Simulation first(s);
+  first.advance(500);
+  Simulation second(s);
+  try {
+    second.restore(first.checkpoint());
+    FAIL("a run with grain recorders was restored");
+  } catch (const std::runtime_error& e) {
+    CHECK(std::string(e.what()).find("analysis.spectra_depths") != std::string::npos);
+  }
+}
