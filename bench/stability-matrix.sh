@@ -72,11 +72,12 @@ for a in 1e8 1e12 1e16; do run_case "stiff_a${a}" $COL --set physics.a="$a"; don
 echo "== time step at and beyond the stability limit (default chain; limit printed in dt_reason)"
 LIMIT=$("$BIN" run $COL --set run.until_depth=10 --set analysis.fit_from=2 --set analysis.fit_to=8 --quiet --out "$OUT/probe" 2>/dev/null; field "$OUT/probe/summary.json" dt_stability_limit)
 for f in 0.5 0.9 0.99 1.0 1.5; do
-  dt=$(awk -v l="$LIMIT" -v f="$f" 'BEGIN { printf "%.10g", l * f }')
+  # %.17g: at f = 1 the dt must be the limit itself (with %.10g it came out 2e-12 below it and ran).
+  dt=$(awk -v l="$LIMIT" -v f="$f" 'BEGIN { printf "%.17g", l * f }')
   run_case "dt_${f}_of_limit" $COL --set integrator.dt="$dt"
 done
 for m in gear3 yoshida4; do
-  run_case "dt_0.99_${m}" $COL --set integrator.method=$m --set integrator.dt=$(awk -v l="$LIMIT" -v m=$m 'BEGIN { L = (m == "gear3") ? 1.41421 : 1.57340; printf "%.10g", 0.99 * l * L / 2 }')
+  run_case "dt_0.99_${m}" $COL --set integrator.method=$m --set integrator.dt=$(awk -v l="$LIMIT" -v m=$m 'BEGIN { L = (m == "gear3") ? 1.41421 : 1.57340; printf "%.17g", 0.99 * l * L / 2 }')
 done
 
 echo "== integrators on the strong pulse (v = 0.5), long run"
@@ -84,6 +85,18 @@ for m in verlet gear3 yoshida4 dopri5; do
   run_case "strong_${m}_dt4e-3" $COL --set impulse.velocity=0.5 --set integrator.method=$m --set integrator.dt=4e-3
 done
 run_case "strong_gear3_zero_start" $COL --set impulse.velocity=0.5 --set integrator.method=gear3 --set integrator.dt=4e-3 --set integrator.gear_start=zero
+
+echo "== mass ratios (1D, $N grains, 30 % of the grains replaced by grains of mass ratio·m)"
+for r in 1e-2 1e-1 10 1e2; do
+  run_case "mass_ratio_${r}" $COL --set defects.mass_fraction=0.3 --set defects.mass_ratio="$r" --set impulse.velocity=0.05
+done
+run_case "mass_ratio_1e2_all" $COL --set defects.mass_fraction=1 --set defects.mass_ratio=1e2
+
+echo "== voids at the 12.5 % limit (2D, W = 8, 2000 rows), weak and strong"
+V2="--set column.dimension=2 --set column.grains=2000 --set run.until_depth=1800 --set analysis.fit_to=1500"
+run_case "2d_voids_0.125" $V2 --set defects.void_fraction=0.125
+run_case "2d_voids_0.125_v1" $V2 --set defects.void_fraction=0.125 --set impulse.velocity=1
+run_case "2d_voids_0.13" $V2 --set defects.void_fraction=0.13
 
 echo "== long columns"
 if [ "$FULL" = 1 ]; then DEEP=90000; else DEEP=20000; fi
