@@ -122,7 +122,7 @@ def report(results, arrivals):
         if "lammps" in cpu and "ours-full" in cpu:
             q = statistics.median(cpu["lammps"][p] / cpu["ours-full"][p] for p in pairs)
             qa = statistics.median(cpu["lammps"][p] / cpu["ours-active"][p] for p in pairs) if "ours-active" in cpu else float("nan")
-            print("  median CPU-time ratios (LAMMPS loop CPU / grainpulse whole-process CPU, per step; load-independent-ish):")
+            print("  median CPU-time ratios (LAMMPS loop CPU / grainpulse whole-process CPU, per step; grainpulse CPU includes start-up and output):")
             print(f"    like for like (run.active_region=false): {q:7.1f}x     active region: {qa:7.1f}x")
     print("\n== pulse arrival times (front = fastest grain/row, first arrival, same definition on both sides)")
     for l in open(arrivals):
