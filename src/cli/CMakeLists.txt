@@ -1,5 +1,5 @@
 # The command-line program links the core and, when present, the renderer and UI.
-add_executable(grainpulse main.cpp run_command.cpp render_command.cpp progress.cpp precision_command.cpp resume.cpp preflight.cpp)
+add_executable(grainpulse main.cpp run_command.cpp render_command.cpp progress.cpp precision_command.cpp resume.cpp preflight.cpp figure_pictures.cpp)
 target_link_libraries(grainpulse PRIVATE grainpulse_core grainpulse_figures grainpulse_study)
 if(TARGET grainpulse_render)
   target_link_libraries(grainpulse PRIVATE grainpulse_render)

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "cli/figure_pictures.hpp"
 #include "cli/precision_command.hpp"
 #include "cli/render_command.hpp"
 #include "cli/run_command.hpp"
@@ -72,7 +73,10 @@ int main(int argc, char** argv) {
       std::cout << gp::default_scene_text();
       return 0;
     }
-    if (*figures_cmd) return gp::figures::figures_command(figs);
+    if (*figures_cmd) {
+      figs.render_columns = gp::figure_column_renderer();
+      return gp::figures::figures_command(figs);
+    }
     if (*prec_cmd) return gp::precision_command(prec);
 #ifdef GRAINPULSE_HAVE_UI
     if (*ui_cmd) return gp::ui::run_ui_script(ui);

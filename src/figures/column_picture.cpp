@@ -30,6 +30,12 @@ plot::Panel column_picture(const ColumnModel& m, int rows, const std::function<p
   return p;
 }
 
+ColumnSnapshot rest_snapshot(const ColumnModel& m, double pristine_mass) {
+  ColumnSnapshot s = make_snapshot(m, make_rest_state(m));
+  s.pristine_mass = pristine_mass;  // the renderer rings grains of any other mass
+  return s;
+}
+
 std::vector<double> relative_static_load(const ColumnModel& m) {
   std::vector<double> load(m.grain_count(), 0.0);
   for (std::size_t c = 0; c < m.contact_count(); ++c)

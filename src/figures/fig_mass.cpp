@@ -109,7 +109,8 @@ FigureResult figure_mass_collapse(const FigureConfig& cfg, const RunSet& runs, c
   return out;
 }
 
-FigureResult figure_mass_picture(const FigureConfig& cfg, const RunSet& runs, const std::filesystem::path& dir) {
+FigureResult figure_mass_picture(const FigureConfig& cfg, const RunSet& runs, const std::filesystem::path& dir,
+                                 const ColumnRenderer& renderer) {
   FigureResult out;
   out.key = "fig10";
   out.file = "fig10_columns_mass_defects.png";
@@ -119,6 +120,7 @@ FigureResult figure_mass_picture(const FigureConfig& cfg, const RunSet& runs, co
   fig.width = 800, fig.height = 900;
   json numbers = {{"file", out.file}};
   const ColumnModel* pristine = runs.ok(mass_run(2, 0)) ? &runs.sim(mass_run(2, 0)).model() : nullptr;
+  std::vector<ColumnPicture> pictures;
   int i = 0;
   for (double f : {0.0, f_show}) {
     if (!runs.ok(mass_run(2, f))) continue;
@@ -128,6 +130,8 @@ FigureResult figure_mass_picture(const FigureConfig& cfg, const RunSet& runs, co
                                    f == 0 ? "(a) pristine" : fmt::format("(b) {:g} of the grains of mass {:g}", f, cfg.mass_ratio));
     p.vx0 = 0.05 + 0.48 * i, p.vx1 = p.vx0 + 0.42, p.vy0 = 0.1, p.vy1 = 0.93;
     fig.panels.push_back(p);
+    pictures.push_back({rest_snapshot(m, m0), f == 0 ? "(a) pristine, static contact forces"
+                                                 : fmt::format("(b) {:g} of the grains of mass {:g} (thick rings)", f, cfg.mass_ratio)});
     if (f > 0 && pristine && pristine->grain_count() == m.grain_count()) {
       // How far grains sit from the pristine lattice once the row's common shift is removed.
       double worst = 0;
@@ -156,7 +160,11 @@ FigureResult figure_mass_picture(const FigureConfig& cfg, const RunSet& runs, co
     ++i;
   }
   fig.caption = "Fig. 10: top rows at rest; dark = defect mass; positions stay on the lattice to within the offset in figures.json";
-  write_png(fig, dir, out.file);
+  if (renderer)
+    renderer(pictures, rows, dir / out.file);
+  else
+    write_png(fig, dir, out.file);
+  numbers["drawn_by"] = renderer ? "grainpulse renderer" : "PLplot";
   out.numbers = numbers;
   return out;
 }

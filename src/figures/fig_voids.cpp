@@ -213,7 +213,8 @@ FigureResult figure_ke_profile(const FigureConfig& cfg, const RunSet& runs, cons
   return out;
 }
 
-FigureResult figure_void_picture(const FigureConfig& cfg, const RunSet& runs, const std::filesystem::path& dir) {
+FigureResult figure_void_picture(const FigureConfig& cfg, const RunSet& runs, const std::filesystem::path& dir,
+                                 const ColumnRenderer& renderer) {
   FigureResult out;
   out.key = "fig1";
   out.file = "fig1_columns_pristine_and_voids.png";
@@ -225,6 +226,7 @@ FigureResult figure_void_picture(const FigureConfig& cfg, const RunSet& runs, co
   cols.push_back({void_run(0.05), "(b) ε = 5 %"});
   cols.push_back({void_run(e_max), fmt::format("(c) ε = {:g} %", 100 * e_max)});
   json shown = json::array();
+  std::vector<ColumnPicture> pictures;
   for (std::size_t i = 0; i < cols.size(); ++i) {
     if (!runs.ok(cols[i].first)) continue;
     const auto& m = runs.sim(cols[i].first).model();
@@ -235,6 +237,10 @@ FigureResult figure_void_picture(const FigureConfig& cfg, const RunSet& runs, co
     plot::Panel p = column_picture(m, rows, colour, cols[i].second);
     p.vx0 = 0.03 + 0.33 * i, p.vx1 = p.vx0 + 0.28, p.vy0 = 0.1, p.vy1 = 0.93;
     f.panels.push_back(p);
+    // The renderer's header is plain ASCII (stb_easy_font): "eps" for ε.
+    std::string title = cols[i].second;
+    if (const auto at = title.find("ε"); at != std::string::npos) title.replace(at, std::string("ε").size(), "eps");
+    pictures.push_back({rest_snapshot(m, runs.sim(cols[i].first).scene().physics.mass), title + ", static contact forces"});
     int under = 0, over = 0, n = 0;
     for (std::size_t g = 0; g < m.grain_count(); ++g)
       if (m.present[g] && m.inv_mass[g] > 0) n++, under += load[g] < 0.7, over += load[g] > 1.3;
@@ -243,8 +249,13 @@ FigureResult figure_void_picture(const FigureConfig& cfg, const RunSet& runs, co
   f.caption = fmt::format("Fig. 1: top {} rows of W = 8 columns at rest;\ncolour = static load / row mean: dark blue < 0.7, "
                           "light 0.7–1.3, red > 1.3; grey rings = voids",
                           rows);
-  write_png(f, dir, out.file);
-  out.numbers = {{"file", out.file}, {"columns", shown}};
+  // With the project's renderer: the columns as `grainpulse run` draws them (force chains coloured
+  // by the static contact force, voids as hollow rings), and the load map beside it.
+  const std::string load_file = renderer ? "fig1_static_load_map.png" : out.file;
+  write_png(f, dir, load_file);
+  if (renderer) renderer(pictures, rows, dir / out.file);
+  out.numbers = {{"file", out.file}, {"load_map_file", load_file}, {"drawn_by", renderer ? "grainpulse renderer" : "PLplot"},
+                 {"columns", shown}};
   return out;
 }
 

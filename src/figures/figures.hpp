@@ -5,19 +5,35 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
 
 #include "figures/common.hpp"
+#include "observers/snapshot.hpp"
 
 namespace gp::figures {
 
-FigureResult figure_void_picture(const FigureConfig&, const RunSet&, const std::filesystem::path& dir);   // Fig. 1
+// A column at rest, drawn by the project's renderer (render/) for Figs. 1 and 10.
+struct ColumnPicture {
+  ColumnSnapshot snapshot;
+  std::string title;
+};
+// Draws the top `rows` rows of each column side by side into one PNG. The CLI
+// supplies it when grainpulse is built with render/ (the figures library does
+// not link GL); when empty, the pictures are drawn as PLplot discs instead.
+using ColumnRenderer = std::function<void(const std::vector<ColumnPicture>&, int rows, const std::filesystem::path&)>;
+
+FigureResult figure_void_picture(const FigureConfig&, const RunSet&, const std::filesystem::path& dir,
+                                 const ColumnRenderer& renderer);                                       // Fig. 1
 FigureResult figure_ke_profile(const FigureConfig&, const RunSet&, const std::filesystem::path& dir);    // Fig. 2
 FigureResult figure_speed(int fig, int dim, double n, const FigureConfig&, const RunSet&,
                           const std::filesystem::path& dir);                                             // Figs. 3–6
 FigureResult figure_shock(const FigureConfig&, const RunSet&, const std::filesystem::path& dir);         // Fig. 7
 FigureResult figure_spectra(const FigureConfig&, const RunSet&, const std::filesystem::path& dir);       // Fig. 8
 FigureResult figure_voids(const FigureConfig&, const RunSet&, const std::filesystem::path& dir);         // Fig. 9
-FigureResult figure_mass_picture(const FigureConfig&, const RunSet&, const std::filesystem::path& dir);  // Fig. 10
+FigureResult figure_mass_picture(const FigureConfig&, const RunSet&, const std::filesystem::path& dir,
+                                 const ColumnRenderer& renderer);                                       // Fig. 10
 FigureResult figure_mass_collapse(const FigureConfig&, const RunSet&, const std::filesystem::path& dir); // Fig. 11
 
 struct FiguresOptions {
@@ -25,6 +41,7 @@ struct FiguresOptions {
   bool quick = false;
   int jobs = 2;
   bool quiet = false;
+  ColumnRenderer render_columns;  // empty: PLplot discs for the column pictures
 };
 
 // Runs everything, writes DIR/fig*.png and DIR/figures.json. Returns the process exit code.

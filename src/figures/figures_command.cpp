@@ -28,7 +28,7 @@ int figures_command(const FiguresOptions& opt) {
   json figs = json::object(), errors = json::object();
   using Maker = std::function<FigureResult()>;
   const std::vector<std::pair<std::string, Maker>> makers = {
-      {"fig1", [&] { return figure_void_picture(cfg, runs, opt.out); }},
+      {"fig1", [&] { return figure_void_picture(cfg, runs, opt.out, opt.render_columns); }},
       {"fig2", [&] { return figure_ke_profile(cfg, runs, opt.out); }},
       {"fig3", [&] { return figure_speed(3, 1, 2.5, cfg, runs, opt.out); }},
       {"fig4", [&] { return figure_speed(4, 1, 6.0, cfg, runs, opt.out); }},
@@ -37,7 +37,7 @@ int figures_command(const FiguresOptions& opt) {
       {"fig7", [&] { return figure_shock(cfg, runs, opt.out); }},
       {"fig8", [&] { return figure_spectra(cfg, runs, opt.out); }},
       {"fig9", [&] { return figure_voids(cfg, runs, opt.out); }},
-      {"fig10", [&] { return figure_mass_picture(cfg, runs, opt.out); }},
+      {"fig10", [&] { return figure_mass_picture(cfg, runs, opt.out, opt.render_columns); }},
       {"fig11", [&] { return figure_mass_collapse(cfg, runs, opt.out); }},
   };
   for (const auto& [key, make] : makers) {

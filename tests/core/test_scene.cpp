@@ -70,7 +70,8 @@ TEST_CASE("Bad scenes are rejected with the file, the key and the reason") {
 
 TEST_CASE("Every shipped scene in assets/scenes parses") {
   for (const char* name : {"1d_hertz_weak", "1d_hertz_strong", "1d_n6_weak", "1d_n6_strong", "2d_hertz_weak",
-                           "2d_hertz_strong", "2d_n6_weak", "2d_n6_strong"}) {
+                           "2d_hertz_strong", "2d_n6_weak", "2d_n6_strong", "2d_hertz_voids", "2d_hertz_mass_defects",
+                           "1d_hertz_mass_defects"}) {
     INFO(name);
     CHECK_NOTHROW(load_scene(std::string(GP_SOURCE_DIR "/assets/scenes/") + name + ".toml"));
   }

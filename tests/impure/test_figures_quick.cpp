@@ -3,6 +3,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -35,16 +37,17 @@ TEST_CASE("grainpulse figures --quick writes Figs. 1–11 as PNG and figures.jso
   CHECK(xi["paper"]["b"].size() == 3);
   CHECK(xi["a"].get<double>() == 3.6e5);
   CHECK_FALSE(j.contains("errors"));
-  int pngs = 0;
+  std::set<int> figures_drawn;
   for (const auto& e : fs::directory_iterator(out)) {
     if (e.path().extension() != ".png") continue;
-    ++pngs;
+    const std::string name = e.path().filename().string();  // figN_….png
+    if (name.rfind("fig", 0) == 0) figures_drawn.insert(std::atoi(name.c_str() + 3));
     std::ifstream f(e.path(), std::ios::binary);
     char sig[8] = {};
     f.read(sig, 8);
     CHECK(std::string(sig + 1, 3) == "PNG");
     CHECK(fs::file_size(e.path()) > 10000);
   }
-  CHECK(pngs == 11);
+  CHECK(figures_drawn == std::set<int>{1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11});
   for (const auto& e : fs::directory_iterator(out)) CHECK(e.path().extension() != ".tmp");
 }
