@@ -130,8 +130,8 @@ FigureResult figure_mass_picture(const FigureConfig& cfg, const RunSet& runs, co
                                    f == 0 ? "(a) pristine" : fmt::format("(b) {:g} of the grains of mass {:g}", f, cfg.mass_ratio));
     p.vx0 = 0.05 + 0.48 * i, p.vx1 = p.vx0 + 0.42, p.vy0 = 0.1, p.vy1 = 0.93;
     fig.panels.push_back(p);
-    pictures.push_back({rest_snapshot(m, m0), f == 0 ? "(a) pristine, static contact forces"
-                                                 : fmt::format("(b) {:g} of the grains of mass {:g} (thick rings)", f, cfg.mass_ratio)});
+    pictures.push_back({rest_snapshot(m, m0), f == 0 ? "(a) pristine"
+                                                 : fmt::format("(b) {:g} of mass {:g} m (thick rings)", f, cfg.mass_ratio)});
     if (f > 0 && pristine && pristine->grain_count() == m.grain_count()) {
       // How far grains sit from the pristine lattice once the row's common shift is removed.
       double worst = 0;

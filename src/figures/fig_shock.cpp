@@ -135,6 +135,8 @@ FigureResult figure_shock(const FigureConfig& cfg, const RunSet& runs, const std
   }
   panel.legend_at = plot::Panel::Corner::BottomLeft;
   panel.notes_at = plot::Panel::Corner::TopRight;
+  panel.room_bottom = 0.55;  // legend below the data (it hid the v = 0.3 points), notes above it
+  panel.room_top = 0.3;
   if (!fit.b.empty()) {
     panel.notes = {fmt::format("fit {:g}–{:g}: b#d0#u = {:.4f}±{:.4f}", cfg.xi_fit_from, fz.empty() ? 0.0 : fz.back(), fit.b0, fit.b0_err)};
     for (std::size_t i = 0; i < fit.b.size(); ++i)

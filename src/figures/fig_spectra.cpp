@@ -96,6 +96,18 @@ FigureResult figure_spectra(const FigureConfig& cfg, const RunSet& runs, const s
     out.numbers["thermal_chain_fraction_above_2omega0"] = power_fraction_above(chain, 2.0);
   }
   a.xmin = 0, a.xmax = w_hi, a.ymin = p_lo, a.ymax = 3 * p_hi;
+  if (!per_depth.empty()) {
+    // What the picture shows, in numbers: where the power stops, against the local cutoff.
+    double w99_lo = INFINITY, w99_hi = 0, cut_lo = INFINITY, cut_hi = 0;
+    for (const auto& d : per_depth) {
+      w99_lo = std::min(w99_lo, d["omega_99"].get<double>()), w99_hi = std::max(w99_hi, d["omega_99"].get<double>());
+      cut_lo = std::min(cut_lo, d["cutoff_2omega0"].get<double>()), cut_hi = std::max(cut_hi, d["cutoff_2omega0"].get<double>());
+    }
+    a.notes = {fmt::format("99 % of the power below ω = {:.0f}–{:.0f}", w99_lo, w99_hi),
+               fmt::format("local 2ω#d0#u = {:.0f}–{:.0f}", cut_lo, cut_hi),
+               "the cutoff does not follow the depth"};
+    a.notes_at = plot::Panel::Corner::BottomRight;
+  }
   a.legend_at = plot::Panel::Corner::TopRight;
   b.legend_at = plot::Panel::Corner::TopRight;
   a.text_scale = b.text_scale = 0.85;

@@ -78,6 +78,7 @@ FigureResult figure_speed(int fig, int dim, double n, const FigureConfig& cfg, c
     const auto sp = weak.speed_at(zz);
     ratios.push_back({{"z", zz}, {"c", num(sp.c)}, {"c0", sp.c0}, {"c_over_c0", num(sp.c / sp.c0)}});
   }
+  panel.room_top = 0.45;  // the legend sits above the data, not on the strong-kick points
   plot::Figure f;
   f.panels.push_back(panel);
   f.caption = fmt::format("grainpulse {} run{}; markers: fastest {} tracked; c = median secant slope of the front track",

@@ -110,8 +110,9 @@ FigureResult figure_voids(const FigureConfig& cfg, const RunSet& runs, const std
     }
     b.series.push_back(line), b.series.push_back(paper), b.series.push_back(indep);
     b.xmin = 0.86, b.xmax = 1.005, b.ymin = 0.78, b.ymax = 1.03;
-    b.legend_at = plot::Panel::Corner::TopLeft;
+    b.legend_at = plot::Panel::Corner::BottomRight;  // the data run along the diagonal: keep the corners for text
     b.notes = {fmt::format("A/A#d0#u ≈ 1 − {:.2f}ε", lf.slope)};
+    b.notes_at = plot::Panel::Corner::TopLeft;
   }
   a.text_scale = b.text_scale = 0.85;
   plot::Figure f;
@@ -200,7 +201,7 @@ FigureResult figure_ke_profile(const FigureConfig& cfg, const RunSet& runs, cons
   p.ymax = 3 * kmax, p.ymin = kmax * 1e-8;
   p.legend_at = plot::Panel::Corner::TopRight;
   if (!times.empty())
-    p.notes = {fmt::format("t = {:g}: {:.0f} % of the kinetic energy in the pulse, {:.0f} % left behind it",
+    p.notes = {fmt::format("t = {:.3g}: {:.0f} % of the kinetic energy in the pulse, {:.0f} % left behind it",
                            times.back()["t"].get<double>(), 100 * times.back()["pulse_fraction"].get<double>(),
                            100 * times.back()["behind_fraction"].get<double>())};
   p.notes_at = plot::Panel::Corner::BottomLeft;
@@ -240,7 +241,7 @@ FigureResult figure_void_picture(const FigureConfig& cfg, const RunSet& runs, co
     // The renderer's header is plain ASCII (stb_easy_font): "eps" for ε.
     std::string title = cols[i].second;
     if (const auto at = title.find("ε"); at != std::string::npos) title.replace(at, std::string("ε").size(), "eps");
-    pictures.push_back({rest_snapshot(m, runs.sim(cols[i].first).scene().physics.mass), title + ", static contact forces"});
+    pictures.push_back({rest_snapshot(m, runs.sim(cols[i].first).scene().physics.mass), title + (i ? " voids" : "")});
     int under = 0, over = 0, n = 0;
     for (std::size_t g = 0; g < m.grain_count(); ++g)
       if (m.present[g] && m.inv_mass[g] > 0) n++, under += load[g] < 0.7, over += load[g] > 1.3;

@@ -49,8 +49,8 @@ void panel_window(const Panel& p, double& x0, double& x1, double& y0, double& y1
   const double mx = p.discs.empty() ? 0.04 * (xh - xl) : 0.0, my = p.discs.empty() ? 0.06 * (yh - yl) : 0.0;
   x0 = std::isfinite(p.xmin) ? tx(p.xmin, p.logx) : xl - mx;
   x1 = std::isfinite(p.xmax) ? tx(p.xmax, p.logx) : xh + mx;
-  y0 = std::isfinite(p.ymin) ? tx(p.ymin, p.logy) : yl - my;
-  y1 = std::isfinite(p.ymax) ? tx(p.ymax, p.logy) : yh + my;
+  y0 = std::isfinite(p.ymin) ? tx(p.ymin, p.logy) : yl - my - p.room_bottom * (yh - yl);
+  y1 = std::isfinite(p.ymax) ? tx(p.ymax, p.logy) : yh + my + p.room_top * (yh - yl);
 }
 
 void draw_series(const Panel& p, const Series& s) {
@@ -206,15 +206,19 @@ void save_png(const Figure& f, const std::filesystem::path& path) {
     plwind(0.0, 1.0, 0.0, 1.0);
     plcol0(Black);
     plschr(0.0, 0.62);
+    // Line pitch from the character height PLplot will use (mm) over the page height (mm).
+    PLFLT def_ht = 0, ht = 0, px0 = 0, px1 = 0, py0 = 0, py1 = 0;
+    plgchr(&def_ht, &ht);
+    plgspa(&px0, &px1, &py0, &py1);
+    const double step = py1 > py0 ? 1.6 * ht / (py1 - py0) : 16.0 / f.height;
     std::vector<std::string> lines;
     for (std::size_t a = 0, b; a <= f.caption.size(); a = b + 1) {
       b = f.caption.find('\n', a);
       if (b == std::string::npos) b = f.caption.size();
       lines.push_back(f.caption.substr(a, b - a));
     }
-    const double step = 16.0 / f.height;  // ~one text line
     for (std::size_t i = 0; i < lines.size(); ++i)
-      plptex(0.5, 0.012 + step * double(lines.size() - 1 - i), 1.0, 0.0, 0.5, lines[i].c_str());
+      plptex(0.5, 0.6 * step + step * double(lines.size() - 1 - i), 1.0, 0.0, 0.5, lines[i].c_str());
   }
   plend1();
   std::error_code ec;

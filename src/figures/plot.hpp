@@ -46,6 +46,9 @@ struct Panel {
   bool logx = false, logy = false;
   bool equal_aspect = false;    // keep 1:1 data aspect (pictures)
   double xmin = NAN, xmax = NAN, ymin = NAN, ymax = NAN;  // NaN = from the data (with a margin)
+  // Extra room above / below the data (fractions of its y range, in axis units) where the
+  // legend or notes go, so they never hide points. Only where ymax / ymin come from the data.
+  double room_top = 0, room_bottom = 0;
   std::vector<Series> series;
   std::vector<Discs> discs;
   std::vector<std::string> notes;   // text lines, top-left or where legend_at is not
