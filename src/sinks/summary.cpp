@@ -151,7 +151,15 @@ std::string human_summary(const nlohmann::json& j) {
         s += fmt::format("    arrival at z = {:>5g}: t = {:.6f} ± {:.1e}\n", row["depth"].get<double>(), row["t"].get<double>(),
                          row["error"].get<double>());
   if (j.contains("sideways_kinetic_max")) {
-    if (j["symmetry_broken_time"].is_number())
+    // Voids and mass defects make the lattice asymmetric: they scatter the pulse sideways by design,
+    // so sideways motion there is physics, not the round-off instability of the pristine lattice.
+    const bool disordered = j.contains("defects") && j["defects"].is_object() &&
+                            (j["defects"].value("voids", 0) > 0 || j["defects"].value("mass_defects", 0) > 0);
+    if (j["symmetry_broken_time"].is_number() && disordered)
+      s += fmt::format("  sideways motion from t = {:.4g} (max {:.2e} of the injected energy), expected: the defects scatter "
+                       "the pulse sideways\n",
+                       j["symmetry_broken_time"].get<double>(), d("sideways_kinetic_max_rel"));
+    else if (j["symmetry_broken_time"].is_number())
       s += fmt::format("  SYMMETRY LOST: the rows moved sideways from t = {:.4g} (sideways kinetic energy > 1e-3 of the injected "
                        "energy; max {:.2e} of it): results after that time mix in sideways motion\n",
                        j["symmetry_broken_time"].get<double>(), d("sideways_kinetic_max_rel"));
