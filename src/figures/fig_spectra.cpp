@@ -26,7 +26,7 @@ FigureResult figure_spectra(const FigureConfig& cfg, const RunSet& runs, const s
 
   plot::Panel a, b;
   a.vx0 = 0.08, a.vx1 = 0.48, b.vx0 = 0.57, b.vx1 = 0.97;
-  a.vy0 = b.vy0 = 0.18, a.vy1 = b.vy1 = 0.88;
+  a.vy0 = b.vy0 = 0.22, a.vy1 = b.vy1 = 0.89;
   a.logy = true;
   a.xlabel = "ω (1 / time)";
   a.ylabel = "|v(ω)|#u2#d (unit area)";
@@ -96,27 +96,27 @@ FigureResult figure_spectra(const FigureConfig& cfg, const RunSet& runs, const s
     out.numbers["thermal_chain_fraction_above_2omega0"] = power_fraction_above(chain, 2.0);
   }
   a.xmin = 0, a.xmax = w_hi, a.ymin = p_lo, a.ymax = 3 * p_hi;
+  // What the picture shows, in numbers (on the caption: inside the panel it would sit on the curves).
+  std::string cutoff_line;
   if (!per_depth.empty()) {
-    // What the picture shows, in numbers: where the power stops, against the local cutoff.
     double w99_lo = INFINITY, w99_hi = 0, cut_lo = INFINITY, cut_hi = 0;
     for (const auto& d : per_depth) {
       w99_lo = std::min(w99_lo, d["omega_99"].get<double>()), w99_hi = std::max(w99_hi, d["omega_99"].get<double>());
       cut_lo = std::min(cut_lo, d["cutoff_2omega0"].get<double>()), cut_hi = std::max(cut_hi, d["cutoff_2omega0"].get<double>());
     }
-    a.notes = {fmt::format("99 % of the power below ω = {:.0f}–{:.0f}", w99_lo, w99_hi),
-               fmt::format("local 2ω#d0#u = {:.0f}–{:.0f}", cut_lo, cut_hi),
-               "the cutoff does not follow the depth"};
-    a.notes_at = plot::Panel::Corner::BottomRight;
+    cutoff_line = fmt::format("\n99 % of the power lies below ω = {:.0f}–{:.0f} at every depth, while the local 2ω0 grows "
+                              "{:.0f} → {:.0f}: the cutoff does not follow the depth",
+                              w99_lo, w99_hi, cut_lo, cut_hi);
   }
   a.legend_at = plot::Panel::Corner::TopRight;
   b.legend_at = plot::Panel::Corner::TopRight;
   a.text_scale = b.text_scale = 0.85;
   plot::Figure f;
-  f.width = 1400, f.height = 700;
+  f.width = 1400, f.height = 760;
   f.panels = {a, b};
   f.caption = fmt::format("Fig. 8: 1D, n = 5/2, a = {:g}, v_impact = 0.05, {} grains;\nHann-windowed periodogram from the pulse's "
-                          "arrival to the end of the run",
-                          sc.physics.a, sim.model().rows);
+                          "arrival to the end of the run{}",
+                          sc.physics.a, sim.model().rows, cutoff_line);
   write_png(f, dir, out.file);
   out.numbers["file"] = out.file;
   out.numbers["depths"] = per_depth;

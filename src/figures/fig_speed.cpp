@@ -2,6 +2,7 @@
 // with the predicted scaling c ∝ z^([1 − 1/(n−1)]/2) drawn through the weak data.
 #include "figures/figures.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -69,7 +70,10 @@ FigureResult figure_speed(int fig, int dim, double n, const FigureConfig& cfg, c
     }
     panel.series.push_back(c0);
   }
-  panel.notes = {fmt::format("weak: slope {:.4f} ± {:.4f} over z = {:g}–{:g}", fit.slope, fit.slope_err, fit.from, fit.to),
+  // Enough decimals that the uncertainty shows (one significant digit of it), at least four.
+  const int decimals = std::clamp(int(std::ceil(-std::log10(std::max(fit.slope_err, 1e-12)))), 4, 8);
+  panel.notes = {fmt::format("weak: slope {:.{}f} ± {:.{}f} over z = {:g}–{:g}", fit.slope, decimals, fit.slope_err, decimals,
+                             fit.from, fit.to),
                  fmt::format("predicted [1 − 1/(n−1)]/2 = {:.4f}", p),
                  fmt::format("prefactor A = {:.4g} (exponent held at the prediction)", A.A)};
   json ratios = json::array();

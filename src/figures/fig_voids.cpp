@@ -109,7 +109,7 @@ FigureResult figure_voids(const FigureConfig& cfg, const RunSet& runs, const std
       indep.x.push_back(x), indep.y.push_back(1.0 - 1.2 * (1.0 - x));
     }
     b.series.push_back(line), b.series.push_back(paper), b.series.push_back(indep);
-    b.xmin = 0.86, b.xmax = 1.005, b.ymin = 0.78, b.ymax = 1.03;
+    b.xmin = 0.86, b.xmax = 1.005, b.ymin = 0.70, b.ymax = 1.03;  // room below the data for the legend
     b.legend_at = plot::Panel::Corner::BottomRight;  // the data run along the diagonal: keep the corners for text
     b.notes = {fmt::format("A/A#d0#u ≈ 1 − {:.2f}ε", lf.slope)};
     b.notes_at = plot::Panel::Corner::TopLeft;
@@ -191,6 +191,7 @@ FigureResult figure_ke_profile(const FigureConfig& cfg, const RunSet& runs, cons
       s2.line_style = 2;
       s2.line_width = 1.0;
       for (std::size_t z = 0; z < pp.ke_by_depth.size(); ++z) s2.x.push_back(double(z)), s2.y.push_back(pp.ke_by_depth[z]);
+      for (double x : s2.y) kmax = std::max(kmax, x);
       p.series.push_back(s2);
       const double fp = front_depth_at(*sp, pp.time);
       auto [pulse_p, behind_p] = split(pp.ke_by_depth, fp);
@@ -198,12 +199,16 @@ FigureResult figure_ke_profile(const FigureConfig& cfg, const RunSet& runs, cons
     }
     times.push_back(row);
   }
-  p.ymax = 3 * kmax, p.ymin = kmax * 1e-8;
+  p.ymax = 1e3 * kmax, p.ymin = kmax * 1e-9;  // three empty decades on top for the legend: the pulses run to the right edge
   p.legend_at = plot::Panel::Corner::TopRight;
   if (!times.empty())
     p.notes = {fmt::format("t = {:.3g}: {:.0f} % of the kinetic energy in the pulse, {:.0f} % left behind it",
                            times.back()["t"].get<double>(), 100 * times.back()["pulse_fraction"].get<double>(),
                            100 * times.back()["behind_fraction"].get<double>())};
+  if (!times.empty() && times.back().contains("pristine"))
+    p.notes.push_back(fmt::format("pristine column: {:.0f} % in the pulse, {:.0f} % behind it",
+                                  100 * times.back()["pristine"]["pulse_fraction"].get<double>(),
+                                  100 * times.back()["pristine"]["behind_fraction"].get<double>()));
   p.notes_at = plot::Panel::Corner::BottomLeft;
   plot::Figure f;
   f.panels = {p};

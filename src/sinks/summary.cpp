@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "builder/defects.hpp"
+#include "analysis/spectrum.hpp"
 #include "builder/ground_state.hpp"
 #include "run/simulation.hpp"
 
@@ -81,6 +82,36 @@ nlohmann::json make_summary(const Simulation& sim, const std::string& status, do
     }
     j["defects"] = dj;
   }
+  // Recorders the scene asked for (analysis.spectra_depths, analysis.ke_profile_times).
+  if (!sim.velocity_traces().empty()) {
+    nlohmann::json sp = nlohmann::json::array();
+    const ContactLaw law{sc.physics.n, sc.physics.a};
+    for (const auto& tr : sim.velocity_traces()) {
+      const std::size_t from = first_significant_sample(tr.vz, 1e-3);  // from the pulse's arrival
+      PowerSpectrum ps = velocity_power_spectrum(tr.vz, tr.interval, from);
+      nlohmann::json row{{"z", tr.depth}, {"grain", tr.grain}, {"samples", tr.vz.size()}, {"interval", tr.interval},
+                         {"record_time", double(tr.vz.size() - std::min(from, tr.vz.size())) * tr.interval}};
+      // ω0 = sqrt(k(δ(z))/m) of the pristine 1D chain; no such single-spring form in 2D or with defects.
+      const double w0 = m.dimension == 1 && !sim.defects().any ? c0_pristine(1, law, sc.physics.g, sc.physics.mass, tr.depth) : NAN;
+      row["omega0"] = num(w0);
+      row["cutoff_2omega0"] = num(2 * w0);
+      if (!ps.power.empty()) {
+        ps.normalise();
+        row["omega_90"] = frequency_containing(ps, 0.90);
+        row["omega_99"] = frequency_containing(ps, 0.99);
+        row["fraction_above_2omega0"] = std::isfinite(w0) ? num(power_fraction_above(ps, 2 * w0)) : nlohmann::json(nullptr);
+      }
+      sp.push_back(row);
+    }
+    j["spectra"] = {{"depths", sp},
+                    {"normalisation", "Hann window from the pulse's arrival; one-sided periodogram divided by its integral (unit area)"}};
+  }
+  if (!sim.kinetic_profiles().empty()) {
+    nlohmann::json kp = nlohmann::json::array();
+    for (const auto& p : sim.kinetic_profiles())
+      kp.push_back({{"requested_time", p.requested_time}, {"time", p.time}, {"ke_by_depth", p.ke_by_depth}});
+    j["ke_profiles"] = kp;  // mean kinetic energy per grain of each row, index = depth (0 = surface)
+  }
   j["warnings"] = sc.warnings;
   // Physics.
   j["slope"] = num(fit.points >= 3 ? fit.slope : NAN);
@@ -132,6 +163,18 @@ std::string human_summary(const nlohmann::json& j) {
                      dj["c0_uses_mean_mass"].get<bool>() ? " (c0 uses m̄, Eq. 18)" : "");
     if (dj.contains("relaxation")) s += "  relaxation: " + dj["relaxation"]["text"].get<std::string>() + "\n";
   }
+  if (j.contains("spectra"))
+    for (const auto& row : j["spectra"]["depths"]) {
+      if (!row.contains("omega_99")) continue;
+      s += fmt::format("  spectrum at z = {:g}: 90 % / 99 % of the power below ω = {:.4g} / {:.4g}", row["z"].get<double>(),
+                       row["omega_90"].get<double>(), row["omega_99"].get<double>());
+      if (row["cutoff_2omega0"].is_number())
+        s += fmt::format("; 2ω0 = {:.4g}, power above it {:.2e}", row["cutoff_2omega0"].get<double>(),
+                         row["fraction_above_2omega0"].get<double>());
+      s += "\n";
+    }
+  if (j.contains("ke_profiles"))
+    s += fmt::format("  kinetic-energy profiles at {} times in summary.json (ke_profiles)\n", j["ke_profiles"].size());
   // Error next to cost, on one line.
   std::string arrival;
   if (j.contains("error_estimate") && j["error_estimate"].is_object()) {

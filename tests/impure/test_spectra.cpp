@@ -7,6 +7,7 @@
 #include "analysis/spectrum.hpp"
 #include "builder/ground_state.hpp"
 #include "helpers.hpp"
+#include "sinks/summary.hpp"
 
 using namespace gp;
 using namespace gp::test;
@@ -79,4 +80,32 @@ TEST_CASE("Nothing is recorded for spectra or kinetic-energy profiles unless the
   run_to_end(sim);
   CHECK(sim.velocity_traces().empty());
   CHECK(sim.kinetic_profiles().empty());
+}
+
+TEST_CASE("summary.json carries the spectra and kinetic-energy profiles the scene asked for, and no such keys otherwise") {
+  Simulation sim(scene_with({"column.grains=400", "run.until_depth=300", "analysis.fit_to=250", "impulse.velocity=0.05",
+                             "analysis.spectra_depths=[50, 200]", "analysis.ke_profile_times=[1, 3]"}));
+  run_to_end(sim);
+  const auto j = make_summary(sim, "completed", 0.0);
+  REQUIRE(j.contains("spectra"));
+  const auto& rows = j["spectra"]["depths"];
+  REQUIRE(rows.size() == 2);
+  const ContactLaw law{2.5, 1e4};
+  for (const auto& r : rows) {
+    INFO("z = " << r["z"]);
+    // ω0 is the pristine chain's sqrt(k(δ(z))/m), computed independently here.
+    CHECK(r["omega0"].get<double>() == Approx(c0_pristine(1, law, 0.01, 1.0, r["z"].get<double>())));
+    // A pulse carries less than the local cutoff 2ω0 (physics.md): 99 % of its power lies below it.
+    CHECK(r["omega_99"].get<double>() < r["cutoff_2omega0"].get<double>());
+    CHECK(r["fraction_above_2omega0"].get<double>() < 0.01);
+  }
+  REQUIRE(j["ke_profiles"].size() == 2);
+  CHECK(j["ke_profiles"][0]["ke_by_depth"].size() == 400);
+  CHECK(human_summary(j).find("spectrum at z = 200") != std::string::npos);
+
+  Simulation plain(scene_with({"column.grains=400", "run.until_depth=300", "analysis.fit_to=250"}));
+  run_to_end(plain);
+  const auto k = make_summary(plain, "completed", 0.0);
+  CHECK_FALSE(k.contains("spectra"));
+  CHECK_FALSE(k.contains("ke_profiles"));
 }
