@@ -202,14 +202,14 @@ FigureResult figure_ke_profile(const FigureConfig& cfg, const RunSet& runs, cons
   p.ymax = 1e3 * kmax, p.ymin = kmax * 1e-9;  // three empty decades on top for the legend: the pulses run to the right edge
   p.legend_at = plot::Panel::Corner::TopRight;
   if (!times.empty())
-    p.notes = {fmt::format("t = {:.3g}: {:.0f} % of the kinetic energy in the pulse, {:.0f} % left behind it",
+    p.notes = {fmt::format("t = {:.3g}: {:.0f} % of the KE in the pulse, {:.0f} % behind it",
                            times.back()["t"].get<double>(), 100 * times.back()["pulse_fraction"].get<double>(),
                            100 * times.back()["behind_fraction"].get<double>())};
   if (!times.empty() && times.back().contains("pristine"))
-    p.notes.push_back(fmt::format("pristine column: {:.0f} % in the pulse, {:.0f} % behind it",
+    p.notes.push_back(fmt::format("pristine: {:.0f} % in the pulse, {:.0f} % behind",
                                   100 * times.back()["pristine"]["pulse_fraction"].get<double>(),
                                   100 * times.back()["pristine"]["behind_fraction"].get<double>()));
-  p.notes_at = plot::Panel::Corner::BottomLeft;
+  p.notes_at = plot::Panel::Corner::TopLeft;  // above the curves, beside the legend
   plot::Figure f;
   f.panels = {p};
   f.caption = "pulse = rows from 40 behind to 10 ahead of the tracked front; mean over the grains of each row";
