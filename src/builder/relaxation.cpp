@@ -224,6 +224,20 @@ void rebase_on_state(ColumnModel& m, const ColumnState& s) {
     m.z0[i] += s.uz[i];
     if (m.dimension == 2) m.x0[i] += s.ux[i];
   }
+  // Voids have no mass and no contacts, so the relaxation never moves them, while the rows
+  // around them settle (by ~0.4 r_c near the top of a 1000-row column at ε = 12.5 %). Move each
+  // void with its row's mean shift, so pictures and run.h5 show it where its hole is.
+  if (m.dimension == 2)
+    for (int r = 0; r < m.rows; ++r) {
+      const std::size_t b = std::size_t(r) * m.width, e = b + m.width;
+      double ux = 0, uz = 0;
+      int n = 0;
+      for (std::size_t i = b; i < e; ++i)
+        if (m.present[i]) ux += s.ux[i], uz += s.uz[i], ++n;
+      if (n == 0 || n == m.width) continue;
+      for (std::size_t i = b; i < e; ++i)
+        if (!m.present[i]) m.x0[i] += ux / n, m.z0[i] += uz / n;
+    }
   fill_static_forces(m);
   store_static_imbalance(m);
 }
