@@ -67,6 +67,38 @@ TEST_CASE("Relaxed void column (ε = 12.5 %) is a metastable rest state: voids k
   CHECK(dc.report.void_fraction == Approx(0.125 * 196.0 / 199.0).epsilon(0.01));
 }
 
+TEST_CASE("After the relaxation each void sits in its hole: at its row's mean height, midway between its row neighbours") {
+  // The rows settle during the relaxation (more near the top of a deep column); a void has no
+  // mass to move with them, so the builder carries it along with its row.
+  Scene s = scene_with({"column.dimension=2", "column.width=8", "column.grains=500", "run.until_depth=400",
+                        "analysis.fit_to=300", "defects.void_fraction=0.125"});
+  DefectiveColumn dc = build_defective_column(s);
+  const ColumnModel& m = dc.model;
+  const int W = m.width;
+  double worst_z = 0, worst_x = 0;
+  for (int r = 1; r < m.rows; ++r) {
+    double zsum = 0;
+    int n = 0;
+    for (int j = 0; j < W; ++j)
+      if (m.present[r * W + j]) zsum += m.z0[r * W + j], ++n;
+    for (int j = 0; j < W; ++j) {
+      const int v = r * W + j;
+      if (m.present[v]) continue;
+      worst_z = std::max(worst_z, std::fabs(m.z0[v] - zsum / n));
+      // Row neighbours (periodic): no two voids touch, so both are present.
+      const int left = r * W + (j + W - 1) % W, right = r * W + (j + 1) % W;
+      double xl = m.x0[left], xr = m.x0[right];
+      if (j == 0) xl -= m.box_width;
+      if (j == W - 1) xr += m.box_width;
+      worst_x = std::max(worst_x, std::fabs(m.x0[v] - 0.5 * (xl + xr)));
+    }
+  }
+  INFO("worst height offset " << worst_z << ", worst sideways offset " << worst_x);
+  // Bonds change by ≤ 0.02 r_c in the relaxation (measured): a void in its hole is within that.
+  CHECK(worst_z < 0.02);
+  CHECK(worst_x < 0.02);
+}
+
 TEST_CASE("A void fraction the column cannot hold is refused with an error naming defects.void_fraction") {
   // Soft grains (a = 10): arches over the voids collapse under the damped relaxation.
   Scene s = scene_with({"column.dimension=2", "column.width=8", "column.grains=100", "run.until_depth=60",
