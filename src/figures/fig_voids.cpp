@@ -109,9 +109,10 @@ FigureResult figure_voids(const FigureConfig& cfg, const RunSet& runs, const std
       indep.x.push_back(x), indep.y.push_back(1.0 - 1.2 * (1.0 - x));
     }
     b.series.push_back(line), b.series.push_back(paper), b.series.push_back(indep);
-    b.xmin = 0.86, b.xmax = 1.005, b.ymin = 0.78, b.ymax = 1.03;
-    b.legend_at = plot::Panel::Corner::TopLeft;
+    b.xmin = 0.86, b.xmax = 1.005, b.ymin = 0.70, b.ymax = 1.03;  // room below the data for the legend
+    b.legend_at = plot::Panel::Corner::BottomRight;  // the data run along the diagonal: keep the corners for text
     b.notes = {fmt::format("A/A#d0#u ≈ 1 − {:.2f}ε", lf.slope)};
+    b.notes_at = plot::Panel::Corner::TopLeft;
   }
   a.text_scale = b.text_scale = 0.85;
   plot::Figure f;
@@ -190,6 +191,7 @@ FigureResult figure_ke_profile(const FigureConfig& cfg, const RunSet& runs, cons
       s2.line_style = 2;
       s2.line_width = 1.0;
       for (std::size_t z = 0; z < pp.ke_by_depth.size(); ++z) s2.x.push_back(double(z)), s2.y.push_back(pp.ke_by_depth[z]);
+      for (double x : s2.y) kmax = std::max(kmax, x);
       p.series.push_back(s2);
       const double fp = front_depth_at(*sp, pp.time);
       auto [pulse_p, behind_p] = split(pp.ke_by_depth, fp);
@@ -197,13 +199,17 @@ FigureResult figure_ke_profile(const FigureConfig& cfg, const RunSet& runs, cons
     }
     times.push_back(row);
   }
-  p.ymax = 3 * kmax, p.ymin = kmax * 1e-8;
+  p.ymax = 1e3 * kmax, p.ymin = kmax * 1e-9;  // three empty decades on top for the legend: the pulses run to the right edge
   p.legend_at = plot::Panel::Corner::TopRight;
   if (!times.empty())
-    p.notes = {fmt::format("t = {:g}: {:.0f} % of the kinetic energy in the pulse, {:.0f} % left behind it",
+    p.notes = {fmt::format("t = {:.3g}: {:.0f} % of the KE in the pulse, {:.0f} % behind it",
                            times.back()["t"].get<double>(), 100 * times.back()["pulse_fraction"].get<double>(),
                            100 * times.back()["behind_fraction"].get<double>())};
-  p.notes_at = plot::Panel::Corner::BottomLeft;
+  if (!times.empty() && times.back().contains("pristine"))
+    p.notes.push_back(fmt::format("pristine: {:.0f} % in the pulse, {:.0f} % behind",
+                                  100 * times.back()["pristine"]["pulse_fraction"].get<double>(),
+                                  100 * times.back()["pristine"]["behind_fraction"].get<double>()));
+  p.notes_at = plot::Panel::Corner::TopLeft;  // above the curves, beside the legend
   plot::Figure f;
   f.panels = {p};
   f.caption = "pulse = rows from 40 behind to 10 ahead of the tracked front; mean over the grains of each row";
@@ -213,7 +219,8 @@ FigureResult figure_ke_profile(const FigureConfig& cfg, const RunSet& runs, cons
   return out;
 }
 
-FigureResult figure_void_picture(const FigureConfig& cfg, const RunSet& runs, const std::filesystem::path& dir) {
+FigureResult figure_void_picture(const FigureConfig& cfg, const RunSet& runs, const std::filesystem::path& dir,
+                                 const ColumnRenderer& renderer) {
   FigureResult out;
   out.key = "fig1";
   out.file = "fig1_columns_pristine_and_voids.png";
@@ -225,6 +232,7 @@ FigureResult figure_void_picture(const FigureConfig& cfg, const RunSet& runs, co
   cols.push_back({void_run(0.05), "(b) ε = 5 %"});
   cols.push_back({void_run(e_max), fmt::format("(c) ε = {:g} %", 100 * e_max)});
   json shown = json::array();
+  std::vector<ColumnPicture> pictures;
   for (std::size_t i = 0; i < cols.size(); ++i) {
     if (!runs.ok(cols[i].first)) continue;
     const auto& m = runs.sim(cols[i].first).model();
@@ -235,6 +243,10 @@ FigureResult figure_void_picture(const FigureConfig& cfg, const RunSet& runs, co
     plot::Panel p = column_picture(m, rows, colour, cols[i].second);
     p.vx0 = 0.03 + 0.33 * i, p.vx1 = p.vx0 + 0.28, p.vy0 = 0.1, p.vy1 = 0.93;
     f.panels.push_back(p);
+    // The renderer's header is plain ASCII (stb_easy_font): "eps" for ε.
+    std::string title = cols[i].second;
+    if (const auto at = title.find("ε"); at != std::string::npos) title.replace(at, std::string("ε").size(), "eps");
+    pictures.push_back({rest_snapshot(m, runs.sim(cols[i].first).scene().physics.mass), title + (i ? " voids" : "")});
     int under = 0, over = 0, n = 0;
     for (std::size_t g = 0; g < m.grain_count(); ++g)
       if (m.present[g] && m.inv_mass[g] > 0) n++, under += load[g] < 0.7, over += load[g] > 1.3;
@@ -243,8 +255,13 @@ FigureResult figure_void_picture(const FigureConfig& cfg, const RunSet& runs, co
   f.caption = fmt::format("Fig. 1: top {} rows of W = 8 columns at rest;\ncolour = static load / row mean: dark blue < 0.7, "
                           "light 0.7–1.3, red > 1.3; grey rings = voids",
                           rows);
-  write_png(f, dir, out.file);
-  out.numbers = {{"file", out.file}, {"columns", shown}};
+  // With the project's renderer: the columns as `grainpulse run` draws them (force chains coloured
+  // by the static contact force, voids as hollow rings), and the load map beside it.
+  const std::string load_file = renderer ? "fig1_static_load_map.png" : out.file;
+  write_png(f, dir, load_file);
+  if (renderer) renderer(pictures, rows, dir / out.file);
+  out.numbers = {{"file", out.file}, {"load_map_file", load_file}, {"drawn_by", renderer ? "grainpulse renderer" : "PLplot"},
+                 {"columns", shown}};
   return out;
 }
 
