@@ -430,10 +430,17 @@ void validate_void_density(const Scene& s, const Origin& o) {
             fmt::format("{} of {} free grains is less than one void; raise it or column.grains", s.defects.void_fraction,
                         c.width * free_rows));
   }
-  if (s.defects.void_every_rows > 0)
+  if (s.defects.void_every_rows > 0) {
     require(s.defects.void_every_rows <= free_rows, o, "defects.void_every_rows",
             fmt::format("one void every {} rows places none in a column of {} free rows", s.defects.void_every_rows,
                         free_rows));
+    // The same bound as defects.void_fraction: the study (and the relaxation) covers ε ≤ 12.5 %.
+    const double eps = 1.0 / (double(s.defects.void_every_rows) * c.width);
+    require(eps <= 0.125, o, "defects.void_every_rows",
+            fmt::format("one void every {} rows of a {}-wide column is ε = {:.4g}, above the 0.125 the study covers; "
+                        "use at least {} rows",
+                        s.defects.void_every_rows, c.width, eps, int(std::ceil(8.0 / c.width))));
+  }
 }
 
 void validate(Scene& s) {

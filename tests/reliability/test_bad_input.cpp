@@ -118,6 +118,11 @@ TEST_CASE("Impossible combinations are refused naming the key and the reason") {
                                      "analysis.fit_from=20", "analysis.fit_to=200", "defects.void_every_rows=500"}));
     CHECK_THAT(r.err, Contains("defects.void_every_rows") && Contains("places none"));
   }
+  SECTION("voids placed so densely that epsilon exceeds 12.5 %") {
+    auto r = refuse(d, with_sets({}, {"column.dimension=2", "column.width=3", "column.grains=300", "run.until_depth=250",
+                                     "analysis.fit_from=20", "analysis.fit_to=200", "defects.void_every_rows=1"}));
+    CHECK_THAT(r.err, Contains("defects.void_every_rows") && Contains("ε = 0.3333") && Contains("at least 3 rows"));
+  }
   SECTION("a fit range upside down") {
     auto r = refuse(d, {"--set", "analysis.fit_from=5000", "--set", "analysis.fit_to=100"});
     CHECK_THAT(r.err, Contains("analysis.fit_from") && Contains("below analysis.fit_to"));
