@@ -12,6 +12,8 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 cmake --build build-asan -j"$(nproc)"
 export ASAN_OPTIONS="detect_leaks=1:strict_string_checks=1:check_initialization_order=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+# Leaks inside system libraries (HDF5, Mesa, fontconfig), each explained in the file.
+export LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp"
 # Long physics runs add nothing a short run does not already exercise under the
 # sanitizers, and at ASan speed they would cost minutes: excluded by name.
 SLOW='core:(1D|2D) weak pulse|core:Strong pulse'

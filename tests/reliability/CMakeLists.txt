@@ -11,10 +11,10 @@ add_executable(reliability_tests
 target_link_libraries(reliability_tests PRIVATE grainpulse_core gp_catch_main)
 target_compile_definitions(reliability_tests PRIVATE GP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GP_BINARY="$<TARGET_FILE:grainpulse>")
 add_dependencies(reliability_tests grainpulse)
-# Under the sanitizers, HDF5's own leak after a failed close is suppressed (lsan.supp).
+# Under the sanitizers, system libraries' own leaks are suppressed (tests/lsan.supp).
 set(REL_TEST_ENV "")
 if(GRAINPULSE_SANITIZE)
-  set(REL_TEST_ENV "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+  set(REL_TEST_ENV "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp")
 endif()
 catch_discover_tests(reliability_tests TEST_PREFIX "reliability: " PROPERTIES TIMEOUT 300 ENVIRONMENT "${REL_TEST_ENV}")
 
