@@ -10,6 +10,15 @@ namespace gp {
 
 namespace {
 
+void fill_row_index(ColumnModel& m) {
+  m.contact_row_begin.assign(m.rows + 1, 0);
+  std::vector<int> count(m.rows, 0);
+  for (auto a : m.ca) count[a / m.width]++;
+  for (int r = 0; r < m.rows; ++r) m.contact_row_begin[r + 1] = m.contact_row_begin[r] + count[r];
+}
+
+}  // namespace
+
 // f0 from the stepper's own specialised law, so F(δ0) − f0 is exactly zero at rest.
 void fill_static_forces(ColumnModel& m) {
   const std::size_t nc = m.contact_count();
@@ -26,15 +35,6 @@ void fill_static_forces(ColumnModel& m) {
     return 0;
   });
 }
-
-void fill_row_index(ColumnModel& m) {
-  m.contact_row_begin.assign(m.rows + 1, 0);
-  std::vector<int> count(m.rows, 0);
-  for (auto a : m.ca) count[a / m.width]++;
-  for (int r = 0; r < m.rows; ++r) m.contact_row_begin[r + 1] = m.contact_row_begin[r] + count[r];
-}
-
-}  // namespace
 
 int ColumnModel::free_grain_count() const {
   int n = 0;

@@ -30,6 +30,10 @@ double lattice_overlap_for_load(const ContactLaw& law, double load, double r_c =
 // with gravity and the true contact forces (not the stepper's relative form).
 double ground_state_residual(const ColumnModel& m);
 
+// Static contact forces f0, f0x, f0z of the contacts at their overlaps delta0, from
+// the stepper's own specialised law, so F(δ0) − f0 is exactly zero at rest.
+void fill_static_forces(ColumnModel& m);
+
 // Analytic long-wavelength sound speed at depth z (grains/rows per unit time)
 // for a pristine column: 1D c0 = sqrt(k/m); 2D plane wave c0 = sqrt(K/m) with
 // K = 2 (k cos²θ − (f/r) sin²θ) per grain. The contact at depth z carries z grains/rows.

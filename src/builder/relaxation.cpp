@@ -7,6 +7,7 @@
 #include <Eigen/SparseCore>
 #include <fmt/format.h>
 
+#include "builder/ground_state.hpp"
 #include "stepper/stepper.hpp"
 
 namespace gp {
@@ -62,23 +63,6 @@ double min_gap(const ColumnModel& m, const ColumnState& s, const GrainPairs& pai
     gap = std::min(gap, std::hypot(dx, dz) - m.r_c);
   }
   return gap;
-}
-
-// f0 from the stepper's specialised law, so F(δ0) − f0 is exactly zero at rest.
-void fill_static_forces(ColumnModel& m) {
-  const std::size_t nc = m.contact_count();
-  m.f0.resize(nc);
-  m.f0x.resize(nc);
-  m.f0z.resize(nc);
-  dispatch_force_law(m.law, [&](const auto& law) {
-    for (std::size_t c = 0; c < nc; ++c) {
-      const double f = law.contact_force(m.delta0[c]);
-      m.f0[c] = f;
-      m.f0x[c] = f * m.d0x[c] / m.r0[c];
-      m.f0z[c] = f * m.d0z[c] / m.r0[c];
-    }
-    return 0;
-  });
 }
 
 // One damped velocity-Verlet step; the damping is implicit in the closing half kick
