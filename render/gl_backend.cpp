@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "text.hpp"
 
@@ -13,17 +14,51 @@ namespace {
 
 using Vertex = GlRasteriser::Vertex;
 
-// The disk texture: kTex² texels, alpha 1 inside radius kTexRadius, 0 outside,
-// with a linear ramp of kFeather texels (mipmaps keep it ~1 px wide on screen).
-constexpr int kTex = 256;
-constexpr float kTexRadius = 126.0f;
-constexpr float kFeather = 1.5f;
-// Quads are enlarged by this factor so the texture's disk edge lands on the radius.
-constexpr float kQuadScale = 0.5f * kTex / kTexRadius;
+// Every shape is a quad whose fragments know their offset from the shape's
+// centre line, in pixels. The fragment shader turns that distance into
+// coverage (a 1-pixel ramp at the outer radius) and into fill vs outline (a
+// 1-pixel ramp at the inner radius), so a disk with its outline is ONE quad
+// and needs no texture. On llvmpipe a texture fetch per pixel costs more than
+// the whole analytic profile, and one quad instead of two halves the setup.
+//
+//   shape.xy  offset from the centre (pixels); x is 0 across a segment
+//   shape.z   outer radius: coverage falls from 1 to 0 across z ± 0.5
+//   shape.w   inner radius: fill turns into outline across w ± 0.5
+// Plain shapes (rects, text, colour bar) are drawn without the shader.
+constexpr const char* kVertexShader = R"(#version 120
+attribute vec4 outline_colour;
+varying vec4 shape;
+varying vec4 fill;
+varying vec4 outline;
+void main() {
+  gl_Position = gl_ModelViewProjectionMatrix * gl_Vertex;
+  shape = gl_MultiTexCoord0;
+  fill = gl_Color;
+  outline = outline_colour;
+}
+)";
 
-// Untextured shapes sample the texture's opaque centre.
-inline void push(std::vector<Vertex>& v, float x, float y, Rgba c, float u = 0.5f, float t = 0.5f) {
-  v.push_back({x, y, u, t, c.r, c.g, c.b, c.a});
+constexpr const char* kFragmentShader = R"(#version 120
+varying vec4 shape;
+varying vec4 fill;
+varying vec4 outline;
+void main() {
+  float d = length(shape.xy);
+  float cover = clamp(shape.z - d + 0.5, 0.0, 1.0);
+  // Mixed premultiplied, so a translucent outline darkens the edge no more
+  // than an outline drawn beneath the fill would.
+  vec4 c = mix(vec4(fill.rgb * fill.a, fill.a), vec4(outline.rgb * outline.a, outline.a),
+               clamp(d - shape.w + 0.5, 0.0, 1.0));
+  gl_FragColor = vec4(c.rgb / max(c.a, 1e-6), c.a * cover);
+}
+)";
+
+constexpr GLuint kOutlineAttribute = 3;   // generic attribute slot of outline_colour
+constexpr float kPlain = 1e7f;            // "radius" of shapes without a round edge
+
+inline void push(std::vector<Vertex>& v, float x, float y, Rgba fill, float sx = 0, float sy = 0,
+                 float outer = kPlain, float inner = kPlain, Rgba outline = {}) {
+  v.push_back({x, y, sx, sy, outer, inner, fill, outline.a ? outline : fill});
 }
 
 void quad(std::vector<Vertex>& v, Vec2 a, Vec2 b, Vec2 c, Vec2 d, Rgba col) {
@@ -35,27 +70,46 @@ void rect(std::vector<Vertex>& v, float x0, float y0, float x1, float y1, Rgba c
   quad(v, {x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}, col);
 }
 
-// A disk as one textured quad.
-void disk_quad(std::vector<Vertex>& v, Vec2 c, float radius, Rgba col) {
-  const float h = radius * kQuadScale;
-  const float x0 = c.x - h, x1 = c.x + h, y0 = c.y - h, y1 = c.y + h;
-  push(v, x0, y0, col, 0, 0); push(v, x1, y0, col, 1, 0); push(v, x1, y1, col, 1, 1);
-  push(v, x0, y0, col, 0, 0); push(v, x1, y1, col, 1, 1); push(v, x0, y1, col, 0, 1);
+// A disk of `radius` whose outer `outline_width` pixels are the outline colour.
+// The quad reaches one pixel past the radius so the edge ramp is not cut off.
+void disk(std::vector<Vertex>& v, Vec2 c, float radius, float outline_width, Rgba fill, Rgba outline) {
+  const float h = radius + 1.0f;
+  const float inner = outline_width > 0 ? radius - outline_width : radius + 1.0f;
+  if (outline_width <= 0) outline = fill;
+  const auto corner = [&](float sx, float sy) { v.push_back({c.x + sx, c.y + sy, sx, sy, radius, inner, fill, outline}); };
+  corner(-h, -h); corner(h, -h); corner(h, h);
+  corner(-h, -h); corner(h, h); corner(-h, h);
 }
 
-// A thick segment: across its width it samples the texture's centre column,
-// whose alpha profile is the disk's diameter, so both long sides are feathered.
+// A thick segment: the distance is measured across it only (shape.x = 0),
+// so both long sides get the 1-pixel edge ramp and the ends are square.
 void segment(std::vector<Vertex>& v, const Segment& s) {
   const float dx = s.b.x - s.a.x, dy = s.b.y - s.a.y;
   const float len = std::sqrt(dx * dx + dy * dy);
   if (!(len > 0)) return;
-  const float h = 0.5f * s.width * kQuadScale;
-  const float nx = -dy / len * h, ny = dx / len * h;
-  const Rgba c = s.colour;
-  push(v, s.a.x + nx, s.a.y + ny, c, 0.5f, 0); push(v, s.b.x + nx, s.b.y + ny, c, 0.5f, 0);
-  push(v, s.b.x - nx, s.b.y - ny, c, 0.5f, 1);
-  push(v, s.a.x + nx, s.a.y + ny, c, 0.5f, 0); push(v, s.b.x - nx, s.b.y - ny, c, 0.5f, 1);
-  push(v, s.a.x - nx, s.a.y - ny, c, 0.5f, 1);
+  const float half = 0.5f * s.width, h = half + 1.0f;
+  const float nx = -dy / len, ny = dx / len;
+  const auto corner = [&](Vec2 p, float side) {
+    v.push_back({p.x + side * nx, p.y + side * ny, 0, side, half, half + 1.0f, s.colour, s.colour});
+  };
+  corner(s.a, h); corner(s.b, h); corner(s.b, -h);
+  corner(s.a, h); corner(s.b, -h); corner(s.a, -h);
+}
+
+GLuint compile(GLenum kind, const char* source) {
+  const GLuint sh = glCreateShader(kind);
+  glShaderSource(sh, 1, &source, nullptr);
+  glCompileShader(sh);
+  GLint ok = 0;
+  glGetShaderiv(sh, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[1024] = {};
+    glGetShaderInfoLog(sh, sizeof log, nullptr, log);
+    glDeleteShader(sh);
+    throw GlError(std::string("compiling the ") + (kind == GL_VERTEX_SHADER ? "vertex" : "fragment") +
+                  " shader: " + log);
+  }
+  return sh;
 }
 
 }  // namespace
@@ -63,33 +117,41 @@ void segment(std::vector<Vertex>& v, const Segment& s) {
 GlRasteriser::GlRasteriser(OffscreenContext& ctx, int samples) : ctx_(ctx) {
   ctx_.make_current();
   setup_msaa(samples);
-  setup_disk_texture();
+  setup_shader();
 }
 
 GlRasteriser::~GlRasteriser() {
   ctx_.make_current();
   if (fbo_) glDeleteFramebuffers(1, &fbo_);
   if (rbo_) glDeleteRenderbuffers(1, &rbo_);
-  if (disk_texture_) glDeleteTextures(1, &disk_texture_);
+  if (program_) glDeleteProgram(program_);
 }
 
-void GlRasteriser::setup_disk_texture() {
-  std::vector<std::uint8_t> alpha(kTex * kTex);
-  for (int y = 0; y < kTex; ++y)
-    for (int x = 0; x < kTex; ++x) {
-      const float dx = x + 0.5f - 0.5f * kTex, dy = y + 0.5f - 0.5f * kTex;
-      const float a = std::clamp((kTexRadius - std::sqrt(dx * dx + dy * dy)) / kFeather + 0.5f, 0.0f, 1.0f);
-      alpha[y * kTex + x] = static_cast<std::uint8_t>(std::lround(255 * a));
-    }
-  glGenTextures(1, &disk_texture_);
-  glBindTexture(GL_TEXTURE_2D, disk_texture_);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_ALPHA8, kTex, kTex, 0, GL_ALPHA, GL_UNSIGNED_BYTE, alpha.data());
-  glGenerateMipmap(GL_TEXTURE_2D);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);  // bilinear: half the fetches of trilinear, same look
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+void GlRasteriser::setup_shader() {
+  const GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader);
+  GLuint fs = 0;
+  try {
+    fs = compile(GL_FRAGMENT_SHADER, kFragmentShader);
+  } catch (...) {
+    glDeleteShader(vs);
+    throw;
+  }
+  program_ = glCreateProgram();
+  glAttachShader(program_, vs);
+  glAttachShader(program_, fs);
+  glBindAttribLocation(program_, kOutlineAttribute, "outline_colour");
+  glLinkProgram(program_);
+  glDeleteShader(vs);  // flagged; freed with the program
+  glDeleteShader(fs);
+  GLint ok = 0;
+  glGetProgramiv(program_, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    char log[1024] = {};
+    glGetProgramInfoLog(program_, sizeof log, nullptr, log);
+    glDeleteProgram(program_);
+    program_ = 0;
+    throw GlError(std::string("linking the shape shader: ") + log);
+  }
 }
 
 void GlRasteriser::setup_msaa(int samples) {
@@ -115,39 +177,15 @@ void GlRasteriser::setup_msaa(int samples) {
   samples_ = samples;
 }
 
-void GlRasteriser::ring(Vec2 c, float r0, float r1, Rgba col) {
-  // ~one segment per 2.5 px of perimeter.
-  const int n = std::clamp(static_cast<int>(2 * M_PI * r1 / 2.5f), 12, 96);
-  const auto& u = unit_circle(n);
-  for (int k = 0; k < n; ++k)
-    quad(verts_, {c.x + r0 * u[k].x, c.y + r0 * u[k].y}, {c.x + r1 * u[k].x, c.y + r1 * u[k].y},
-         {c.x + r1 * u[k + 1].x, c.y + r1 * u[k + 1].y}, {c.x + r0 * u[k + 1].x, c.y + r0 * u[k + 1].y}, col);
-}
-
-const std::vector<Vec2>& GlRasteriser::unit_circle(int n) {
-  if (static_cast<int>(circles_.size()) <= n) circles_.resize(n + 1);
-  auto& c = circles_[n];
-  if (c.empty()) {
-    c.resize(n + 1);
-    for (int k = 0; k <= n; ++k) {
-      const double a = 2 * M_PI * k / n;
-      c[k] = {static_cast<float>(std::cos(a)), static_cast<float>(std::sin(a))};
-    }
-  }
-  return c;
-}
-
-void GlRasteriser::flush(bool textured) {
+void GlRasteriser::flush(bool round) {
   if (verts_.empty()) return;
-  // Texturing only where it shapes something: trilinear sampling of every
-  // pixel of a large rect costs llvmpipe more than the rect itself.
-  if (textured)
-    glEnable(GL_TEXTURE_2D);
-  else
-    glDisable(GL_TEXTURE_2D);
+  // Plain shapes skip the shader: fixed-function colour fill costs llvmpipe
+  // less than half as much per pixel, and the panels are most of the pixels.
+  glUseProgram(round ? program_ : 0);
   glVertexPointer(2, GL_FLOAT, sizeof(Vertex), &verts_[0].x);
-  glTexCoordPointer(2, GL_FLOAT, sizeof(Vertex), &verts_[0].u);
-  glColorPointer(4, GL_UNSIGNED_BYTE, sizeof(Vertex), &verts_[0].r);
+  glTexCoordPointer(4, GL_FLOAT, sizeof(Vertex), &verts_[0].sx);
+  glColorPointer(4, GL_UNSIGNED_BYTE, sizeof(Vertex), &verts_[0].fill);
+  glVertexAttribPointer(kOutlineAttribute, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(Vertex), &verts_[0].outline);
   glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(verts_.size()));
   verts_.clear();
 }
@@ -161,6 +199,8 @@ void GlRasteriser::draw_layer(const DrawLayer& layer, int height) {
   } else {
     glDisable(GL_SCISSOR_TEST);
   }
+  // Three draw calls per layer, in the layer's order: rects, then disks and
+  // segments (shaded), then texts.
   auto& v = verts_;
   for (const RectItem& r : layer.rects) {
     const Rect& q = r.rect;
@@ -175,20 +215,10 @@ void GlRasteriser::draw_layer(const DrawLayer& layer, int height) {
   }
   flush(false);
   for (const Disk& d : layer.disks) {
+    // Hollow disks (voids) are rings: a transparent fill inside the outline.
     const float ow = d.outline.a ? std::min(d.outline_width, d.radius) : 0.0f;
-    if (d.fill.a == 0) {
-      if (ow > 0) ring(d.centre, d.radius - ow, d.radius, d.outline);  // hollow (voids): a real ring
-      continue;
-    }
-    if (ow > 0 && d.fill.a == 255) {
-      // Outline = a larger disk beneath the opaque fill.
-      disk_quad(v, d.centre, d.radius, d.outline);
-      disk_quad(v, d.centre, d.radius - ow, d.fill);
-    } else {
-      // Translucent fill (ghosts): the outline must not show through it.
-      disk_quad(v, d.centre, d.radius - ow, d.fill);
-      if (ow > 0) ring(d.centre, d.radius - ow, d.radius, d.outline);
-    }
+    if (d.fill.a == 0 && ow <= 0) continue;
+    disk(v, d.centre, d.radius, ow, d.fill, d.outline);
   }
   for (const Segment& s : layer.segments) segment(v, s);
   flush(true);
@@ -233,15 +263,15 @@ void GlRasteriser::draw(const DrawList& list) {
   glLoadIdentity();
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);
+  glDisable(GL_TEXTURE_2D);
   glEnable(GL_BLEND);
   // Separate alpha factors keep the framebuffer opaque under translucent shapes.
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   if (fbo_) glEnable(GL_MULTISAMPLE);
-  glBindTexture(GL_TEXTURE_2D, disk_texture_);
-  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);  // colour from the vertex, alpha × texture
   glEnableClientState(GL_VERTEX_ARRAY);
   glEnableClientState(GL_TEXTURE_COORD_ARRAY);
   glEnableClientState(GL_COLOR_ARRAY);
+  glEnableVertexAttribArray(kOutlineAttribute);
 
   glDisable(GL_SCISSOR_TEST);
   const Rgba bg = list.background;
@@ -254,11 +284,13 @@ void GlRasteriser::draw(const DrawList& list) {
   if (list.has_colour_bar) draw_colour_bar(list.colour_bar);
   draw_layer(list.overlay, H);
 
+  // Leave fixed-function state behind: the UI's ImGui backend draws next.
   glDisable(GL_SCISSOR_TEST);
+  glDisableVertexAttribArray(kOutlineAttribute);
   glDisableClientState(GL_VERTEX_ARRAY);
   glDisableClientState(GL_TEXTURE_COORD_ARRAY);
   glDisableClientState(GL_COLOR_ARRAY);
-  glDisable(GL_TEXTURE_2D);
+  glUseProgram(0);
   if (fbo_) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, ctx_.target_framebuffer());

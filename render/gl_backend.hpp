@@ -1,14 +1,14 @@
-// Rasterises a DrawList with legacy OpenGL 2 into an OffscreenContext: one
-// client-side vertex array of coloured, textured triangles per layer.
+// Rasterises a DrawList with OpenGL 2 (client-side vertex arrays and one
+// small GLSL 1.20 shader) into an OffscreenContext: one draw call per layer.
 //
-// Anti-aliasing without multisampling: every disk is ONE quad textured with a
-// mipmapped alpha disk whose edge is feathered over ~1.5 texels, so edges are
-// smooth at any size (a disk outline is a second, larger quad beneath it).
-// Thick segments are quads sampling the same texture across their width
-// (feathered sides). Rects, text and the colour bar are pixel-aligned and
-// drawn untextured. On llvmpipe this is several times
-// faster than triangle fans under 4× MSAA, which stays available
-// (samples > 1) for shapes that need it.
+// Anti-aliasing without multisampling: every disk, outline included, is ONE
+// quad whose fragment shader computes coverage and fill-vs-outline from the
+// distance to the centre (a 1-pixel ramp at each edge); a thick segment is a
+// quad with the same ramp across its width. Rects, text and the colour bar are
+// pixel-aligned and drawn with plain fixed-function colour. On llvmpipe this is ~3× faster
+// than a mipmapped disk texture drawn twice per grain (measured in
+// bench/render_bench), and several times faster than triangle fans under 4×
+// MSAA, which stays available (samples > 1) for shapes that need it.
 #pragma once
 
 #include <cstdint>
@@ -34,26 +34,23 @@ class GlRasteriser {
   int samples() const { return samples_; }  // 0: no multisampling
 
   struct Vertex {
-    float x, y;
-    float u, v;
-    std::uint8_t r, g, b, a;
+    float x, y;                 // pixels
+    float sx, sy, outer, inner; // offset from the shape's centre, outer and inner radius (pixels)
+    Rgba fill, outline;
   };
 
  private:
   void setup_msaa(int samples);
-  void setup_disk_texture();
+  void setup_shader();
   void draw_layer(const DrawLayer& layer, int height);
   void draw_colour_bar(const ColourBar& bar);
-  void flush(bool textured);
-  void ring(Vec2 centre, float r0, float r1, Rgba colour);
-  const std::vector<Vec2>& unit_circle(int n);
+  void flush(bool round);  // round: through the disk/segment shader
 
   OffscreenContext& ctx_;
-  unsigned fbo_ = 0, rbo_ = 0, disk_texture_ = 0;
+  unsigned fbo_ = 0, rbo_ = 0, program_ = 0;
   int samples_ = 0;
   std::vector<Vertex> verts_;           // reused across frames
   std::vector<Vec2> text_;              // reused
-  std::vector<std::vector<Vec2>> circles_;  // unit circles by segment count
 };
 
 }  // namespace gp::render

@@ -104,6 +104,7 @@ struct Mp4Encoder::Impl {
     AVDictionary* enc_opts = nullptr;
     av_dict_set(&enc_opts, "preset", opt.preset.c_str(), 0);
     av_dict_set_int(&enc_opts, "crf", opt.crf, 0);
+    if (!opt.x264_params.empty()) av_dict_set(&enc_opts, "x264-params", opt.x264_params.c_str(), 0);
     ret = avcodec_open2(enc, codec, &enc_opts);
     av_dict_free(&enc_opts);
     if (ret < 0) fail("opening libx264", ret);

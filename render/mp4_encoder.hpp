@@ -24,6 +24,7 @@ struct Mp4Options {
   int crf = 20;                    // x264 constant rate factor: 0 lossless … 51 worst; ~18 looks lossless
   std::string preset = "veryfast"; // x264 speed/size trade-off; rendering should dominate, not encoding
   int threads = 2;                 // encoder threads (the machine is shared: keep it small)
+  std::string x264_params;         // extra x264 options, "key=value:key=value" (x264 --help)
 };
 
 class Mp4Encoder {
