@@ -8,7 +8,7 @@
 // BM_Frame           build + rasterise (OSMesa/llvmpipe) + read back: the fps a movie renders at
 //                    (arg = colouring: 0 kinetic, 1 total force, 2 dynamic force)
 // BM_Frame10k        the same for H = 10 000 (the overview must keep this flat)
-// BM_EncodeMp4       one frame through swscale + libx264 (veryfast)
+// BM_EncodeMp4       one frame through the yuv420p conversion + libx264 (default options)
 // BM_WritePng        one frame through stb_image_write (atomic write)
 #include <benchmark/benchmark.h>
 

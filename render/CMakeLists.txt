@@ -9,7 +9,7 @@
 #   png_writer, mp4_encoder                             outputs (stb_image_write, libav*)
 #   frame_renderer, frame_sinks                         what the run driver uses
 
-pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET GLOBAL libavformat libavcodec libswscale libavutil)
+pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET GLOBAL libavformat libavcodec libavutil)
 
 # Off-screen GL: OSMesa (Mesa < 25.1) and/or EGL surfaceless (any Mesa).
 # "auto" builds OSMesa when found, else EGL. Both libraries export the gl*
@@ -55,6 +55,7 @@ add_library(grainpulse_render STATIC
   offscreen_context.cpp
   gl_backend.cpp
   png_writer.cpp
+  yuv420.cpp
   mp4_encoder.cpp
   frame_renderer.cpp
   frame_sinks.cpp

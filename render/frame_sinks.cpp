@@ -52,24 +52,62 @@ Mp4FrameSink::Mp4FrameSink(std::filesystem::path file, std::shared_ptr<FrameRend
     : renderer_(std::move(renderer)), encoder_(file, renderer_->view().width, renderer_->view().height, opt) {
   report_.kind = "mp4";
   report_.path = file.string();
+  BoundedWorker<Image>::Stage stage;
+  stage.handle = [this](Image& img) {
+    const auto t0 = Clock::now();
+    encoder_.add_frame(img.data());
+    std::lock_guard lock(mu_);
+    report_.encode_s += since(t0);
+    report_.frames = encoder_.frames();
+    spare_.push_back(std::move(img));
+  };
+  // Two frames waiting is enough to keep the encoder busy; more only costs memory.
+  encoding_ = std::make_unique<BoundedWorker<Image>>(std::move(stage), 2);
+}
+
+Mp4FrameSink::~Mp4FrameSink() {
+  try {
+    finish();
+  } catch (...) {
+    // Destructors must not throw; the run driver calls finish() and reports errors.
+  }
 }
 
 void Mp4FrameSink::on_frame(const ColumnSnapshot& snap) {
   const RgbaImage& img = render_timed(*renderer_, snap, report_);
-  const auto t0 = Clock::now();
-  encoder_.add_frame(img.pixels.data());
-  report_.encode_s += since(t0);
-  report_.frames = encoder_.frames();
+  Image copy;
+  {
+    std::lock_guard lock(mu_);
+    if (!spare_.empty()) {
+      copy = std::move(spare_.back());
+      spare_.pop_back();
+    }
+  }
+  copy.assign(img.pixels.begin(), img.pixels.end());
+  encoding_->submit(std::move(copy));
 }
 
 void Mp4FrameSink::finish() {
   if (encoder_.finished()) return;
+  std::exception_ptr error;
+  try {
+    encoding_->finish();  // every queued frame encoded (or the encoder's error)
+  } catch (...) {
+    error = std::current_exception();
+  }
   const auto t0 = Clock::now();
-  encoder_.finish();
-  report_.encode_s += since(t0);
+  encoder_.finish();  // flush + trailer + rename, after an error too: the frames so far stay playable
+  {
+    std::lock_guard lock(mu_);
+    report_.encode_s += since(t0);
+  }
+  if (error) std::rethrow_exception(error);
 }
 
-FrameSinkReport Mp4FrameSink::report() const { return report_; }
+FrameSinkReport Mp4FrameSink::report() const {
+  std::lock_guard lock(mu_);
+  return report_;
+}
 
 ViewOptions view_options(const gp::RenderDef& def, ViewOptions base) {
   base.width = def.width;
@@ -88,6 +126,8 @@ std::vector<std::unique_ptr<gp::FrameSink>> make_frame_sinks(const gp::RenderDef
   if (!def.movie.empty()) {
     Mp4Options mp4 = opt.mp4;
     mp4.fps = def.fps;
+    mp4.preset = def.x264_preset;
+    mp4.crf = def.crf;
     const std::filesystem::path movie = resolve(opt.base_dir, def.movie);
     if (movie.has_parent_path()) std::filesystem::create_directories(movie.parent_path());
     sinks.push_back(std::make_unique<Mp4FrameSink>(movie, renderer, mp4));

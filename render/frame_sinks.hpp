@@ -7,10 +7,13 @@
 #pragma once
 
 #include <filesystem>
+#include <cstdint>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
+#include "bounded_worker.hpp"
 #include "draw_list.hpp"
 #include "frame_renderer.hpp"
 #include "mp4_encoder.hpp"
@@ -34,18 +37,25 @@ class PngFrameSink final : public gp::FrameSink {
   bool finished_ = false;
 };
 
-// Encodes every frame into one H.264 MP4.
+// Encodes every frame into one H.264 MP4, on its own thread: on_frame draws
+// the frame, copies the image into a recycled buffer and queues it, so the
+// next frame is drawn while this one is encoded.
 class Mp4FrameSink final : public gp::FrameSink {
  public:
   Mp4FrameSink(std::filesystem::path file, std::shared_ptr<FrameRenderer> renderer, const Mp4Options& opt);
+  ~Mp4FrameSink() override;
   void on_frame(const ColumnSnapshot& snap) override;
   void finish() override;  // idempotent; safe on the interruption path
   FrameSinkReport report() const override;
 
  private:
+  using Image = std::vector<std::uint8_t>;
   std::shared_ptr<FrameRenderer> renderer_;
   Mp4Encoder encoder_;
   FrameSinkReport report_;
+  mutable std::mutex mu_;     // guards spare_ and the encoding thread's share of report_
+  std::vector<Image> spare_;  // encoded buffers, reused for the next frames
+  std::unique_ptr<BoundedWorker<Image>> encoding_;  // last: stopped before the encoder goes
 };
 
 struct SinkOptions {

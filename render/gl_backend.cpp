@@ -181,7 +181,15 @@ void GlRasteriser::flush(bool round) {
   if (verts_.empty()) return;
   // Plain shapes skip the shader: fixed-function colour fill costs llvmpipe
   // less than half as much per pixel, and the panels are most of the pixels.
+  // A plain batch with no translucent colour skips blending too (without
+  // multisampling plain shapes have no soft edges), halving its cost again.
   glUseProgram(round ? program_ : 0);
+  const bool blend =
+      round || std::any_of(verts_.begin(), verts_.end(), [](const Vertex& v) { return v.fill.a != 255; });
+  if (blend)
+    glEnable(GL_BLEND);
+  else
+    glDisable(GL_BLEND);
   glVertexPointer(2, GL_FLOAT, sizeof(Vertex), &verts_[0].x);
   glTexCoordPointer(4, GL_FLOAT, sizeof(Vertex), &verts_[0].sx);
   glColorPointer(4, GL_UNSIGNED_BYTE, sizeof(Vertex), &verts_[0].fill);

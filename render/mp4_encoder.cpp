@@ -4,10 +4,11 @@ extern "C" {
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
 #include <libavutil/opt.h>
-#include <libswscale/swscale.h>
 }
 
 #include <system_error>
+
+#include "yuv420.hpp"
 
 namespace gp::render {
 namespace {
@@ -28,7 +29,6 @@ struct Mp4Encoder::Impl {
   AVStream* stream = nullptr;
   AVFrame* frame = nullptr;
   AVPacket* packet = nullptr;
-  SwsContext* sws = nullptr;
   long frames = 0;
   bool header_written = false;
   bool done = false;
@@ -38,8 +38,6 @@ struct Mp4Encoder::Impl {
   }
 
   void release() {
-    sws_freeContext(sws);
-    sws = nullptr;
     av_packet_free(&packet);
     av_frame_free(&frame);
     avcodec_free_context(&enc);
@@ -99,12 +97,12 @@ struct Mp4Encoder::Impl {
     enc->color_primaries = AVCOL_PRI_BT709;
     enc->color_trc = AVCOL_TRC_BT709;
     enc->color_range = AVCOL_RANGE_MPEG;
+    enc->chroma_sample_location = AVCHROMA_LOC_CENTER;  // rgba_to_yuv420_bt709 averages 2×2 blocks
     if (fmt->oformat->flags & AVFMT_GLOBALHEADER) enc->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
 
     AVDictionary* enc_opts = nullptr;
     av_dict_set(&enc_opts, "preset", opt.preset.c_str(), 0);
     av_dict_set_int(&enc_opts, "crf", opt.crf, 0);
-    if (!opt.x264_params.empty()) av_dict_set(&enc_opts, "x264-params", opt.x264_params.c_str(), 0);
     ret = avcodec_open2(enc, codec, &enc_opts);
     av_dict_free(&enc_opts);
     if (ret < 0) fail("opening libx264", ret);
@@ -132,13 +130,6 @@ struct Mp4Encoder::Impl {
     frame->height = height;
     ret = av_frame_get_buffer(frame, 0);
     if (ret < 0) fail("allocating the frame", ret);
-
-    sws = sws_getContext(width, height, AV_PIX_FMT_RGBA, width, height, AV_PIX_FMT_YUV420P, SWS_BILINEAR,
-                         nullptr, nullptr, nullptr);
-    if (!sws) fail("creating the RGBA to yuv420p converter", 0);
-    // Full-range RGB in, BT.709 limited-range YUV out, matching the stream's tags.
-    sws_setColorspaceDetails(sws, sws_getCoefficients(SWS_CS_DEFAULT), 1, sws_getCoefficients(SWS_CS_ITU709), 0, 0,
-                             1 << 16, 1 << 16);
   }
 };
 
@@ -173,9 +164,8 @@ void Mp4Encoder::add_frame(const std::uint8_t* rgba) {
   if (m.done) throw Mp4Error("MP4 " + m.path.string() + ": add_frame after finish");
   int ret = av_frame_make_writable(m.frame);
   if (ret < 0) m.fail("making the frame writable", ret);
-  const std::uint8_t* src[1] = {rgba};
-  const int stride[1] = {4 * m.width};
-  sws_scale(m.sws, src, stride, 0, m.height, m.frame->data, m.frame->linesize);
+  rgba_to_yuv420_bt709(rgba, m.width, m.height,
+                       {m.frame->data[0], m.frame->data[1], m.frame->data[2], m.frame->linesize[0], m.frame->linesize[1]});
   m.frame->pts = m.frames;
   m.encode(m.frame);
   ++m.frames;

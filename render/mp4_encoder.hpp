@@ -1,5 +1,5 @@
-// H.264 MP4 movies, encoded in process with libavformat/libavcodec (libx264)
-// and libswscale (RGBA → yuv420p, BT.709, limited range).
+// H.264 MP4 movies, encoded in process with libavformat/libavcodec (libx264),
+// from RGBA frames converted to yuv420p (BT.709, limited range) by yuv420.hpp.
 //
 // The movie is written to "<path>.tmp" and renamed to <path> by finish(), so
 // a crash never leaves a truncated movie under the real name; finish() also
@@ -22,9 +22,8 @@ struct Mp4Error : std::runtime_error {
 struct Mp4Options {
   double fps = 30;                 // frames per second (any positive value; 29.97 works)
   int crf = 20;                    // x264 constant rate factor: 0 lossless … 51 worst; ~18 looks lossless
-  std::string preset = "veryfast"; // x264 speed/size trade-off; rendering should dominate, not encoding
-  int threads = 2;                 // encoder threads (the machine is shared: keep it small)
-  std::string x264_params;         // extra x264 options, "key=value:key=value" (x264 --help)
+  std::string preset = "ultrafast"; // x264 speed/size trade-off (render.x264_preset)
+  int threads = 1;                 // x264's own threads; the MP4 sink already encodes on a thread of its own
 };
 
 class Mp4Encoder {

@@ -1,9 +1,10 @@
 // OffscreenContext on OSMesa (Mesa's software off-screen GL, llvmpipe here).
-// OSMesa renders straight into a client buffer that we own; its rows are
-// bottom-up (OSMESA_Y_UP), so read_rgba() flips while copying.
+// llvmpipe renders into its own resource and OSMesa copies that into a client
+// buffer we own when drawing finishes. Asking OSMesa for top-first rows
+// (OSMESA_Y_UP = 0) lets that one copy do the flip, and read_rgba() then
+// hands the finished buffer over by swapping instead of copying it again.
 #include <GL/osmesa.h>
 
-#include <cstring>
 
 #include "gl_context.hpp"
 
@@ -26,6 +27,7 @@ class OsMesaContext final : public OffscreenContext {
     int max_w = 0, max_h = 0;
     const bool current = OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, w_, h_);
     if (current) {
+      OSMesaPixelStore(OSMESA_Y_UP, 0);
       OSMesaGetIntegerv(OSMESA_MAX_WIDTH, &max_w);
       OSMesaGetIntegerv(OSMESA_MAX_HEIGHT, &max_h);
     }
@@ -47,10 +49,9 @@ class OsMesaContext final : public OffscreenContext {
 
   void read_rgba(std::vector<std::uint8_t>& out) override {
     glFinish();  // OSMesa's buffer is complete once GL has finished
-    const std::size_t row = static_cast<std::size_t>(w_) * 4;
-    out.resize(row * h_);
-    for (int y = 0; y < h_; ++y)
-      std::memcpy(out.data() + row * y, buffer_.data() + row * (h_ - 1 - y), row);
+    out.resize(buffer_.size());
+    std::swap(out, buffer_);  // the caller's old image becomes the next frame's buffer
+    make_current();
   }
 
   std::string describe() const override {

@@ -6,7 +6,7 @@ PACKAGES="
   cmake g++ make pkg-config
   libhdf5-dev libeigen3-dev libfmt-dev nlohmann-json3-dev libtoml11-dev libcli11-dev
   libosmesa6-dev libimgui-dev libstb-dev libglfw3-dev
-  libavcodec-dev libavformat-dev libswscale-dev libavutil-dev
+  libavcodec-dev libavformat-dev libavutil-dev
   libfftw3-dev libplplot-dev plplot-driver-cairo libboost-dev
   catch2 libbenchmark-dev
   clang libclang-rt-14-dev

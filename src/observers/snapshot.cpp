@@ -4,7 +4,7 @@
 
 namespace gp {
 
-ColumnSnapshot make_snapshot(const ColumnModel& m, const ColumnState& s) {
+ColumnSnapshot make_snapshot(const ColumnModel& m, const ColumnState& s, bool with_forces) {
   ColumnSnapshot out;
   out.dimension = m.dimension;
   out.width = m.width;
@@ -28,6 +28,7 @@ ColumnSnapshot make_snapshot(const ColumnModel& m, const ColumnState& s) {
   out.cb = m.cb;
   out.bond_dx = m.d0x;
   out.bond_dz = m.d0z;
+  if (!with_forces) return out;
   const std::size_t nc = m.contact_count();
   out.force_total.resize(nc);
   out.force_dynamic.resize(nc);

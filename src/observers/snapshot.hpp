@@ -29,6 +29,7 @@ struct ColumnSnapshot {
 
   // Per contact (grain indices a, b): current force magnitude, and that force
   // minus the contact's static ground-state force (positive = compressed beyond static).
+  // The two force vectors are empty when the snapshot was taken without forces.
   std::vector<std::int32_t> ca, cb;
   std::vector<double> force_total, force_dynamic;
   // Ground-state bond vector of each contact (b − a), so periodic bonds can be drawn.
@@ -40,7 +41,9 @@ struct ColumnSnapshot {
   double c0 = 0.0;           // analytic long-wave speed at the front's depth
 };
 
-// Fills a snapshot from the model and state (forces recomputed from positions).
-ColumnSnapshot make_snapshot(const ColumnModel& m, const ColumnState& s);
+// Fills a snapshot from the model and state. Contact forces are recomputed from
+// the positions only when asked for: a kinetic-energy movie never reads them,
+// and they are most of a snapshot's cost on the stepping thread.
+ColumnSnapshot make_snapshot(const ColumnModel& m, const ColumnState& s, bool with_forces = true);
 
 }  // namespace gp

@@ -424,8 +424,8 @@ void Simulation::restore(const Checkpoint& c) {
   I.status = RunStatus::Running;  // advance() completes it, exactly as an uninterrupted run would
 }
 
-ColumnSnapshot Simulation::snapshot() const {
-  ColumnSnapshot s = make_snapshot(impl_->model, impl_->state);
+ColumnSnapshot Simulation::snapshot(bool with_forces) const {
+  ColumnSnapshot s = make_snapshot(impl_->model, impl_->state, with_forces);
   s.front_depth = front_depth();
   s.c = current_speed();
   s.c0 = c0_at_depth(s.front_depth);

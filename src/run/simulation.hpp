@@ -116,7 +116,7 @@ class Simulation {
   const Scene& scene() const;
   const ColumnModel& model() const;
   const ColumnState& state() const;
-  ColumnSnapshot snapshot() const;
+  ColumnSnapshot snapshot(bool with_forces = true) const;  // forces: see make_snapshot
 
   const TimeStepChoice& time_step() const;
   const std::vector<FrontSample>& front_track() const;

@@ -304,6 +304,16 @@ const std::vector<KeyDef>& registry() {
                         [](Scene& s, long long x) { s.render.window_rows = int(x); }));
     k.push_back(boolean("render.snapshots", "false", "store position/velocity snapshots in run.h5 at the frame interval",
                         [](Scene& s) -> bool& { return s.render.snapshots; }));
+    {
+      std::vector<std::pair<std::string, std::string>> presets;
+      for (const char* p : {"ultrafast", "superfast", "veryfast", "faster", "fast", "medium", "slow", "slower", "veryslow"})
+        presets.emplace_back(p, p);
+      k.push_back(choice<std::string>("render.x264_preset", "ultrafast",
+                                      "MP4 encoder speed: ultrafast draws level with the stepper; slower presets make smaller files",
+                                      presets, [](Scene& s) -> std::string& { return s.render.x264_preset; }));
+    }
+    k.push_back(integer("render.crf", "20", "MP4 quality (x264 constant rate factor): 0 lossless … 51 worst", 0, 51,
+                        [](Scene& s, long long x) { s.render.crf = int(x); }));
     // defects
     k.push_back(num("defects.void_fraction", "0", "2D: fraction ε of grains removed (semirandom), ≤ 0.125", in_range(0, 0.125),
                     [](Scene& s) -> double& { return s.defects.void_fraction; }));
@@ -615,10 +625,11 @@ std::string scene_to_toml(const Scene& s) {
   t += fmt::format("[analysis]\nfit_from = {}\nfit_to = {}\nwindow = {}\ntrack_window = {}\nspectra_depths = {}\nke_profile_times = {}\n\n",
                    s.analysis.fit_from, s.analysis.fit_to, s.analysis.window, s.analysis.track_window,
                    list(s.analysis.spectra_depths), list(s.analysis.ke_profile_times));
-  t += fmt::format("[render]\nmovie = {}\nframes = {}\nfps = {}\nsize = [{}, {}]\ncolour = {}\nevery = {}\nwindow_rows = {}\nsnapshots = {}\n\n",
+  t += fmt::format("[render]\nmovie = {}\nframes = {}\nfps = {}\nsize = [{}, {}]\ncolour = {}\nevery = {}\nwindow_rows = {}\nsnapshots = {}\n"
+                   "x264_preset = {}\ncrf = {}\n\n",
                    q(s.render.movie), q(s.render.frames), s.render.fps, s.render.width, s.render.height,
                    q(colouring_name(s.render.colour)), s.render.every, s.render.window_rows,
-                   s.render.snapshots ? "true" : "false");
+                   s.render.snapshots ? "true" : "false", q(s.render.x264_preset), s.render.crf);
   t += fmt::format("[defects]\nvoid_fraction = {}\nvoid_every_rows = {}\nseed = {}\nmass_fraction = {}\nmass_ratio = {}\n",
                    s.defects.void_fraction, s.defects.void_every_rows, s.defects.seed, s.defects.mass_fraction,
                    s.defects.mass_ratio);

@@ -75,6 +75,8 @@ struct RenderDef {
   double every = 0.0;           // simulation time between frames (0 = auto: 300 frames per run)
   int window_rows = 120;        // rows shown by the camera following the front
   bool snapshots = false;       // store position/velocity snapshots in run.h5 at the frame interval
+  std::string x264_preset = "ultrafast";  // encoder speed: ultrafast (fastest, largest file) … veryslow
+  int crf = 20;                 // encoder quality: 0 lossless … 51 worst; lower = larger file
 };
 
 struct DefectsDef {

@@ -77,3 +77,20 @@ TEST_CASE("Energy is conserved to a small fraction of the injected energy in 1D 
     CHECK(sim.stats().energy_drift_max > 0.0);  // it is measured, not skipped
   }
 }
+
+TEST_CASE("A snapshot without forces carries the same grains and leaves the contact forces out") {
+  Scene s = test::scene_with({"column.dimension=2", "column.width=4", "column.grains=60", "run.until_depth=40",
+                              "analysis.fit_from=5", "analysis.fit_to=30"});
+  Simulation sim(s);
+  sim.advance(400);  // a pulse under way, so the dynamic forces are not all zero
+  const ColumnSnapshot full = sim.snapshot(), lean = sim.snapshot(false);
+  CHECK(lean.x == full.x);
+  CHECK(lean.z == full.z);
+  CHECK(lean.vx == full.vx);
+  CHECK(lean.vz == full.vz);
+  CHECK(lean.ca == full.ca);
+  CHECK(lean.front_depth == full.front_depth);
+  REQUIRE(full.force_total.size() == full.ca.size());
+  CHECK(lean.force_total.empty());
+  CHECK(lean.force_dynamic.empty());
+}

@@ -14,6 +14,8 @@ add_executable(render_tests
   test_png_mp4.cpp
   test_frame_sinks.cpp
   test_text.cpp
+  test_yuv420.cpp
+  test_bounded_worker.cpp
 )
 target_link_libraries(render_tests PRIVATE grainpulse_render gp_catch_main PkgConfig::TEST_LIBAV)
 target_compile_definitions(render_tests PRIVATE GP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
