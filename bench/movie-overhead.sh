@@ -1,42 +1,50 @@
 #!/bin/sh
-# What a movie costs: the default 2D movie scene run with and without its MP4,
-# alternately (A B A B …, PAIRS pairs, default 3), printing each wall time, the
-# medians and the median ratio. The renderer draws and encodes on a worker
-# thread (render/frame_pipeline.*), so on an idle 2-core machine the movie run
-# should cost well under twice the plain run; on a loaded machine the worker
-# competes for the same cores and the ratio rises.
+# What a movie costs: a scene (default: the default 2D movie scene) run with and
+# without its MP4, alternately (A B A B …, PAIRS pairs, default 3), printing each
+# run's wall and CPU (user + system) seconds, the medians and the median ratios.
 #
-#   bench/movie-overhead.sh [BUILD_DIR] [PAIRS]
+# The stepper, the drawing thread and the encoding thread share the cores, so
+# on an idle 2-core machine the wall ratio approaches max(1, CPU with movie /
+# (2 × wall without)); on a busy machine the threads wait for cores and the
+# wall ratio rises while the CPU ratio stays put — read both.
+#
+#   bench/movie-overhead.sh [BUILD_DIR] [PAIRS] [SCENE] [--set key=value …]
 set -eu
 cd "$(dirname "$0")/.."
 BIN=${1:-build}/grainpulse
 PAIRS=${2:-3}
+SCENE=${3:-assets/scenes/2d_movie.toml}
+[ $# -ge 3 ] && shift 3 || shift $#
 [ -x "$BIN" ] || { echo "movie-overhead: $BIN not found; build first (scripts/build.sh)" >&2; exit 2; }
-SCENE=assets/scenes/2d_movie.toml
 OUT=$(mktemp -d)
 trap 'rm -rf "$OUT"' EXIT
 
-wall() {  # wall seconds of one quiet run with the given extra arguments
-  start=$(date +%s%N)
-  "$BIN" run "$SCENE" --quiet --out "$OUT/run" "$@"
-  echo "scale=3; ($(date +%s%N) - $start) / 1000000000" | bc
+run() {  # prints "wall cpu" of one quiet run with the given extra arguments
+  /usr/bin/time -f "%e %U %S" -o "$OUT/time" "$BIN" run "$SCENE" --quiet --out "$OUT/run" "$@"
+  awk '{printf "%.3f %.3f\n", $1, $2 + $3}' "$OUT/time"
 }
 
-with="" without=""
+echo "scene $SCENE; load before: $(uptime)"
+rows=""
 i=0
 while [ "$i" -lt "$PAIRS" ]; do
-  a=$(wall)
-  b=$(wall --set 'render.movie=""')
-  echo "pair $((i + 1)): movie $a s, no movie $b s"
-  with="$with $a" without="$without $b"
+  a=$(run "$@" --set render.movie=\"pulse.mp4\")
+  size=$(stat -c %s "$OUT/run/pulse.mp4")
+  b=$(run "$@" --set 'render.movie=""' --set 'render.frames=""')
+  echo "pair $((i + 1)): movie wall/cpu $a s ($size bytes), no movie $b s"
+  rows="$rows$a $b;"
   i=$((i + 1))
 done
-/usr/bin/env python3 - "$with" "$without" "$(uptime)" <<'PY'
+/usr/bin/python3 - "$rows" "$(uptime)" <<'PY'
 import statistics, sys
-w = [float(x) for x in sys.argv[1].split()]
-n = [float(x) for x in sys.argv[2].split()]
-ratios = [a / b for a, b in zip(w, n)]
-print(f"median wall: movie {statistics.median(w):.2f} s, no movie {statistics.median(n):.2f} s; "
-      f"median ratio {statistics.median(ratios):.2f} (pairs: {', '.join(f'{r:.2f}' for r in ratios)})")
-print("load:", sys.argv[3].strip())
+pairs = [[float(x) for x in r.split()] for r in sys.argv[1].split(";") if r.strip()]
+med = lambda xs: statistics.median(xs)
+wall = [a / c for a, _, c, _ in pairs]
+cpu = [b / d for _, b, _, d in pairs]
+print(f"median wall: movie {med([p[0] for p in pairs]):.2f} s, no movie {med([p[2] for p in pairs]):.2f} s; "
+      f"median wall ratio {med(wall):.2f} (pairs: {', '.join(f'{r:.2f}' for r in wall)})")
+print(f"median CPU: movie {med([p[1] for p in pairs]):.2f} s, no movie {med([p[3] for p in pairs]):.2f} s; "
+      f"median CPU ratio {med(cpu):.2f}; 2-core bound on the wall ratio "
+      f"{med([max(1.0, p[1] / (2 * p[2])) for p in pairs]):.2f}")
+print("load after:", sys.argv[2].strip())
 PY
