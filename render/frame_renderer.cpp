@@ -16,7 +16,7 @@ FrameRenderer::FrameRenderer(const ViewOptions& base, bool track)
 }
 
 std::string FrameRenderer::describe() const {
-  return ctx_->describe() + (raster_->samples() ? ", " + std::to_string(raster_->samples()) + "x MSAA" : ", texture AA");
+  return ctx_->describe() + (raster_->samples() ? ", " + std::to_string(raster_->samples()) + "x MSAA" : ", shader AA");
 }
 
 void FrameRenderer::update_view(const ColumnSnapshot& snap) {
