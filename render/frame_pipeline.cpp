@@ -1,6 +1,12 @@
 #include "frame_pipeline.hpp"
 
+#include <chrono>
+
 namespace gp::render {
+namespace {
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+}  // namespace
 
 FramePipeline::FramePipeline(Factory factory, std::size_t queue_capacity) {
   BoundedWorker<ColumnSnapshot>::Stage stage;
@@ -31,6 +37,28 @@ FramePipeline::FramePipeline(Factory factory, std::size_t queue_capacity) {
     if (first) std::rethrow_exception(first);
   };
   worker_ = std::make_unique<BoundedWorker<ColumnSnapshot>>(std::move(stage), queue_capacity);
+}
+
+void FramePipeline::submit(ColumnSnapshot snap) {
+  const auto t0 = Clock::now();
+  try {
+    worker_->submit(std::move(snap));
+  } catch (...) {
+    submit_wait_s_ += since(t0);
+    throw;
+  }
+  submit_wait_s_ += since(t0);
+}
+
+void FramePipeline::finish() {
+  const auto t0 = Clock::now();
+  try {
+    worker_->finish();
+  } catch (...) {
+    finish_wait_s_ += since(t0);
+    throw;
+  }
+  finish_wait_s_ += since(t0);
 }
 
 std::vector<gp::FrameSinkReport> FramePipeline::reports() const {

@@ -28,14 +28,19 @@ class FramePipeline {
 
   bool empty() const { return sink_count_ == 0; }
   // Queues a copy of the snapshot (blocks while the queue is full). Rethrows a worker error.
-  void submit(ColumnSnapshot snap) { worker_->submit(std::move(snap)); }
+  void submit(ColumnSnapshot snap);
   // Drains the queue, finishes every sink (flush + trailer + rename), joins. Rethrows a worker error.
-  void finish() { worker_->finish(); }
+  void finish();
   std::vector<gp::FrameSinkReport> reports() const;
+  // Wall time the producer (the stepping thread) spent in submit() — what the
+  // frames held the simulation back — and in finish() draining the last frames.
+  double submit_wait_s() const { return submit_wait_s_; }
+  double finish_wait_s() const { return finish_wait_s_; }
 
  private:
   std::vector<std::unique_ptr<gp::FrameSink>> sinks_;  // touched only by the worker
   std::size_t sink_count_ = 0;
+  double submit_wait_s_ = 0, finish_wait_s_ = 0;  // producer side only
   mutable std::mutex mu_;
   std::vector<gp::FrameSinkReport> reports_;
   std::unique_ptr<BoundedWorker<ColumnSnapshot>> worker_;  // last: joined before the sinks go

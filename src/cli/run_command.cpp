@@ -256,6 +256,10 @@ int run_command(const RunOptions& opt) {
 #endif
     const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
     summary = make_summary(sim, status, wall, reports);
+#ifdef GRAINPULSE_HAVE_RENDER
+    if (pictures)  // what the pictures cost the run beyond their own threads
+      summary["frames_delay"] = {{"stepper_waited_s", pictures->submit_wait_s()}, {"finishing_s", pictures->finish_wait_s()}};
+#endif
     if (opt.error_estimate && status == "completed") {
       try {
         summary["error_estimate"] = step_doubling_estimate(sim, probe_depths, probes->peak_times(), stop_requested);

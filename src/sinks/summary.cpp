@@ -216,6 +216,11 @@ std::string human_summary(const nlohmann::json& j) {
     s += fmt::format("  {}: {} frames → {}  (render {:.1f} ms/frame, encode {:.1f} ms/frame)\n", o["kind"].get<std::string>(),
                      o["frames"].get<long>(), o["path"].get<std::string>(), o["render_ms_per_frame"].get<double>(),
                      o["encode_ms_per_frame"].get<double>());
+  if (j.contains("frames_delay"))
+    s += fmt::format("  frames held the run back {:.2f} s (the stepper waited {:.2f} s for the drawing thread, then {:.2f} s "
+                     "to finish the outputs)\n",
+                     j["frames_delay"]["stepper_waited_s"].get<double>() + j["frames_delay"]["finishing_s"].get<double>(),
+                     j["frames_delay"]["stepper_waited_s"].get<double>(), j["frames_delay"]["finishing_s"].get<double>());
   return s;
 }
 
