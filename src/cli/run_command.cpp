@@ -144,15 +144,27 @@ RunStart prepare(const RunOptions& opt) {
 }
 
 #ifdef GRAINPULSE_HAVE_RENDER
-// Frames are drawn and encoded on a worker thread, overlapping the stepping.
+// Snapshots waiting for the drawing thread. Frames are evenly spaced in time
+// but stepping is cheap while the pulse is shallow (the active region is
+// small) and dear when it is deep, so a deep queue lets the stepper run ahead
+// early and the drawing catch up later. Bounded by memory: ~128 MB of
+// snapshots (≈ 200 bytes a grain with its contacts), 3 … 64 of them.
+std::size_t frame_queue_capacity(const Scene& s) {
+  const double grains = double(s.column.grains) * (s.column.dimension == 2 ? s.column.width : 1);
+  return std::size_t(std::clamp(128e6 / (200.0 * std::max(1.0, grains)), 3.0, 64.0));
+}
+
+// Frames are drawn and encoded on worker threads, overlapping the stepping.
 std::unique_ptr<render::FramePipeline> frame_pipeline(const RunStart& r) {
   if (r.scene.render.movie.empty() && r.scene.render.frames.empty()) return nullptr;
   const RenderDef render = scene_for_frame_sinks(r.scene, r.resumed_from()).render;
-  return std::make_unique<render::FramePipeline>([render, out = r.out] {
-    render::SinkOptions o;
-    o.base_dir = out;  // scene paths are relative to --out
-    return render::make_frame_sinks(render, o);
-  });
+  return std::make_unique<render::FramePipeline>(
+      [render, out = r.out] {
+        render::SinkOptions o;
+        o.base_dir = out;  // scene paths are relative to --out
+        return render::make_frame_sinks(render, o);
+      },
+      frame_queue_capacity(r.scene));
 }
 #else
 std::nullptr_t frame_pipeline(const RunStart& r) {
