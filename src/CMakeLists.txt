@@ -52,8 +52,9 @@ add_subdirectory(study)
 
 # Step kernels: errno and FP-trap flags are never read, and dropping them lets
 # sqrt and the contact select vectorise. Neither changes a computed value.
+# -Wno-psabi: RowVec (stepper/row_vector.hpp) is passed only between inlined functions.
 set_source_files_properties(stepper/chain_kernel.cpp stepper/lattice_kernel.cpp stepper/contact_list_kernel.cpp
-  PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
+  PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-Wno-psabi")
 if(OpenMP_CXX_FOUND)
   target_link_libraries(grainpulse_core PUBLIC OpenMP::OpenMP_CXX)
 endif()

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "stepper/bond_force.hpp"
 #include "stepper/kernel_law.hpp"
 
 namespace gp::kernel {
@@ -22,15 +23,8 @@ void accumulate(const ColumnModel& m, ColumnState& s, int row0, const Law& law) 
   const std::size_t nc = m.contact_count();
   for (std::size_t c = m.contact_row_begin[row0]; c < nc; ++c) {
     const int a = m.ca[c], b = m.cb[c];
-    const double dx = ux[b] - ux[a], dz = uz[b] - uz[a];
-    const double bx = m.d0x[c] + dx, bz = m.d0z[c] + dz;
-    const double sq = 2.0 * (m.d0x[c] * dx + m.d0z[c] * dz) + dx * dx + dz * dz;
-    const double r0 = m.r0[c];
-    const double r = std::sqrt(r0 * r0 + sq);
-    const double d = m.delta0[c] - sq / (r + r0);
-    const double f = law.contact_force(d);
-    const double fx = f * bx / r - m.f0x[c];
-    const double fz = f * bz / r - m.f0z[c];
+    double fx, fz;
+    bond_force(law, m.d0x[c], m.d0z[c], m.r0[c], m.delta0[c], m.f0x[c], m.f0z[c], ux[b] - ux[a], uz[b] - uz[a], fx, fz);
     ax[b] += fx * im[b];
     az[b] += fz * im[b];
     ax[a] -= fx * im[a];
@@ -46,10 +40,7 @@ void accumulate(const ColumnModel& m, ColumnState& s, int row0, const Law& law) 
 }  // namespace
 
 void contact_list_accelerations(const ColumnModel& m, ColumnState& s, int row0) {
-  dispatch_force_law(m.law, [&](const auto& law) {
-    accumulate(m, s, row0, law);
-    return 0;
-  });
+  dispatch_kernel_law(m.law, [&](const auto& law) { accumulate(m, s, row0, law); });
 }
 
 }  // namespace gp::kernel

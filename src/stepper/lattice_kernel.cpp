@@ -5,7 +5,9 @@
 #include <type_traits>
 #include <utility>
 
+#include "stepper/bond_force.hpp"
 #include "stepper/kernel_law.hpp"
+#include "stepper/row_vector.hpp"
 
 namespace gp::kernel {
 
@@ -85,15 +87,8 @@ GP_INLINE void bond_loop(int W, const Law& law, const K& k, const double* __rest
                          const double* __restrict bxp, const double* __restrict bzp, double* __restrict fxo,
                          double* __restrict fzo) {
   for (int j = 0; j < W; ++j) {
-    const double dx = bxp[j] - axp[j], dz = bzp[j] - azp[j];
-    const double bx = k.d0x(j) + dx, bz = k.d0z(j) + dz;
-    const double sq = 2.0 * (k.d0x(j) * dx + k.d0z(j) * dz) + dx * dx + dz * dz;
-    const double r0 = k.r0(j);
-    const double r = std::sqrt(r0 * r0 + sq);
-    const double d = k.delta0(j) - sq / (r + r0);
-    const double f = force_of_overlap(law, d);
-    double fx = f * bx / r - k.f0x(j);
-    double fz = f * bz / r - k.f0z(j);
+    double fx, fz;
+    bond_force(law, k.d0x(j), k.d0z(j), k.r0(j), k.delta0(j), k.f0x(j), k.f0z(j), bxp[j] - axp[j], bzp[j] - azp[j], fx, fz);
     if constexpr (Masked) {
       fx = k.alive(j) ? fx : 0.0;
       fz = k.alive(j) ? fz : 0.0;
@@ -267,6 +262,126 @@ GP_INLINE void rows_pipeline(const LatticeView& L, const Law& law, LatticeScratc
   }
 }
 
+// The W = 8 pipeline: a row is one RowVec per component, so the periodic
+// neighbours are lane rotations and the bonds and sums stay in registers (no
+// ghost-padded copies, whose scalar ghost stores stall the vector loads that
+// span them). Same operations, same order, as rows_pipeline: the same bits.
+struct Row8 {
+  RowVec x, z;
+};
+struct Bonds8 {
+  RowVec x[3], z[3];  // DL, DR, E
+};
+
+template <class Law>
+GP_INLINE Bonds8 row_bonds8(const LatticeView& L, const Law& law, int r, const Row8& lo, const Row8& me) {
+  const bool odd = r % 2 == 1;
+  // Odd rows rest on grains (j, j+1) of the row below, even rows on (j−1, j).
+  const Row8 dl = odd ? lo : Row8{prev8(lo.x), prev8(lo.z)};
+  const Row8 dr = odd ? Row8{next8(lo.x), next8(lo.z)} : lo;
+  const RowVec ex = next8(me.x) - me.x, ez = next8(me.z) - me.z;
+  Bonds8 B;
+  const std::int64_t off = L.bonds->row_offset[r];
+  if (off < 0) {
+    const auto& u = L.bonds->uniform[r];
+    auto one = [&](int k, RowVec dx, RowVec dz) GP_INLINE_LAMBDA {
+      const BondConst& c = u[k];
+      bond_force(law, c.d0x, c.d0z, c.r0, c.delta0, c.f0x, c.f0z, dx, dz, B.x[k], B.z[k]);
+    };
+    one(kDL, me.x - dl.x, me.z - dl.z);
+    one(kDR, me.x - dr.x, me.z - dr.z);
+    one(kE, ex, ez);
+  } else {
+    auto one = [&](int k, RowVec dx, RowVec dz) GP_INLINE_LAMBDA {
+      const BondArrays& A = L.bonds->irregular[k];
+      RowVec fx, fz;
+      bond_force(law, load_row8(A.d0x.data() + off), load_row8(A.d0z.data() + off), load_row8(A.r0.data() + off),
+                 load_row8(A.delta0.data() + off), load_row8(A.f0x.data() + off), load_row8(A.f0z.data() + off), dx, dz,
+                 fx, fz);
+      const RowMask alive = load_row8(A.alive.data() + off) != 0.0;
+      const RowVec zero = {};
+      B.x[k] = select8(alive, fx, zero);
+      B.z[k] = select8(alive, fz, zero);
+    };
+    one(kDL, me.x - dl.x, me.z - dl.z);
+    one(kDR, me.x - dr.x, me.z - dr.z);
+    one(kE, ex, ez);
+  }
+  return B;
+}
+
+// gather() for one component of a W = 8 row: the same six terms in the same order.
+GP_INLINE RowVec gather8(RowVec im, RowVec dl, RowVec dr, RowVec e, const RowVec* udl, const RowVec* udr, bool up_odd) {
+  const RowVec t3 = prev8(e) * im, t4 = -(e * im);  // E[j−1] (as b), E[j] (as a)
+  RowVec s = RowVec{} + dl * im;
+  s += dr * im;
+  s += select8(kLane0, t4, t3);
+  s += select8(kLane0, t3, t4);
+  if (udl) {
+    if (up_odd) {
+      const RowVec t5 = prev8(*udr) * im, t6 = *udl * im;
+      s -= select8(kLane0, t6, t5);
+      s -= select8(kLane0, t5, t6);
+    } else {
+      const RowVec t5 = *udr * im, t6 = next8(*udl) * im;
+      s -= select8(kLane7, t6, t5);
+      s -= select8(kLane7, t5, t6);
+    }
+  }
+  return s;
+}
+
+template <class Law>
+GP_INLINE void rows_pipeline8(const LatticeView& L, const Law& law, int r_begin, int r_end, int kick_from, int drift_from,
+                              double h, double dt) {
+  constexpr int W = 8;
+  const int H = L.rows;
+  auto row = [&](int r) GP_INLINE_LAMBDA {
+    const std::size_t g = std::size_t(r) * W;
+    RowVec ux = load_row8(L.ux + g), uz = load_row8(L.uz + g);
+    if (r >= drift_from) {
+      const RowVec vx = load_row8(L.vx + g) + h * load_row8(L.ax + g);
+      const RowVec vz = load_row8(L.vz + g) + h * load_row8(L.az + g);
+      ux += dt * vx;
+      uz += dt * vz;
+      store_row8(L.vx + g, vx);
+      store_row8(L.vz + g, vz);
+      store_row8(L.ux + g, ux);
+      store_row8(L.uz + g, uz);
+    }
+    return Row8{ux, uz};
+  };
+  Row8 lo = row(r_begin - 1);
+  Row8 me = row(r_begin);
+  Bonds8 cur = row_bonds8(L, law, r_begin, lo, me);
+  for (int r = r_begin; r < r_end; ++r) {
+    const std::size_t g = std::size_t(r) * W;
+    const RowVec im = load_row8(L.inv_mass + g);
+    RowVec ax, az;
+    Bonds8 up;
+    if (r + 1 < H) {
+      const Row8 above = row(r + 1);
+      up = row_bonds8(L, law, r + 1, me, above);
+      me = above;
+      const bool up_odd = (r + 1) % 2 == 1;
+      ax = gather8(im, cur.x[kDL], cur.x[kDR], cur.x[kE], &up.x[kDL], &up.x[kDR], up_odd);
+      az = gather8(im, cur.z[kDL], cur.z[kDR], cur.z[kE], &up.z[kDL], &up.z[kDR], up_odd);
+    } else {
+      ax = gather8(im, cur.x[kDL], cur.x[kDR], cur.x[kE], nullptr, nullptr, false);
+      az = gather8(im, cur.z[kDL], cur.z[kDR], cur.z[kE], nullptr, nullptr, false);
+    }
+    if (L.residual_x) ax += load_row8(L.residual_x + g) * im;
+    if (L.residual_z) az += load_row8(L.residual_z + g) * im;
+    store_row8(L.ax + g, ax);
+    store_row8(L.az + g, az);
+    if (r >= kick_from) {
+      store_row8(L.vx + g, load_row8(L.vx + g) + h * ax);
+      store_row8(L.vz + g, load_row8(L.vz + g) + h * az);
+    }
+    cur = up;
+  }
+}
+
 constexpr int kNever = std::numeric_limits<int>::max();
 
 // Calls fn(integral_constant<int, W>) for the widths with a fixed-width kernel, else fn(<0>).
@@ -289,9 +404,8 @@ void lattice_accelerations(const LatticeView& L, const ForceLawParams& p, Lattic
   if (r_begin >= r_end) return;
   dispatch_kernel_law(p, [&](const auto& law) GP_INLINE_LAMBDA {
     using Law = std::decay_t<decltype(law)>;
-    with_width(L.width, [&](auto wc) GP_INLINE_LAMBDA {
-      rows_pipeline<decltype(wc)::value, Law>(L, law, s, r_begin, r_end, kick ? kick_from : kNever, kNever, h, 0.0);
-    });
+    if (L.width == 8) rows_pipeline8(L, law, r_begin, r_end, kick ? kick_from : kNever, kNever, h, 0.0);
+    else rows_pipeline<0, Law>(L, law, s, r_begin, r_end, kick ? kick_from : kNever, kNever, h, 0.0);
   });
 }
 
@@ -301,9 +415,8 @@ void lattice_verlet_fused(const LatticeView& L, const ForceLawParams& p, Lattice
   if (r_begin >= L.rows) return;
   dispatch_kernel_law(p, [&](const auto& law) GP_INLINE_LAMBDA {
     using Law = std::decay_t<decltype(law)>;
-    with_width(L.width, [&](auto wc) GP_INLINE_LAMBDA {
-      rows_pipeline<decltype(wc)::value, Law>(L, law, s, r_begin, L.rows, lo, lo, h, dt);
-    });
+    if (L.width == 8) rows_pipeline8(L, law, r_begin, L.rows, lo, lo, h, dt);
+    else rows_pipeline<0, Law>(L, law, s, r_begin, L.rows, lo, lo, h, dt);
   });
 }
 
