@@ -38,7 +38,7 @@ void fnv(std::uint64_t& h, const void* p, std::size_t n) {
     h *= 1099511628211ull;
   }
 }
-void fnv_vec(std::uint64_t& h, const std::vector<double>& v) {
+void fnv_vec(std::uint64_t& h, std::span<const double> v) {
   std::uint64_t n = v.size();
   fnv(h, &n, sizeof n);
   if (!v.empty()) fnv(h, v.data(), v.size() * sizeof(double));

@@ -8,13 +8,33 @@
 // balance) at full precision.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <new>
 #include <span>
 #include <vector>
 
 #include "model/force_law.hpp"
 
 namespace gp {
+
+// Per-grain arrays the step kernels stream through start on a cache line: the 2D
+// kernel moves a row of eight doubles as one 64-byte vector, and on an arbitrary
+// 16-byte boundary every such load and store would straddle two lines (measured:
+// ~40 % slower steps, varying with where malloc happened to put the arrays).
+template <class T>
+struct CacheLineAllocator {
+  using value_type = T;
+  static constexpr std::align_val_t kAlign{64};
+  CacheLineAllocator() = default;
+  template <class U>
+  CacheLineAllocator(const CacheLineAllocator<U>&) {}
+  T* allocate(std::size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), kAlign)); }
+  void deallocate(T* p, std::size_t) { ::operator delete(p, kAlign); }
+  template <class U>
+  bool operator==(const CacheLineAllocator<U>&) const { return true; }
+};
+using GrainArray = std::vector<double, CacheLineAllocator<double>>;
 
 struct ColumnModel {
   int dimension = 1;
@@ -26,7 +46,7 @@ struct ColumnModel {
 
   // Per grain (size rows·width).
   std::vector<double> mass;
-  std::vector<double> inv_mass;   // 0 for fixed grains and voids: they never move
+  GrainArray inv_mass;            // 0 for fixed grains and voids: they never move
   std::vector<std::uint8_t> present;  // 0 = void (removed grain); 1 = grain
   std::vector<double> x0, z0;     // ground-state position (x0 all zero in 1D)
   double box_width = 1.0;         // periodic box width in x (2D: width·r_c)
@@ -44,7 +64,7 @@ struct ColumnModel {
   // Net static force per grain left by a relaxed (not exact) ground state;
   // empty for the exact ground states (the integrated equations then have the
   // prepared state as their exact rest state; see builder/ground_state.hpp).
-  std::vector<double> residual_fx, residual_fz;
+  GrainArray residual_fx, residual_fz;
 
   std::size_t grain_count() const { return mass.size(); }
   std::size_t contact_count() const { return ca.size(); }
@@ -57,9 +77,9 @@ struct ColumnState {
   double time = 0.0;
   std::int64_t step = 0;
   // Displacements, velocities and accelerations per grain (x parts empty in 1D).
-  std::vector<double> ux, uz, vx, vz, ax, az;
+  GrainArray ux, uz, vx, vz, ax, az;
   // Gear predictor–corrector: third time derivative of position (empty for other methods).
-  std::vector<double> bx, bz;
+  GrainArray bx, bz;
   // Rows below active_from are exactly at rest in the ground state and are not integrated.
   int active_from = 1;
   // Adaptive integrators (dopri5): the controller's proposed substep, carried from one

@@ -16,7 +16,7 @@ ColumnSnapshot make_snapshot(const ColumnModel& m, const ColumnState& s) {
   out.x.resize(N);
   out.z.resize(N);
   out.vx.assign(N, 0.0);
-  out.vz = s.vz;
+  out.vz.assign(s.vz.begin(), s.vz.end());
   out.mass = m.mass;
   out.present = m.present;
   for (std::size_t i = 0; i < N; ++i) {

@@ -16,8 +16,8 @@ struct Fnv {
   }
   template <class T>
   void value(const T& x) { bytes(&x, sizeof x); }
-  template <class T>
-  void vec(const std::vector<T>& v) {
+  template <class T, class A>
+  void vec(const std::vector<T, A>& v) {
     value(std::uint64_t(v.size()));
     if (!v.empty()) bytes(v.data(), v.size() * sizeof(T));
   }
@@ -51,7 +51,7 @@ void check_checkpoint_fits(const Checkpoint& c, const ColumnModel& m, double dt,
   const std::size_t N = m.grain_count();
   const auto& s = c.state;
   const bool two_d = m.dimension == 2, gear = method == Method::Gear3;
-  auto sized = [&](const std::vector<double>& v, bool wanted) { return v.size() == (wanted ? N : 0); };
+  auto sized = [&](const GrainArray& v, bool wanted) { return v.size() == (wanted ? N : 0); };
   if (!sized(s.uz, true) || !sized(s.vz, true) || !sized(s.az, true) || !sized(s.ux, two_d) || !sized(s.vx, two_d) ||
       !sized(s.ax, two_d) || !sized(s.bz, gear) || !sized(s.bx, gear && two_d))
     throw std::runtime_error(fmt::format("checkpoint arrays do not match the column ({} grains)", N));

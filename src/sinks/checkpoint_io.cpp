@@ -18,16 +18,16 @@ using h5::Id;
 constexpr const char* kRoot = "checkpoint";
 constexpr std::array<const char*, 8> kStateArrays = {"ux", "uz", "vx", "vz", "ax", "az", "bx", "bz"};
 
-std::array<const std::vector<double>*, 8> state_arrays(const ColumnState& s) {
+std::array<const GrainArray*, 8> state_arrays(const ColumnState& s) {
   return {&s.ux, &s.uz, &s.vx, &s.vz, &s.ax, &s.az, &s.bx, &s.bz};
 }
-std::array<std::vector<double>*, 8> state_arrays(ColumnState& s) {
+std::array<GrainArray*, 8> state_arrays(ColumnState& s) {
   return {&s.ux, &s.uz, &s.vx, &s.vz, &s.ax, &s.az, &s.bx, &s.bz};
 }
 
 // A whole 1-D dataset, chunked and lightly compressed when large.
-template <class T>
-void write_vector(hid_t group, const char* name, const std::vector<T>& v) {
+template <class T, class A>
+void write_vector(hid_t group, const char* name, const std::vector<T, A>& v) {
   hsize_t n = v.size();
   Id space(H5Screate_simple(1, &n, nullptr));
   Id dcpl(H5Pcreate(H5P_DATASET_CREATE));
@@ -101,7 +101,10 @@ StoredCheckpoint read_group(hid_t root) {
   out.snapshot_frames = h5::read_attr<std::int64_t>(root, "snapshot_frames");
   auto arrays = state_arrays(c.state);
   for (std::size_t k = 0; k < kStateArrays.size(); ++k)
-    if (H5Lexists(root, kStateArrays[k], H5P_DEFAULT) > 0) *arrays[k] = h5::read_vector<double>(root, kStateArrays[k]);
+    if (H5Lexists(root, kStateArrays[k], H5P_DEFAULT) > 0) {
+      const std::vector<double> v = h5::read_vector<double>(root, kStateArrays[k]);
+      arrays[k]->assign(v.begin(), v.end());
+    }
 
   const auto nf = std::size_t(h5::read_attr<std::int64_t>(root, "front_samples"));
   const auto ne = std::size_t(h5::read_attr<std::int64_t>(root, "energy_samples"));

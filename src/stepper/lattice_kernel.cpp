@@ -331,54 +331,71 @@ GP_INLINE RowVec gather8(RowVec im, RowVec dl, RowVec dr, RowVec e, const RowVec
   return s;
 }
 
+// The W = 8 pipeline, a block of rows at a time in three passes: drift and load
+// the block's rows; compute all their bonds; sum and kick. The bond pass is a
+// loop of independent rows, nothing but their long sqrt/div chains, which the
+// core overlaps from one row to the next; fused with the sums (which wait for
+// the bonds of the row above) the chains would stall the pipeline instead.
+// The passes hand rows over in aligned RowVec arrays on the stack, in L1.
 template <class Law>
 GP_INLINE void rows_pipeline8(const LatticeView& L, const Law& law, int r_begin, int r_end, int kick_from, int drift_from,
                               double h, double dt) {
-  constexpr int W = 8;
+  constexpr int W = 8, B = kBlockRows;
   const int H = L.rows;
+  double* __restrict ux = L.ux;
+  double* __restrict uz = L.uz;
+  double* __restrict vx = L.vx;
+  double* __restrict vz = L.vz;
+  double* __restrict ax = L.ax;
+  double* __restrict az = L.az;
+  const double* __restrict inv_mass = L.inv_mass;
   auto row = [&](int r) GP_INLINE_LAMBDA {
     const std::size_t g = std::size_t(r) * W;
-    RowVec ux = load_row8(L.ux + g), uz = load_row8(L.uz + g);
-    if (r >= drift_from) {
-      const RowVec vx = load_row8(L.vx + g) + h * load_row8(L.ax + g);
-      const RowVec vz = load_row8(L.vz + g) + h * load_row8(L.az + g);
-      ux += dt * vx;
-      uz += dt * vz;
-      store_row8(L.vx + g, vx);
-      store_row8(L.vz + g, vz);
-      store_row8(L.ux + g, ux);
-      store_row8(L.uz + g, uz);
-    }
-    return Row8{ux, uz};
+    if (r < drift_from) return Row8{load_row8(ux + g), load_row8(uz + g)};
+    const RowVec wx = load_row8(vx + g) + h * load_row8(ax + g);
+    const RowVec wz = load_row8(vz + g) + h * load_row8(az + g);
+    const RowVec px = load_row8(ux + g) + dt * wx;
+    const RowVec pz = load_row8(uz + g) + dt * wz;
+    store_row8(vx + g, wx);
+    store_row8(vz + g, wz);
+    store_row8(ux + g, px);
+    store_row8(uz + g, pz);
+    return Row8{px, pz};
   };
-  Row8 lo = row(r_begin - 1);
-  Row8 me = row(r_begin);
-  Bonds8 cur = row_bonds8(L, law, r_begin, lo, me);
-  for (int r = r_begin; r < r_end; ++r) {
-    const std::size_t g = std::size_t(r) * W;
-    const RowVec im = load_row8(L.inv_mass + g);
-    RowVec ax, az;
-    Bonds8 up;
-    if (r + 1 < H) {
-      const Row8 above = row(r + 1);
-      up = row_bonds8(L, law, r + 1, me, above);
-      me = above;
+  // Slot k holds row b − 1 + k (displacements) and row b + k (bonds) of the block starting at b.
+  Row8 u[B + 2];
+  Bonds8 bonds[B + 1];
+  u[0] = row(r_begin - 1);
+  u[1] = row(r_begin);
+  bonds[0] = row_bonds8(L, law, r_begin, u[0], u[1]);
+  for (int b = r_begin; b < r_end; b += B) {
+    const int e = std::min(b + B, r_end);  // sum rows [b, e)
+    const int top = std::min(e, H - 1);    // they need the bonds of rows up to e
+    for (int r = b + 1; r <= top; ++r) u[r - b + 1] = row(r);
+    for (int r = b + 1; r <= top; ++r) bonds[r - b] = row_bonds8(L, law, r, u[r - b], u[r - b + 1]);
+    for (int r = b; r < e; ++r) {
+      const std::size_t g = std::size_t(r) * W;
+      const RowVec im = load_row8(inv_mass + g);
+      const Bonds8& cur = bonds[r - b];
+      const Bonds8* up = r + 1 < H ? &bonds[r - b + 1] : nullptr;
       const bool up_odd = (r + 1) % 2 == 1;
-      ax = gather8(im, cur.x[kDL], cur.x[kDR], cur.x[kE], &up.x[kDL], &up.x[kDR], up_odd);
-      az = gather8(im, cur.z[kDL], cur.z[kDR], cur.z[kE], &up.z[kDL], &up.z[kDR], up_odd);
-    } else {
-      ax = gather8(im, cur.x[kDL], cur.x[kDR], cur.x[kE], nullptr, nullptr, false);
-      az = gather8(im, cur.z[kDL], cur.z[kDR], cur.z[kE], nullptr, nullptr, false);
+      RowVec fx = gather8(im, cur.x[kDL], cur.x[kDR], cur.x[kE], up ? &up->x[kDL] : nullptr, up ? &up->x[kDR] : nullptr, up_odd);
+      RowVec fz = gather8(im, cur.z[kDL], cur.z[kDR], cur.z[kE], up ? &up->z[kDL] : nullptr, up ? &up->z[kDR] : nullptr, up_odd);
+      if (L.residual_x) fx += load_row8(L.residual_x + g) * im;
+      if (L.residual_z) fz += load_row8(L.residual_z + g) * im;
+      store_row8(ax + g, fx);
+      store_row8(az + g, fz);
+      if (r >= kick_from) {
+        store_row8(vx + g, load_row8(vx + g) + h * fx);
+        store_row8(vz + g, load_row8(vz + g) + h * fz);
+      }
     }
-    if (L.residual_x) ax += load_row8(L.residual_x + g) * im;
-    if (L.residual_z) az += load_row8(L.residual_z + g) * im;
-    store_row8(L.ax + g, ax);
-    store_row8(L.az + g, az);
-    if (r >= kick_from) {
-      store_row8(L.vx + g, load_row8(L.vx + g) + h * ax);
-      store_row8(L.vz + g, load_row8(L.vz + g) + h * az);
+    // The block's last rows start the next block.
+    if (e < r_end) {
+      u[0] = u[e - b];
+      u[1] = u[e - b + 1];
+      bonds[0] = bonds[e - b];
     }
-    cur = up;
   }
 }
 

@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <type_traits>
 
 #include "stepper/kernel_law.hpp"
 
@@ -17,6 +18,12 @@ namespace gp::kernel {
 
 using RowVec = double __attribute__((vector_size(64)));
 using RowMask = long long __attribute__((vector_size(64)));  // lane selectors and shuffle indices
+
+// Scalars and lane vectors alike.
+template <class T>
+inline constexpr bool kIsLanes = !std::is_arithmetic_v<T>;
+template <class T>
+inline constexpr int kLanes = int(sizeof(T) / sizeof(double));
 
 GP_INLINE RowVec load_row8(const double* p) {
   RowVec v;
@@ -32,19 +39,53 @@ GP_INLINE RowVec select8(RowMask m, RowVec a, RowVec b) { return m ? a : b; }
 inline constexpr RowMask kLane0 = {-1, 0, 0, 0, 0, 0, 0, 0};
 inline constexpr RowMask kLane7 = {0, 0, 0, 0, 0, 0, 0, -1};
 
-GP_INLINE RowVec sqrt_of(RowVec x) {
-  RowVec r;
-  for (int i = 0; i < 8; ++i) r[i] = std::sqrt(x[i]);
-  return r;
+// Two rows side by side: every operation is issued for both, so the core has two
+// independent sqrt/div chains in flight (a plain struct: GCC spills a 128-byte
+// vector type to the stack, but keeps two RowVecs in registers).
+struct RowPair {
+  RowVec a, b;
+};
+GP_INLINE RowPair pair_of(RowVec a, RowVec b) { return {a, b}; }
+#define GP_PAIR_OP(op)                                                                                 \
+  GP_INLINE RowPair operator op(RowPair x, RowPair y) { return {x.a op y.a, x.b op y.b}; }           \
+  GP_INLINE RowPair operator op(double s, RowPair y) { return {s op y.a, s op y.b}; }                \
+  GP_INLINE RowPair operator op(RowPair x, double s) { return {x.a op s, x.b op s}; }
+GP_PAIR_OP(+)
+GP_PAIR_OP(-)
+GP_PAIR_OP(*)
+GP_PAIR_OP(/)
+#undef GP_PAIR_OP
+GP_INLINE RowPair operator-(RowPair x) { return {-x.a, -x.b}; }
+
+template <class T>
+GP_INLINE T sqrt_of(T x) {
+  if constexpr (std::is_same_v<T, RowPair>) {
+    return {sqrt_of(x.a), sqrt_of(x.b)};
+  } else if constexpr (kIsLanes<T>) {
+    T r;
+#ifdef GP_HACK_NOSQRT
+    r = x * 0.5 + 0.5;
+#else
+    for (int i = 0; i < kLanes<T>; ++i) r[i] = std::sqrt(x[i]);
+#endif
+    return r;
+  } else {
+    return std::sqrt(x);
+  }
 }
-GP_INLINE double sqrt_of(double x) { return std::sqrt(x); }
 
 // max(0, d), as std::max(0.0, d): +0 for d ≤ 0 and for NaN.
-GP_INLINE RowVec positive_part(RowVec d) {
-  const RowVec zero = {};
-  return zero < d ? d : zero;
+template <class T>
+GP_INLINE T positive_part(T d) {
+  if constexpr (std::is_same_v<T, RowPair>) {
+    return {positive_part(d.a), positive_part(d.b)};
+  } else if constexpr (kIsLanes<T>) {
+    const T zero = {};
+    return zero < d ? d : zero;
+  } else {
+    return std::max(0.0, d);
+  }
 }
-GP_INLINE double positive_part(double d) { return std::max(0.0, d); }
 
 // x^e by ipow()'s repeated squaring, the same multiplications in every lane.
 template <class T>
@@ -58,26 +99,25 @@ GP_INLINE T ipow_of(T x, int e) {
   return r;
 }
 
-// δ^(n−1) of a kernel law for a scalar or a row, the same arithmetic as Law::pow_nm1.
-template <int N>
-GP_INLINE RowVec pow_nm1_of(const IntegerLaw<N>&, RowVec d) {
-  return ipow_of(d, N - 1);
+// δ^(n−1) of a kernel law for a scalar or lanes, the same arithmetic as Law::pow_nm1.
+template <int N, class T>
+GP_INLINE T pow_nm1_of(const IntegerLaw<N>& law, T d) {
+  if constexpr (std::is_same_v<T, RowPair>) return {pow_nm1_of(law, d.a), pow_nm1_of(law, d.b)};
+  else return ipow_of(d, N - 1);
 }
-template <LawKind K>
-GP_INLINE RowVec pow_nm1_of(const ForceLaw<K>& law, RowVec d) {
-  if constexpr (K == LawKind::Quadratic) return d;
+template <LawKind K, class T>
+GP_INLINE T pow_nm1_of(const ForceLaw<K>& law, T d) {
+  if constexpr (std::is_same_v<T, RowPair>) return {pow_nm1_of(law, d.a), pow_nm1_of(law, d.b)};
+  else if constexpr (!kIsLanes<T>) return law.pow_nm1(d);
+  else if constexpr (K == LawKind::Quadratic) return d;
   else if constexpr (K == LawKind::Hertz) return d * sqrt_of(d);
   else if constexpr (K == LawKind::Cubic) return d * d;
   else if constexpr (K == LawKind::Integer) return ipow_of(d, law.ni - 1);
   else {
-    RowVec r;
-    for (int i = 0; i < 8; ++i) r[i] = law.pow_nm1(d[i]);
+    T r;
+    for (int i = 0; i < kLanes<T>; ++i) r[i] = law.pow_nm1(d[i]);
     return r;
   }
-}
-template <class Law>
-GP_INLINE double pow_nm1_of(const Law& law, double d) {
-  return law.pow_nm1(d);
 }
 
 // Repulsive force a n δ^(n−1) for δ > 0, +0 otherwise (kernel_law.hpp's force_of_overlap).

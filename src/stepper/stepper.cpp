@@ -197,16 +197,16 @@ void Stepper::verlet_step(ColumnState& s, int lo) {
 void Stepper::gear3_step(ColumnState& s, int lo) {
   const double dt = cfg_.dt, dt2 = dt * dt / 2.0, dt3 = dt * dt * dt / 6.0;
   const std::size_t N = m_.grain_count();
-  auto predict = [&](std::vector<double>& u, std::vector<double>& v, std::vector<double>& a, std::vector<double>& j,
-                     std::vector<double>& a_pred, std::size_t b, std::size_t e) {
+  auto predict = [&](GrainArray& u, GrainArray& v, GrainArray& a, GrainArray& j, std::vector<double>& a_pred, std::size_t b,
+                     std::size_t e) {
     for (std::size_t i = b; i < e; ++i) {
       u[i] += dt * v[i] + dt2 * a[i] + dt3 * j[i];
       v[i] += dt * a[i] + dt2 * j[i];
       a_pred[i] = a[i] + dt * j[i];
     }
   };
-  auto correct = [&](std::vector<double>& u, std::vector<double>& v, std::vector<double>& a, std::vector<double>& j,
-                     const std::vector<double>& a_pred, std::size_t b, std::size_t e) {
+  auto correct = [&](GrainArray& u, GrainArray& v, GrainArray& a, GrainArray& j, const std::vector<double>& a_pred,
+                     std::size_t b, std::size_t e) {
     for (std::size_t i = b; i < e; ++i) {
       if (m_.inv_mass[i] == 0.0) {
         a[i] = 0.0;

@@ -75,7 +75,7 @@ struct FlushDenormals {
 #endif
 };
 
-inline bool same_bits(const std::vector<double>& a, const std::vector<double>& b, std::size_t from = 0) {
+inline bool same_bits(const GrainArray& a, const GrainArray& b, std::size_t from = 0) {
   if (a.size() != b.size()) return false;
   return std::memcmp(a.data() + from, b.data() + from, (a.size() - from) * sizeof(double)) == 0;
 }
