@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include "stepper/bond_force.hpp"
+
 namespace gp {
 
 namespace {
@@ -19,7 +21,8 @@ void fill_row_index(ColumnModel& m) {
 
 }  // namespace
 
-// f0 from the stepper's own specialised law, so F(δ0) − f0 is exactly zero at rest.
+// f0 from the stepper's own specialised law, and f0x, f0z from its own bond
+// arithmetic (stepper/bond_force.hpp), so the kernels' F(δ) n̂ − f0 n̂0 is exactly zero at rest.
 void fill_static_forces(ColumnModel& m) {
   const std::size_t nc = m.contact_count();
   m.f0.resize(nc);
@@ -29,8 +32,7 @@ void fill_static_forces(ColumnModel& m) {
     for (std::size_t c = 0; c < nc; ++c) {
       double f = law.contact_force(m.delta0[c]);
       m.f0[c] = f;
-      m.f0x[c] = f * m.d0x[c] / m.r0[c];
-      m.f0z[c] = f * m.d0z[c] / m.r0[c];
+      kernel::static_bond_force(law, m.d0x[c], m.d0z[c], m.r0[c], m.delta0[c], m.f0x[c], m.f0z[c]);
     }
     return 0;
   });

@@ -58,7 +58,7 @@ struct ColumnModel {
   std::vector<double> r0;         // |d0|
   std::vector<double> delta0;     // ground-state overlap r_c − r0 (may be ≤ 0: touching, no force)
   std::vector<double> f0;         // contact_force(delta0), evaluated by the same law as the kernel
-  std::vector<double> f0x, f0z;   // static force vector on b: f0 · d0 / r0
+  std::vector<double> f0x, f0z;   // static force vector on b, f0 d0/r0 as the kernels round it at rest (stepper/bond_force.hpp)
   std::vector<std::int32_t> contact_row_begin;  // size rows + 1
 
   // Net static force per grain left by a relaxed (not exact) ground state;

@@ -6,6 +6,14 @@
 // r0 its length, δ0 its overlap, (f0x, f0z) the static force on b; (dx, dz) is
 // u_b − u_a. The overlap is taken without cancellation against the ground-state
 // geometry: r − r0 = s/(r + r0) with s = r² − r0² = 2 d0·du + du².
+//
+// The square root and the division are what the 2D step spends its time on (the
+// core's one divide/sqrt unit; measured: the bond pass alone runs at that unit's
+// throughput), so a bond takes one division: 1/(r (r + r0)) gives both 1/(r + r0)
+// and 1/r. This rounds differently from s/(r + r0) and F bx/r (a few ulp, far
+// below any physical difference); every kernel uses this function, and the static
+// forces f0x, f0z are this function at rest (static_bond_force), so a grain
+// whose neighbourhood is at rest still feels exactly zero force.
 #pragma once
 
 #include "stepper/row_vector.hpp"
@@ -14,25 +22,22 @@ namespace gp::kernel {
 
 template <class Law, class T, class C>
 GP_INLINE void bond_force(const Law& law, C d0x, C d0z, C r0, C delta0, C f0x, C f0z, T dx, T dz, T& fx, T& fz) {
-#ifdef GP_HACK_NOBOND
-  fx = d0x * dx - f0x + delta0 * dz; fz = d0z * dz - f0z + r0 * dx; (void)law; return;
-#endif
   const T bx = d0x + dx, bz = d0z + dz;
   const T sq = 2.0 * (d0x * dx + d0z * dz) + dx * dx + dz * dz;
   const T r = sqrt_of(r0 * r0 + sq);
-#ifdef GP_ONE_DIV
   const T rr = r + r0;
-  const T inv = 1.0 / (r * rr);  // one division: 1/(r + r0) = r·inv, 1/r = (r + r0)·inv
+  const T inv = 1.0 / (r * rr);  // the one division: 1/(r + r0) = r·inv and 1/r = (r + r0)·inv
   const T d = delta0 - sq * (r * inv);
-  const T fr = force_of(law, d) * (rr * inv);
-  fx = fr * bx - f0x;
-  fz = fr * bz - f0z;
-#else
-  const T d = delta0 - sq / (r + r0);
-  const T f = force_of(law, d);
-  fx = f * bx / r - f0x;
-  fz = f * bz / r - f0z;
-#endif
+  const T f_over_r = force_of(law, d) * (rr * inv);
+  fx = f_over_r * bx - f0x;
+  fz = f_over_r * bz - f0z;
+}
+
+// (f0x, f0z) of a bond at rest: what bond_force() computes for du = 0 without the
+// static term, so that bond_force() at rest returns exactly zero.
+template <class Law>
+inline void static_bond_force(const Law& law, double d0x, double d0z, double r0, double delta0, double& f0x, double& f0z) {
+  bond_force(law, d0x, d0z, r0, delta0, 0.0, 0.0, 0.0, 0.0, f0x, f0z);
 }
 
 }  // namespace gp::kernel

@@ -63,11 +63,7 @@ GP_INLINE T sqrt_of(T x) {
     return {sqrt_of(x.a), sqrt_of(x.b)};
   } else if constexpr (kIsLanes<T>) {
     T r;
-#ifdef GP_HACK_NOSQRT
-    r = x * 0.5 + 0.5;
-#else
     for (int i = 0; i < kLanes<T>; ++i) r[i] = std::sqrt(x[i]);
-#endif
     return r;
   } else {
     return std::sqrt(x);
