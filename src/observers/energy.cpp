@@ -5,9 +5,24 @@
 
 namespace gp {
 
+std::size_t first_contact_from(const ColumnModel& m, int from_row) {
+  return std::size_t(m.contact_row_begin[std::max(from_row - 1, 0)]);
+}
+
+void contact_overlaps(const ColumnModel& m, const ColumnState& s, int from_row, std::vector<double>& out) {
+  out.resize(m.contact_count());
+  for (std::size_t c = first_contact_from(m, from_row); c < m.contact_count(); ++c) out[c] = contact_overlap(m, s, c);
+}
+
 EnergySample measure_energy(const ColumnModel& m, const ColumnState& s) {
+  std::vector<double> overlaps;
+  contact_overlaps(m, s, s.active_from, overlaps);
+  return measure_energy(m, s, s.active_from, overlaps);
+}
+
+EnergySample measure_energy(const ColumnModel& m, const ColumnState& s, int from_row, std::span<const double> overlaps) {
   EnergySample e{s.step, s.time, 0, 0, 0, 0, 0};
-  const int row0 = std::max(s.active_from - 1, 0);
+  const int row0 = std::max(from_row - 1, 0);
   const std::size_t g0 = std::size_t(row0) * m.width, N = m.grain_count();
   for (std::size_t i = g0; i < N; ++i) {
     if (!m.present[i]) continue;
@@ -22,7 +37,7 @@ EnergySample measure_energy(const ColumnModel& m, const ColumnState& s) {
   double U = 0.0;
   dispatch_force_law(m.law, [&](const auto& law) {
     for (std::size_t c = m.contact_row_begin[row0]; c < m.contact_count(); ++c) {
-      const double d = contact_overlap(m, s, c);
+      const double d = overlaps[c];
       const double dV = law.potential(d) - law.potential(m.delta0[c]);
       e.contact += dV;
       const int a = m.ca[c], b = m.cb[c];
@@ -42,10 +57,15 @@ EnergySample measure_energy(const ColumnModel& m, const ColumnState& s) {
 }
 
 double max_overlap(const ColumnModel& m, const ColumnState& s, int from_row) {
+  std::vector<double> overlaps;
+  contact_overlaps(m, s, from_row, overlaps);
+  return max_overlap(m, from_row, overlaps);
+}
+
+double max_overlap(const ColumnModel& m, int from_row, std::span<const double> overlaps) {
   double worst = 0.0;
-  const int row0 = std::max(from_row - 1, 0);
-  for (std::size_t c = m.contact_row_begin[row0]; c < m.contact_count(); ++c) {
-    double d = contact_overlap(m, s, c);
+  for (std::size_t c = first_contact_from(m, from_row); c < m.contact_count(); ++c) {
+    const double d = overlaps[c];
     if (std::isnan(d)) return d;
     worst = std::max(worst, d);
   }

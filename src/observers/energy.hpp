@@ -7,6 +7,9 @@
 // state balances exactly and is the potential of the forces actually integrated.
 #pragma once
 
+#include <span>
+#include <vector>
+
 #include "model/column.hpp"
 #include "run/simulation.hpp"
 
@@ -14,7 +17,21 @@ namespace gp {
 
 EnergySample measure_energy(const ColumnModel& m, const ColumnState& s);
 
+// The same from overlaps computed beforehand (contact_overlaps), for a state whose
+// rows below from_row are exactly at rest (they contribute exact zeros, so the sums
+// over the rest equal the sums over the whole column).
+EnergySample measure_energy(const ColumnModel& m, const ColumnState& s, int from_row, std::span<const double> overlaps);
+
+// Overlaps of the contacts in rows >= from_row − 1 (contacts from contact_row_begin[from_row − 1] on),
+// into out (sized for every contact; the others are left as they were). One pass per sample serves
+// the energy, the overlap check and the stiffness bound, which would otherwise each recompute them.
+void contact_overlaps(const ColumnModel& m, const ColumnState& s, int from_row, std::vector<double>& out);
+
+// First contact of rows >= from_row − 1.
+std::size_t first_contact_from(const ColumnModel& m, int from_row);
+
 // Largest overlap over all contacts in rows >= from_row (NaN propagates).
 double max_overlap(const ColumnModel& m, const ColumnState& s, int from_row);
+double max_overlap(const ColumnModel& m, int from_row, std::span<const double> overlaps);
 
 }  // namespace gp

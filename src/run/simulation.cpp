@@ -116,8 +116,14 @@ struct Simulation::Impl {
     throw NumericalFailure(why);
   }
 
+  // Per energy sample: the contacts' overlaps once, for the energy, the overlap check and the
+  // stability bound, and only above the rows still exactly at rest (with the active region
+  // off too: the column ahead of the pulse is at rest to the last bit), which add exact zeros.
+  std::vector<double> overlaps;
   void sample_energy() {
-    EnergySample e = measure_energy(model, state);
+    const int from = first_row_in_motion(model, state, std::max(state.active_from, 1));
+    contact_overlaps(model, state, from, overlaps);
+    EnergySample e = measure_energy(model, state, from, overlaps);
     energies.push_back(e);
     if (!std::isfinite(e.total))
       fail(fmt::format("non-finite energy at t = {:.6g}: the integration blew up; lower integrator.dt", e.time));
@@ -128,12 +134,12 @@ struct Simulation::Impl {
       fail(fmt::format("energy error {:.3g} of the injected energy at t = {:.6g} exceeds 0.5; lower integrator.dt "
                        "(or use integrator.method = \"verlet\")",
                        drift, e.time));
-    const double dmax = max_overlap(model, state, state.active_from);
+    const double dmax = max_overlap(model, from, overlaps);
     if (!(dmax < 0.5 * model.r_c))
       fail(fmt::format("overlap {:.3g} reached r_c/2 at t = {:.6g}: the impact is too strong for physics.a "
                        "(lower impulse.velocity or raise physics.a)",
                        dmax, e.time));
-    check_stability_limit(e.time);
+    check_stability_limit(e.time, from);
     if (model.dimension == 2) {
       stats.sideways_ke_max = std::max(stats.sideways_ke_max, e.sideways_kinetic);
       if (stats.symmetry_broken_time < 0 && e.sideways_kinetic > 1e-3 * injected) stats.symmetry_broken_time = e.time;
@@ -142,10 +148,10 @@ struct Simulation::Impl {
 
   // The stiffest contact of the *current* state (the pulse compresses contacts beyond the estimate
   // choose_time_step() made at the start) must keep dt inside the method's stability limit.
-  void check_stability_limit(double t) {
+  void check_stability_limit(double t, int from) {
     const double L = stability_limit_omega_dt(scene.integrator.method);
     if (!std::isfinite(L)) return;  // adaptive
-    const StiffnessBound b = stiffness_bound(model, state);
+    const StiffnessBound b = stiffness_bound(model, overlaps, from);
     const double limit = L / b.omega_max;
     if (dt_choice.dt >= limit)
       fail(fmt::format("integrator.dt = {:g} is beyond the stability limit {:.4g}/ω_max = {:.4g} of the stiffest contact "

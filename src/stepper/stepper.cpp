@@ -56,6 +56,12 @@ kernel::LatticeView lattice_view(const ColumnModel& m, const kernel::LatticeBond
 
 }  // namespace
 
+int first_row_in_motion(const ColumnModel& m, const ColumnState& s, int from_row) {
+  int r = std::max(from_row, 0);
+  while (r < m.rows && row_at_rest(m, s, r)) ++r;
+  return r;
+}
+
 Stepper::Stepper(const ColumnModel& m, StepConfig cfg) : m_(m), cfg_(cfg) {
   cfg_.threads = std::clamp(cfg_.threads, 1, 256);
   cfg_.min_grains_per_thread = std::max(1, cfg_.min_grains_per_thread);

@@ -84,6 +84,11 @@ class Stepper {
   std::unique_ptr<Dopri5Integrator> dopri_;
 };
 
+// Lowest row >= from_row that is not exactly at rest (displacement, velocity,
+// acceleration all zero); every row in [from_row, result) is. m.rows if none moves.
+// Observers sum only from there: the rows below contribute exact zeros.
+int first_row_in_motion(const ColumnModel& m, const ColumnState& s, int from_row);
+
 // Grains in rows [lo, rows): the index range a step touches.
 inline std::size_t first_grain_of_row(const ColumnModel& m, int row) { return std::size_t(row) * m.width; }
 

@@ -9,7 +9,10 @@ namespace gp {
 
 // Runs at every energy sample (Simulation::check_stability_limit), so the force law is the
 // specialised one (n = 5/2: one sqrt) rather than ContactLaw's two pow() calls per contact.
-StiffnessBound stiffness_bound(const ColumnModel& m, const std::function<double(std::size_t)>& overlap, int from_row) {
+namespace {
+
+template <class Overlap>
+StiffnessBound bound(const ColumnModel& m, const Overlap& overlap, int from_row) {
   StiffnessBound b;
   std::vector<double> load(m.grain_count(), 0.0);
   const int row0 = std::max(from_row - 1, 0);
@@ -38,6 +41,16 @@ StiffnessBound stiffness_bound(const ColumnModel& m, const std::function<double(
     if (m.inv_mass[i] > 0) w2 = std::max(w2, 2.0 * load[i] * m.inv_mass[i]);
   b.omega_max = std::sqrt(w2);
   return b;
+}
+
+}  // namespace
+
+StiffnessBound stiffness_bound(const ColumnModel& m, const std::function<double(std::size_t)>& overlap, int from_row) {
+  return bound(m, overlap, from_row);
+}
+
+StiffnessBound stiffness_bound(const ColumnModel& m, std::span<const double> overlaps, int from_row) {
+  return bound(m, [&](std::size_t c) { return overlaps[c]; }, from_row);
 }
 
 StiffnessBound stiffness_bound(const ColumnModel& m, const ColumnState& s) {

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <functional>
+#include <span>
 
 #include "model/column.hpp"
 
@@ -21,6 +22,9 @@ struct StiffnessBound {
 
 // Bound for overlaps given per contact by overlap(c) (contacts whose upper grain is in rows >= from_row).
 StiffnessBound stiffness_bound(const ColumnModel& m, const std::function<double(std::size_t)>& overlap, int from_row = 0);
+
+// The same for overlaps[c] (indexed by contact, as observers/energy.hpp's contact_overlaps fills them).
+StiffnessBound stiffness_bound(const ColumnModel& m, std::span<const double> overlaps, int from_row);
 
 // Bound for the current state (the runtime check: is dt still inside the stability limit?).
 StiffnessBound stiffness_bound(const ColumnModel& m, const ColumnState& s);
