@@ -55,6 +55,16 @@ GP_INLINE void load_row(const LatticeView& L, int W, int r, const RowDisp& d) {
   pad(W, d.z);
 }
 
+// Copies a ghost row (x then z, W each) into a padded row.
+GP_INLINE void load_ghost(int W, const double* __restrict ghost, const RowDisp& d) {
+  for (int j = 0; j < W; ++j) {
+    d.x[j + 1] = ghost[j];
+    d.z[j + 1] = ghost[W + j];
+  }
+  pad(W, d.x);
+  pad(W, d.z);
+}
+
 // Constants of a uniform row: the same for every bond of a kind (loop invariant).
 struct UniformConsts {
   const BondConst* c;
@@ -221,7 +231,7 @@ GP_INLINE void kick_row(const LatticeView& L, int W, double h, int r) {
 // is a fixed number of whole vectors; WC = 0 reads it from L.
 template <int WC, class Law>
 GP_INLINE void rows_pipeline(const LatticeView& L, const Law& law, LatticeScratch& s, int r_begin, int r_end, int kick_from,
-                             int drift_from, double h, double dt) {
+                             int drift_from, double h, double dt, const RowGhosts& ghosts) {
   const int W = WC > 0 ? WC : L.width, H = L.rows, P = W + 2;
   double* const base = s.buf.data();
   auto disp = [&](int r) GP_INLINE_LAMBDA {
@@ -235,7 +245,8 @@ GP_INLINE void rows_pipeline(const LatticeView& L, const Law& law, LatticeScratc
   auto drift_row = [&](int r) GP_INLINE_LAMBDA {
     if (r >= drift_from) drift_range(L, h, dt, std::size_t(r) * W, std::size_t(r + 1) * W);
   };
-  load_row(L, W, r_begin - 1, disp(r_begin - 1));
+  if (ghosts.below) load_ghost(W, ghosts.below, disp(r_begin - 1));
+  else load_row(L, W, r_begin - 1, disp(r_begin - 1));
   drift_row(r_begin);
   load_row(L, W, r_begin, disp(r_begin));
   row_bonds(L, W, law, r_begin, disp(r_begin - 1), disp(r_begin), forces(r_begin));
@@ -243,6 +254,10 @@ GP_INLINE void rows_pipeline(const LatticeView& L, const Law& law, LatticeScratc
     const int e = std::min(b + kBlockRows, r_end);  // sum rows [b, e)
     const int top = std::min(e, H - 1);             // they need the bonds of rows up to e
     for (int r = b + 1; r <= top; ++r) {
+      if (r == r_end && ghosts.above) {
+        load_ghost(W, ghosts.above, disp(r));
+        continue;
+      }
       drift_row(r);
       load_row(L, W, r, disp(r));
     }
@@ -339,7 +354,7 @@ GP_INLINE RowVec gather8(RowVec im, RowVec dl, RowVec dr, RowVec e, const RowVec
 // The passes hand rows over in aligned RowVec arrays on the stack, in L1.
 template <class Law>
 GP_INLINE void rows_pipeline8(const LatticeView& L, const Law& law, int r_begin, int r_end, int kick_from, int drift_from,
-                              double h, double dt) {
+                              double h, double dt, const RowGhosts& ghosts) {
   constexpr int W = 8, B = kBlockRows;
   const int H = L.rows;
   double* __restrict ux = L.ux;
@@ -351,6 +366,8 @@ GP_INLINE void rows_pipeline8(const LatticeView& L, const Law& law, int r_begin,
   const double* __restrict inv_mass = L.inv_mass;
   auto row = [&](int r) GP_INLINE_LAMBDA {
     const std::size_t g = std::size_t(r) * W;
+    if (r == r_begin - 1 && ghosts.below) return Row8{load_row8(ghosts.below), load_row8(ghosts.below + W)};
+    if (r == r_end && ghosts.above) return Row8{load_row8(ghosts.above), load_row8(ghosts.above + W)};
     if (r < drift_from) return Row8{load_row8(ux + g), load_row8(uz + g)};
     const RowVec wx = load_row8(vx + g) + h * load_row8(ax + g);
     const RowVec wz = load_row8(vz + g) + h * load_row8(az + g);
@@ -401,13 +418,6 @@ GP_INLINE void rows_pipeline8(const LatticeView& L, const Law& law, int r_begin,
 
 constexpr int kNever = std::numeric_limits<int>::max();
 
-// Calls fn(integral_constant<int, W>) for the widths with a fixed-width kernel, else fn(<0>).
-template <class Fn>
-GP_INLINE void with_width(int W, Fn&& fn) {
-  if (W == 8) return fn(std::integral_constant<int, 8>{});
-  return fn(std::integral_constant<int, 0>{});
-}
-
 }  // namespace
 
 GP_SIMD_CLONES
@@ -421,20 +431,42 @@ void lattice_accelerations(const LatticeView& L, const ForceLawParams& p, Lattic
   if (r_begin >= r_end) return;
   dispatch_kernel_law(p, [&](const auto& law) GP_INLINE_LAMBDA {
     using Law = std::decay_t<decltype(law)>;
-    if (L.width == 8) rows_pipeline8(L, law, r_begin, r_end, kick ? kick_from : kNever, kNever, h, 0.0);
-    else rows_pipeline<0, Law>(L, law, s, r_begin, r_end, kick ? kick_from : kNever, kNever, h, 0.0);
+    if (L.width == 8) rows_pipeline8(L, law, r_begin, r_end, kick ? kick_from : kNever, kNever, h, 0.0, RowGhosts{});
+    else rows_pipeline<0, Law>(L, law, s, r_begin, r_end, kick ? kick_from : kNever, kNever, h, 0.0, RowGhosts{});
   });
 }
 
 GP_SIMD_CLONES
 void lattice_verlet_fused(const LatticeView& L, const ForceLawParams& p, LatticeScratch& s, int r_begin, int lo, double h,
                           double dt) {
-  if (r_begin >= L.rows) return;
+  lattice_verlet_fused_part(L, p, s, r_begin, L.rows, lo, h, dt, RowGhosts{});
+}
+
+GP_SIMD_CLONES
+void lattice_verlet_fused_part(const LatticeView& L, const ForceLawParams& p, LatticeScratch& s, int r_begin, int r_end, int lo,
+                               double h, double dt, const RowGhosts& ghosts) {
+  if (r_begin >= r_end) return;
   dispatch_kernel_law(p, [&](const auto& law) GP_INLINE_LAMBDA {
     using Law = std::decay_t<decltype(law)>;
-    if (L.width == 8) rows_pipeline8(L, law, r_begin, L.rows, lo, lo, h, dt);
-    else rows_pipeline<0, Law>(L, law, s, r_begin, L.rows, lo, lo, h, dt);
+    if (L.width == 8) rows_pipeline8(L, law, r_begin, r_end, lo, lo, h, dt, ghosts);
+    else rows_pipeline<0, Law>(L, law, s, r_begin, r_end, lo, lo, h, dt, ghosts);
   });
+}
+
+void lattice_ghost_row(const LatticeView& L, int r, int lo, double h, double dt, double* out) {
+  const int W = L.width;
+  const std::size_t g = std::size_t(r) * W;
+  for (int j = 0; j < W; ++j) {
+    double x = L.ux[g + j], z = L.uz[g + j];
+    if (r >= lo) {
+      // drift_range's arithmetic: v += h a, then u += dt v.
+      const double wx = L.vx[g + j] + h * L.ax[g + j], wz = L.vz[g + j] + h * L.az[g + j];
+      x = x + dt * wx;
+      z = z + dt * wz;
+    }
+    out[j] = x;
+    out[W + j] = z;
+  }
 }
 
 }  // namespace gp::kernel

@@ -52,4 +52,22 @@ void lattice_accelerations(const LatticeView& L, const ForceLawParams& law, Latt
 void lattice_verlet_fused(const LatticeView& L, const ForceLawParams& law, LatticeScratch& s, int r_begin, int lo, double h,
                           double dt);
 
+// Displacements of the rows just outside a part of the column (x then z, W each).
+struct RowGhosts {
+  const double* below = nullptr;  // row r_begin − 1; null: read it from L (it must not be drifted this step)
+  const double* above = nullptr;  // row r_end; null: r_end is the top (rows)
+};
+
+// One thread's part of a team's Verlet step, fused like lattice_verlet_fused: rows
+// [r_begin, r_end) are drifted (those ≥ lo), summed and kicked (those ≥ lo). The
+// neighbouring rows belong to other threads, which drift them during the same pass,
+// so their displacements after the drift come from ghosts, filled before the team
+// starts by lattice_ghost_row. No thread waits for another within the step, and
+// every row gets the arithmetic it gets on one thread.
+void lattice_verlet_fused_part(const LatticeView& L, const ForceLawParams& law, LatticeScratch& s, int r_begin, int r_end, int lo,
+                               double h, double dt, const RowGhosts& ghosts);
+
+// Row r's displacements as this step's drift leaves them (unchanged if r < lo), into out[0, 2W).
+void lattice_ghost_row(const LatticeView& L, int r, int lo, double h, double dt, double* out);
+
 }  // namespace gp::kernel

@@ -164,8 +164,9 @@ void Stepper::step(ColumnState& s) {
 }
 
 // Velocity Verlet: v += (dt/2) a; u += dt v; a = a(u); v += (dt/2) a.
-// On one thread the kernels fuse the three passes row by row; a team drifts its
-// part, waits for the rest, then computes forces and kicks.
+// On one thread the kernels fuse the three passes row by row, and so does each
+// thread of a 2D team on its block of rows; a 1D team drifts its part, waits for
+// the rest, then computes forces and kicks.
 void Stepper::verlet_step(ColumnState& s, int lo) {
   const double dt = cfg_.dt, h = 0.5 * cfg_.dt;
   const int T = team_size(lo);
@@ -185,13 +186,30 @@ void Stepper::verlet_step(ColumnState& s, int lo) {
       kernel::lattice_verlet_fused(lattice_view(m_, bonds_, s), m_.law, scratch_[0], std::max(lo - 1, 1), lo, h, dt);
     return;
   }
+  if (m_.dimension == 2) {
+    // Each thread takes a contiguous block of rows through the whole fused step; the
+    // two rows bordering its block, which its neighbours drift meanwhile, it reads
+    // from ghosts drifted here first. No barrier inside the step.
+    const kernel::LatticeView L = lattice_view(m_, bonds_, s);
+    const int W = m_.width, r0 = std::max(lo - 1, 1);
+    ghosts_.resize(std::size_t(T) * 4 * W);
+    for (int t = 0; t < T; ++t) {
+      auto [b, e] = kernel::team_part(r0, m_.rows, t, T);
+      if (t > 0) kernel::lattice_ghost_row(L, int(b) - 1, lo, h, dt, &ghosts_[std::size_t(t) * 4 * W]);
+      if (e < m_.rows) kernel::lattice_ghost_row(L, int(e), lo, h, dt, &ghosts_[std::size_t(t) * 4 * W + 2 * W]);
+    }
+    kernel::run_team(T, [&](int t, int nt) {
+      auto [b, e] = kernel::team_part(r0, m_.rows, t, nt);
+      const double* g = &ghosts_[std::size_t(t) * 4 * W];
+      kernel::lattice_verlet_fused_part(L, m_.law, scratch_[t], int(b), int(e), lo, h, dt,
+                                        {t > 0 ? g : nullptr, e < m_.rows ? g + 2 * W : nullptr});
+    });
+    return;
+  }
   const long g_lo = long(first_grain_of_row(m_, lo)), g_end = long(m_.grain_count());
   kernel::run_team(T, [&](int t, int nt) {
     auto [b, e] = kernel::team_part(g_lo, g_end, t, nt);
-    if (m_.dimension == 1)
-      kernel::chain_drift(chain_view(m_, s), h, dt, int(b), int(e));
-    else
-      kernel::lattice_drift(lattice_view(m_, bonds_, s), h, dt, std::size_t(b), std::size_t(e));
+    kernel::chain_drift(chain_view(m_, s), h, dt, int(b), int(e));
     kernel::team_barrier();
     accelerations_part(s, lo, t, nt, true);
   });
