@@ -92,7 +92,7 @@ void BM_Lattice(benchmark::State& st) {
                           "column.grains=" + std::to_string(st.range(1))});
   run_steps(st, c, {Method::Verlet, 1e-3, false, 32, int(st.range(2))});
 }
-BENCHMARK(BM_Lattice)->Args({8, 2000, 1})->Args({8, 10000, 1})->Args({32, 2000, 1})->Args({128, 500, 1});
+BENCHMARK(BM_Lattice)->Args({8, 500, 1})->Args({8, 2000, 1})->Args({8, 10000, 1})->Args({32, 2000, 1})->Args({128, 500, 1});
 // Threads: wall-clock rates (CPU time of the calling thread would hide the helpers' work).
 BENCHMARK(BM_Lattice)->Args({8, 10000, 1})->Args({8, 10000, 2})->UseRealTime()->MeasureProcessCPUTime();
 

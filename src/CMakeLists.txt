@@ -52,9 +52,15 @@ add_subdirectory(study)
 
 # Step kernels: errno and FP-trap flags are never read, and dropping them lets
 # sqrt and the contact select vectorise. Neither changes a computed value.
-# -Wno-psabi: RowVec (stepper/row_vector.hpp) is passed only between inlined functions.
-set_source_files_properties(stepper/chain_kernel.cpp stepper/lattice_kernel.cpp stepper/contact_list_kernel.cpp
-  PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-Wno-psabi")
+set_source_files_properties(stepper/chain_kernel.cpp stepper/contact_list_kernel.cpp
+  PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
+# -fno-gcse for the 2D kernel: its entry points inline every force law and width
+# into one large function per SIMD clone, on which GCC's RTL PRE pass alone took
+# 5 of the 6.5 minutes the file compiled in; without it (and its after-reload
+# pass) the file compiles in 1.5 minutes and the 2D step runs at the same speed
+# (bench_step, A/B alternated). No effect on results (no reassociation).
+set_source_files_properties(stepper/lattice_kernel.cpp
+  PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-fno-gcse;-fno-gcse-after-reload")
 if(OpenMP_CXX_FOUND)
   target_link_libraries(grainpulse_core PUBLIC OpenMP::OpenMP_CXX)
 endif()

@@ -18,6 +18,9 @@
 
 #include "stepper/row_vector.hpp"
 
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"  // RowVec arguments of inlined functions (see row_vector.hpp)
+
 namespace gp::kernel {
 
 template <class Law, class T, class C>
@@ -41,3 +44,5 @@ inline void static_bond_force(const Law& law, double d0x, double d0z, double r0,
 }
 
 }  // namespace gp::kernel
+
+#pragma GCC diagnostic pop

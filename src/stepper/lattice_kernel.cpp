@@ -9,6 +9,9 @@
 #include "stepper/kernel_law.hpp"
 #include "stepper/row_vector.hpp"
 
+// Row8/Bonds8 (RowVec structs) pass only between always-inlined functions (see row_vector.hpp).
+#pragma GCC diagnostic ignored "-Wpsabi"
+
 namespace gp::kernel {
 
 // A thread's buffers: ring slots for the rows of a block of kBlockRows rows and

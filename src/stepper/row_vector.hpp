@@ -14,6 +14,11 @@
 
 #include "stepper/kernel_law.hpp"
 
+// RowVec values pass only between always-inlined functions, so the note that a
+// 64-byte vector argument's ABI depends on AVX-512 being enabled does not apply.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"
+
 namespace gp::kernel {
 
 using RowVec = double __attribute__((vector_size(64)));
@@ -123,3 +128,5 @@ GP_INLINE T force_of(const Law& law, T d) {
 }
 
 }  // namespace gp::kernel
+
+#pragma GCC diagnostic pop
