@@ -9,6 +9,9 @@
 #include "stepper/kernel_law.hpp"
 #include "stepper/row_vector.hpp"
 
+// Row8/Bonds8 (RowVec structs) pass only between always-inlined functions (see row_vector.hpp).
+#pragma GCC diagnostic ignored "-Wpsabi"
+
 namespace gp::kernel {
 
 // A thread's buffers: ring slots for the rows of a block of kBlockRows rows and
@@ -50,6 +53,16 @@ GP_INLINE void load_row(const LatticeView& L, int W, int r, const RowDisp& d) {
   for (int j = 0; j < W; ++j) {
     gx[j] = x[j];
     gz[j] = z[j];
+  }
+  pad(W, d.x);
+  pad(W, d.z);
+}
+
+// Copies a ghost row (x then z, W each) into a padded row.
+GP_INLINE void load_ghost(int W, const double* __restrict ghost, const RowDisp& d) {
+  for (int j = 0; j < W; ++j) {
+    d.x[j + 1] = ghost[j];
+    d.z[j + 1] = ghost[W + j];
   }
   pad(W, d.x);
   pad(W, d.z);
@@ -221,7 +234,7 @@ GP_INLINE void kick_row(const LatticeView& L, int W, double h, int r) {
 // is a fixed number of whole vectors; WC = 0 reads it from L.
 template <int WC, class Law>
 GP_INLINE void rows_pipeline(const LatticeView& L, const Law& law, LatticeScratch& s, int r_begin, int r_end, int kick_from,
-                             int drift_from, double h, double dt) {
+                             int drift_from, double h, double dt, const RowGhosts& ghosts) {
   const int W = WC > 0 ? WC : L.width, H = L.rows, P = W + 2;
   double* const base = s.buf.data();
   auto disp = [&](int r) GP_INLINE_LAMBDA {
@@ -235,7 +248,8 @@ GP_INLINE void rows_pipeline(const LatticeView& L, const Law& law, LatticeScratc
   auto drift_row = [&](int r) GP_INLINE_LAMBDA {
     if (r >= drift_from) drift_range(L, h, dt, std::size_t(r) * W, std::size_t(r + 1) * W);
   };
-  load_row(L, W, r_begin - 1, disp(r_begin - 1));
+  if (ghosts.below) load_ghost(W, ghosts.below, disp(r_begin - 1));
+  else load_row(L, W, r_begin - 1, disp(r_begin - 1));
   drift_row(r_begin);
   load_row(L, W, r_begin, disp(r_begin));
   row_bonds(L, W, law, r_begin, disp(r_begin - 1), disp(r_begin), forces(r_begin));
@@ -243,6 +257,10 @@ GP_INLINE void rows_pipeline(const LatticeView& L, const Law& law, LatticeScratc
     const int e = std::min(b + kBlockRows, r_end);  // sum rows [b, e)
     const int top = std::min(e, H - 1);             // they need the bonds of rows up to e
     for (int r = b + 1; r <= top; ++r) {
+      if (r == r_end && ghosts.above) {
+        load_ghost(W, ghosts.above, disp(r));
+        continue;
+      }
       drift_row(r);
       load_row(L, W, r, disp(r));
     }
@@ -331,65 +349,77 @@ GP_INLINE RowVec gather8(RowVec im, RowVec dl, RowVec dr, RowVec e, const RowVec
   return s;
 }
 
+// The W = 8 pipeline, a block of rows at a time in three passes: drift and load
+// the block's rows; compute all their bonds; sum and kick. The bond pass is a
+// loop of independent rows, nothing but their long sqrt/div chains, which the
+// core overlaps from one row to the next; fused with the sums (which wait for
+// the bonds of the row above) the chains would stall the pipeline instead.
+// The passes hand rows over in aligned RowVec arrays on the stack, in L1.
 template <class Law>
 GP_INLINE void rows_pipeline8(const LatticeView& L, const Law& law, int r_begin, int r_end, int kick_from, int drift_from,
-                              double h, double dt) {
-  constexpr int W = 8;
+                              double h, double dt, const RowGhosts& ghosts) {
+  constexpr int W = 8, B = kBlockRows;
   const int H = L.rows;
+  double* __restrict ux = L.ux;
+  double* __restrict uz = L.uz;
+  double* __restrict vx = L.vx;
+  double* __restrict vz = L.vz;
+  double* __restrict ax = L.ax;
+  double* __restrict az = L.az;
+  const double* __restrict inv_mass = L.inv_mass;
   auto row = [&](int r) GP_INLINE_LAMBDA {
     const std::size_t g = std::size_t(r) * W;
-    RowVec ux = load_row8(L.ux + g), uz = load_row8(L.uz + g);
-    if (r >= drift_from) {
-      const RowVec vx = load_row8(L.vx + g) + h * load_row8(L.ax + g);
-      const RowVec vz = load_row8(L.vz + g) + h * load_row8(L.az + g);
-      ux += dt * vx;
-      uz += dt * vz;
-      store_row8(L.vx + g, vx);
-      store_row8(L.vz + g, vz);
-      store_row8(L.ux + g, ux);
-      store_row8(L.uz + g, uz);
-    }
-    return Row8{ux, uz};
+    if (r == r_begin - 1 && ghosts.below) return Row8{load_row8(ghosts.below), load_row8(ghosts.below + W)};
+    if (r == r_end && ghosts.above) return Row8{load_row8(ghosts.above), load_row8(ghosts.above + W)};
+    if (r < drift_from) return Row8{load_row8(ux + g), load_row8(uz + g)};
+    const RowVec wx = load_row8(vx + g) + h * load_row8(ax + g);
+    const RowVec wz = load_row8(vz + g) + h * load_row8(az + g);
+    const RowVec px = load_row8(ux + g) + dt * wx;
+    const RowVec pz = load_row8(uz + g) + dt * wz;
+    store_row8(vx + g, wx);
+    store_row8(vz + g, wz);
+    store_row8(ux + g, px);
+    store_row8(uz + g, pz);
+    return Row8{px, pz};
   };
-  Row8 lo = row(r_begin - 1);
-  Row8 me = row(r_begin);
-  Bonds8 cur = row_bonds8(L, law, r_begin, lo, me);
-  for (int r = r_begin; r < r_end; ++r) {
-    const std::size_t g = std::size_t(r) * W;
-    const RowVec im = load_row8(L.inv_mass + g);
-    RowVec ax, az;
-    Bonds8 up;
-    if (r + 1 < H) {
-      const Row8 above = row(r + 1);
-      up = row_bonds8(L, law, r + 1, me, above);
-      me = above;
+  // Slot k holds row b − 1 + k (displacements) and row b + k (bonds) of the block starting at b.
+  Row8 u[B + 2];
+  Bonds8 bonds[B + 1];
+  u[0] = row(r_begin - 1);
+  u[1] = row(r_begin);
+  bonds[0] = row_bonds8(L, law, r_begin, u[0], u[1]);
+  for (int b = r_begin; b < r_end; b += B) {
+    const int e = std::min(b + B, r_end);  // sum rows [b, e)
+    const int top = std::min(e, H - 1);    // they need the bonds of rows up to e
+    for (int r = b + 1; r <= top; ++r) u[r - b + 1] = row(r);
+    for (int r = b + 1; r <= top; ++r) bonds[r - b] = row_bonds8(L, law, r, u[r - b], u[r - b + 1]);
+    for (int r = b; r < e; ++r) {
+      const std::size_t g = std::size_t(r) * W;
+      const RowVec im = load_row8(inv_mass + g);
+      const Bonds8& cur = bonds[r - b];
+      const Bonds8* up = r + 1 < H ? &bonds[r - b + 1] : nullptr;
       const bool up_odd = (r + 1) % 2 == 1;
-      ax = gather8(im, cur.x[kDL], cur.x[kDR], cur.x[kE], &up.x[kDL], &up.x[kDR], up_odd);
-      az = gather8(im, cur.z[kDL], cur.z[kDR], cur.z[kE], &up.z[kDL], &up.z[kDR], up_odd);
-    } else {
-      ax = gather8(im, cur.x[kDL], cur.x[kDR], cur.x[kE], nullptr, nullptr, false);
-      az = gather8(im, cur.z[kDL], cur.z[kDR], cur.z[kE], nullptr, nullptr, false);
+      RowVec fx = gather8(im, cur.x[kDL], cur.x[kDR], cur.x[kE], up ? &up->x[kDL] : nullptr, up ? &up->x[kDR] : nullptr, up_odd);
+      RowVec fz = gather8(im, cur.z[kDL], cur.z[kDR], cur.z[kE], up ? &up->z[kDL] : nullptr, up ? &up->z[kDR] : nullptr, up_odd);
+      if (L.residual_x) fx += load_row8(L.residual_x + g) * im;
+      if (L.residual_z) fz += load_row8(L.residual_z + g) * im;
+      store_row8(ax + g, fx);
+      store_row8(az + g, fz);
+      if (r >= kick_from) {
+        store_row8(vx + g, load_row8(vx + g) + h * fx);
+        store_row8(vz + g, load_row8(vz + g) + h * fz);
+      }
     }
-    if (L.residual_x) ax += load_row8(L.residual_x + g) * im;
-    if (L.residual_z) az += load_row8(L.residual_z + g) * im;
-    store_row8(L.ax + g, ax);
-    store_row8(L.az + g, az);
-    if (r >= kick_from) {
-      store_row8(L.vx + g, load_row8(L.vx + g) + h * ax);
-      store_row8(L.vz + g, load_row8(L.vz + g) + h * az);
+    // The block's last rows start the next block.
+    if (e < r_end) {
+      u[0] = u[e - b];
+      u[1] = u[e - b + 1];
+      bonds[0] = bonds[e - b];
     }
-    cur = up;
   }
 }
 
 constexpr int kNever = std::numeric_limits<int>::max();
-
-// Calls fn(integral_constant<int, W>) for the widths with a fixed-width kernel, else fn(<0>).
-template <class Fn>
-GP_INLINE void with_width(int W, Fn&& fn) {
-  if (W == 8) return fn(std::integral_constant<int, 8>{});
-  return fn(std::integral_constant<int, 0>{});
-}
 
 }  // namespace
 
@@ -404,20 +434,42 @@ void lattice_accelerations(const LatticeView& L, const ForceLawParams& p, Lattic
   if (r_begin >= r_end) return;
   dispatch_kernel_law(p, [&](const auto& law) GP_INLINE_LAMBDA {
     using Law = std::decay_t<decltype(law)>;
-    if (L.width == 8) rows_pipeline8(L, law, r_begin, r_end, kick ? kick_from : kNever, kNever, h, 0.0);
-    else rows_pipeline<0, Law>(L, law, s, r_begin, r_end, kick ? kick_from : kNever, kNever, h, 0.0);
+    if (L.width == 8) rows_pipeline8(L, law, r_begin, r_end, kick ? kick_from : kNever, kNever, h, 0.0, RowGhosts{});
+    else rows_pipeline<0, Law>(L, law, s, r_begin, r_end, kick ? kick_from : kNever, kNever, h, 0.0, RowGhosts{});
   });
 }
 
 GP_SIMD_CLONES
 void lattice_verlet_fused(const LatticeView& L, const ForceLawParams& p, LatticeScratch& s, int r_begin, int lo, double h,
                           double dt) {
-  if (r_begin >= L.rows) return;
+  lattice_verlet_fused_part(L, p, s, r_begin, L.rows, lo, h, dt, RowGhosts{});
+}
+
+GP_SIMD_CLONES
+void lattice_verlet_fused_part(const LatticeView& L, const ForceLawParams& p, LatticeScratch& s, int r_begin, int r_end, int lo,
+                               double h, double dt, const RowGhosts& ghosts) {
+  if (r_begin >= r_end) return;
   dispatch_kernel_law(p, [&](const auto& law) GP_INLINE_LAMBDA {
     using Law = std::decay_t<decltype(law)>;
-    if (L.width == 8) rows_pipeline8(L, law, r_begin, L.rows, lo, lo, h, dt);
-    else rows_pipeline<0, Law>(L, law, s, r_begin, L.rows, lo, lo, h, dt);
+    if (L.width == 8) rows_pipeline8(L, law, r_begin, r_end, lo, lo, h, dt, ghosts);
+    else rows_pipeline<0, Law>(L, law, s, r_begin, r_end, lo, lo, h, dt, ghosts);
   });
+}
+
+void lattice_ghost_row(const LatticeView& L, int r, int lo, double h, double dt, double* out) {
+  const int W = L.width;
+  const std::size_t g = std::size_t(r) * W;
+  for (int j = 0; j < W; ++j) {
+    double x = L.ux[g + j], z = L.uz[g + j];
+    if (r >= lo) {
+      // drift_range's arithmetic: v += h a, then u += dt v.
+      const double wx = L.vx[g + j] + h * L.ax[g + j], wz = L.vz[g + j] + h * L.az[g + j];
+      x = x + dt * wx;
+      z = z + dt * wz;
+    }
+    out[j] = x;
+    out[W + j] = z;
+  }
 }
 
 }  // namespace gp::kernel

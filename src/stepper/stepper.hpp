@@ -78,11 +78,17 @@ class Stepper {
   kernel::LatticeBonds bonds_;                  // 2D: the contacts by lattice slot
   std::vector<kernel::LatticeScratch> scratch_;  // one per thread
   std::vector<double> a_pred_z_, a_pred_x_;     // Gear: predicted accelerations
+  std::vector<double> ghosts_;                  // 2D team: per thread, the drifted rows below and above its block
   long last_integrated_ = 0;
   int last_team_ = 1;
   long long force_evals_ = 0;
   std::unique_ptr<Dopri5Integrator> dopri_;
 };
+
+// Lowest row >= from_row that is not exactly at rest (displacement, velocity,
+// acceleration all zero); every row in [from_row, result) is. m.rows if none moves.
+// Observers sum only from there: the rows below contribute exact zeros.
+int first_row_in_motion(const ColumnModel& m, const ColumnState& s, int from_row);
 
 // Grains in rows [lo, rows): the index range a step touches.
 inline std::size_t first_grain_of_row(const ColumnModel& m, int row) { return std::size_t(row) * m.width; }
