@@ -58,7 +58,7 @@ int render_command(const RenderOptions& opt) {
   const ColumnModel& m = sim.model();
   if (m.grain_count() != run.grains() || m.dimension != run.dimension())
     throw RunFileError(fmt::format("{}: stored snapshots do not match the column its scene builds", opt.run_file));
-  auto sinks = render::make_frame_sinks(scene.render, {.base_dir = std::filesystem::current_path()});
+  auto sinks = render::make_frame_sinks(scene.render, {.base_dir = std::filesystem::current_path(), .view = {}, .mp4 = {}});
   std::vector<double> ft, fd;
   run.read_front(ft, fd);
   ColumnState st = make_rest_state(m);
