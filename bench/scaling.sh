@@ -11,16 +11,20 @@
 # n = 5/2, g = 0.01, v = 0.01; a = 1e4 except N = 1e6 (a = 1e5: with a = 1e4 the bottom overlap would
 # exceed r_c/2 and the scene is refused). Prints markdown tables.
 #
-#   bench/scaling.sh [--reps R] [--out DIR] [--max-front N]
+#      Sizes above --max-front are taken only part of the way, to depth --partial-depth (a row marked
+#      "to depth D"), once.
+#
+#   bench/scaling.sh [--reps R] [--out DIR] [--max-front N] [--partial-depth D]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-REPS=3 OUT=out/scaling MAXFRONT=100000
+REPS=3 OUT=out/scaling MAXFRONT=100000 PARTIAL=100000
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --reps) REPS=$2; shift 2 ;;
     --out) OUT=$2; shift 2 ;;
     --max-front) MAXFRONT=$2; shift 2 ;;
-    *) echo "usage: $0 [--reps R] [--out DIR] [--max-front N]" >&2; exit 2 ;;
+    --partial-depth) PARTIAL=$2; shift 2 ;;
+    *) echo "usage: $0 [--reps R] [--out DIR] [--max-front N] [--partial-depth D]" >&2; exit 2 ;;
   esac
 done
 GP=${GRAINPULSE:-$PWD/build/grainpulse}
@@ -68,10 +72,11 @@ for ((r = 1; r <= REPS; ++r)); do
   done
   # C. front to the bottom, default settings (active region on, auto dt)
   for N in 1000 10000 100000 1000000; do
-    [[ $N -le $MAXFRONT ]] || continue
     [[ $N -ge 100000 && $r -gt 1 ]] && continue  # the long ones once
-    run front-N$N "$r" column.dimension=1 column.grains=$N physics.a=$(a_for $N) run.until_depth=$((N - 10)) \
-      analysis.fit_from=10 analysis.fit_to=$((N * 8 / 10))
+    D=$((N - 10)); [[ $N -le $MAXFRONT ]] || D=$PARTIAL
+    [[ $D -lt $N ]] || continue
+    run front-N$N-D$D "$r" column.dimension=1 column.grains=$N physics.a=$(a_for $N) run.until_depth=$D \
+      analysis.fit_from=10 analysis.fit_to=$((D * 8 / 10))
   done
 done
 echo "load after: $(uptime)" | tee -a "$OUT/load.txt"
@@ -99,10 +104,12 @@ for lab in [l for l in R if l.startswith("2d-")]:
     print(f"| {W} | {H} | {int(W) * int(H)} | {us:.2f} | {1e3 * us / R[lab][0]['free']:.3f} | {med(lab, 'gs'):.3g} |")
 if any(l.startswith("front-") for l in R):
     print("\nC. 1D, front from the surface to the bottom (until_depth = N − 10), default settings (auto dt, active region)\n")
-    print("| N | dt | steps | sim. time | stepping s | total wall s | grain-steps/s (integrated) | effective |")
-    print("|---:|---:|---:|---:|---:|---:|---:|---:|")
+    print("| N | front to depth | dt | steps | sim. time | stepping s | total wall s | grain-steps/s (integrated) | effective |")
+    print("|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for lab in [l for l in R if l.startswith("front-")]:
         x = R[lab][0]
-        print(f"| {int(lab[7:]):.0e} | {x['dt']:.4g} | {x['steps']} | {x['t']:.1f} | {med(lab, 'wstep'):.3g} | "
+        N, D = (int(v) for v in lab[7:].split("-D"))
+        depth = f"{D} (bottom)" if D == N - 10 else f"**{D}** (part way)"
+        print(f"| {N:.0e} | {depth} | {x['dt']:.4g} | {x['steps']} | {x['t']:.1f} | {med(lab, 'wstep'):.3g} | "
               f"{med(lab, 'wall'):.3g} | {med(lab, 'gs'):.3g} | {med(lab, 'gse'):.3g} |")
 EOF
