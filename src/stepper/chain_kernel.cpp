@@ -19,8 +19,12 @@ GP_INLINE void drift(const ChainView& c, double h, double dt, int begin, int end
 }
 
 // Grains [b, e) of one block (e − b ≤ kChainBlock): contacts b−1 … min(e, n−1)−1.
+// below / above, when given, stand for u[b−1] / u[e]: grains of another thread's
+// part, which that thread is drifting meanwhile (their drifted values, computed
+// before the team started with drift's arithmetic, so the same bits).
 template <class Law>
-GP_INLINE void block_accelerations(const ChainView& c, const Law& law, int b, int e, bool kick, double h) {
+GP_INLINE void block_accelerations(const ChainView& c, const Law& law, int b, int e, bool kick, double h,
+                                   const double* below = nullptr, const double* above = nullptr) {
   const int n = c.n;
   const double* __restrict u = c.u;
   const double* __restrict d0 = c.delta0;
@@ -29,7 +33,11 @@ GP_INLINE void block_accelerations(const ChainView& c, const Law& law, int b, in
   double* __restrict a = c.a;
   double df[kChainBlock + 1];
   const int ce = std::min(e, n - 1);  // contacts [b−1, ce)
-  for (int k = 0, cc = b - 1; cc < ce; ++k, ++cc) df[k] = force_of_overlap(law, d0[cc] - (u[cc + 1] - u[cc])) - f0[cc];
+  if (above && ce != e) above = nullptr;  // the surface grain has no contact above it
+  const int c_lo = b - 1 + (below ? 1 : 0), c_hi = ce - (above ? 1 : 0);
+  for (int cc = c_lo; cc < c_hi; ++cc) df[cc - (b - 1)] = force_of_overlap(law, d0[cc] - (u[cc + 1] - u[cc])) - f0[cc];
+  if (below) df[0] = force_of_overlap(law, d0[b - 1] - (u[b] - *below)) - f0[b - 1];
+  if (above) df[ce - b] = force_of_overlap(law, d0[ce - 1] - (*above - u[ce - 1])) - f0[ce - 1];
   const int inner_end = std::min(e, n - 1);
   for (int i = b; i < inner_end; ++i) a[i] = (df[i - b] - df[i - b + 1]) * im[i];
   if (e == n) a[n - 1] = df[n - 1 - b] * im[n - 1];  // the surface grain: nothing above it
@@ -63,17 +71,28 @@ void chain_accelerations(const ChainView& c, const ForceLawParams& p, int begin,
 
 GP_SIMD_CLONES
 void chain_verlet_fused(const ChainView& c, const ForceLawParams& p, double h, double dt, int lo) {
-  const int n = c.n;
-  if (lo >= n) return;
+  chain_verlet_fused_part(c, p, h, dt, lo, c.n, nullptr, nullptr);
+}
+
+GP_SIMD_CLONES
+void chain_verlet_fused_part(const ChainView& c, const ForceLawParams& p, double h, double dt, int begin, int end,
+                             const double* below, const double* above) {
+  if (begin >= end) return;
   dispatch_kernel_law(p, [&](const auto& law) GP_INLINE_LAMBDA {
     // Block k's forces need u up to its first grain above, so drift runs one block ahead.
-    drift(c, h, dt, lo, std::min(n, lo + kChainBlock));
-    for (int b = lo; b < n; b += kChainBlock) {
-      const int e = std::min(n, b + kChainBlock);
-      drift(c, h, dt, e, std::min(n, e + kChainBlock));
-      block_accelerations(c, law, b, e, true, h);
+    drift(c, h, dt, begin, std::min(end, begin + kChainBlock));
+    for (int b = begin; b < end; b += kChainBlock) {
+      const int e = std::min(end, b + kChainBlock);
+      drift(c, h, dt, e, std::min(end, e + kChainBlock));
+      block_accelerations(c, law, b, e, true, h, b == begin ? below : nullptr, e == end ? above : nullptr);
     }
   });
+}
+
+double chain_drifted_u(const ChainView& c, double h, double dt, int i) {
+  // drift()'s arithmetic for one grain, without storing it.
+  const double v = c.v[i] + h * c.a[i];
+  return c.u[i] + dt * v;
 }
 
 }  // namespace gp::kernel

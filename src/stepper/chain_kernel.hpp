@@ -36,4 +36,14 @@ void chain_accelerations(const ChainView& c, const ForceLawParams& law, int begi
 // forces and kick for block k. Same result as drift + chain_accelerations(kick).
 void chain_verlet_fused(const ChainView& c, const ForceLawParams& law, double h, double dt, int lo);
 
+// The same step for one thread's part [begin, end) of the grains [lo, n): below and
+// above, when not null, hold the drifted u of grains begin−1 and end (which the
+// parts next to it drift meanwhile; chain_drifted_u gives them), so the parts
+// never wait for one another.
+void chain_verlet_fused_part(const ChainView& c, const ForceLawParams& law, double h, double dt, int begin, int end,
+                             const double* below, const double* above);
+
+// u of grain i after drift (v += h·a, u += dt·v), with drift's arithmetic, not stored.
+double chain_drifted_u(const ChainView& c, double h, double dt, int i);
+
 }  // namespace gp::kernel

@@ -165,8 +165,7 @@ void Stepper::step(ColumnState& s) {
 
 // Velocity Verlet: v += (dt/2) a; u += dt v; a = a(u); v += (dt/2) a.
 // On one thread the kernels fuse the three passes row by row, and so does each
-// thread of a 2D team on its block of rows; a 1D team drifts its part, waits for
-// the rest, then computes forces and kicks.
+// thread of a team on its block of rows (no barrier inside the step).
 void Stepper::verlet_step(ColumnState& s, int lo) {
   const double dt = cfg_.dt, h = 0.5 * cfg_.dt;
   const int T = team_size(lo);
@@ -206,12 +205,19 @@ void Stepper::verlet_step(ColumnState& s, int lo) {
     });
     return;
   }
-  const long g_lo = long(first_grain_of_row(m_, lo)), g_end = long(m_.grain_count());
+  // 1D: the same, each thread's part of [lo, n) in one fused pass, with the grains
+  // just outside it drifted into ghosts first.
+  const kernel::ChainView c = chain_view(m_, s);
+  ghosts_.resize(std::size_t(T) * 2);
+  for (int t = 0; t < T; ++t) {
+    auto [b, e] = kernel::team_part(lo, m_.rows, t, T);
+    if (t > 0) ghosts_[2 * t] = kernel::chain_drifted_u(c, h, dt, int(b) - 1);
+    if (e < m_.rows) ghosts_[2 * t + 1] = kernel::chain_drifted_u(c, h, dt, int(e));
+  }
   kernel::run_team(T, [&](int t, int nt) {
-    auto [b, e] = kernel::team_part(g_lo, g_end, t, nt);
-    kernel::chain_drift(chain_view(m_, s), h, dt, int(b), int(e));
-    kernel::team_barrier();
-    accelerations_part(s, lo, t, nt, true);
+    auto [b, e] = kernel::team_part(lo, m_.rows, t, nt);
+    kernel::chain_verlet_fused_part(c, m_.law, h, dt, int(b), int(e), t > 0 ? &ghosts_[2 * t] : nullptr,
+                                    e < m_.rows ? &ghosts_[2 * t + 1] : nullptr);
   });
 }
 

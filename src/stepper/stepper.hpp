@@ -78,7 +78,7 @@ class Stepper {
   kernel::LatticeBonds bonds_;                  // 2D: the contacts by lattice slot
   std::vector<kernel::LatticeScratch> scratch_;  // one per thread
   std::vector<double> a_pred_z_, a_pred_x_;     // Gear: predicted accelerations
-  std::vector<double> ghosts_;                  // 2D team: per thread, the drifted rows below and above its block
+  std::vector<double> ghosts_;                  // team: per thread, the drifted grains (1D) or rows (2D) just below and above its part
   long last_integrated_ = 0;
   int last_team_ = 1;
   long long force_evals_ = 0;
