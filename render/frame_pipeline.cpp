@@ -1,12 +1,8 @@
 #include "frame_pipeline.hpp"
 
-#include <chrono>
+#include "run/wall_clock.hpp"
 
 namespace gp::render {
-namespace {
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-}  // namespace
 
 FramePipeline::FramePipeline(Factory factory, std::size_t queue_capacity) {
   BoundedWorker<ColumnSnapshot>::Stage stage;
@@ -40,25 +36,13 @@ FramePipeline::FramePipeline(Factory factory, std::size_t queue_capacity) {
 }
 
 void FramePipeline::submit(ColumnSnapshot snap) {
-  const auto t0 = Clock::now();
-  try {
-    worker_->submit(std::move(snap));
-  } catch (...) {
-    submit_wait_s_ += since(t0);
-    throw;
-  }
-  submit_wait_s_ += since(t0);
+  AddElapsed timed(submit_wait_s_);
+  worker_->submit(std::move(snap));
 }
 
 void FramePipeline::finish() {
-  const auto t0 = Clock::now();
-  try {
-    worker_->finish();
-  } catch (...) {
-    finish_wait_s_ += since(t0);
-    throw;
-  }
-  finish_wait_s_ += since(t0);
+  AddElapsed timed(finish_wait_s_);
+  worker_->finish();
 }
 
 std::vector<gp::FrameSinkReport> FramePipeline::reports() const {

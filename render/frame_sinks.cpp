@@ -1,16 +1,13 @@
 #include "frame_sinks.hpp"
 
-#include <chrono>
 #include <cstdio>
 #include <stdexcept>
 
 #include "png_writer.hpp"
+#include "run/wall_clock.hpp"
 
 namespace gp::render {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 // Render through the shared renderer; only the sink that triggered the real
 // render is charged for it.
@@ -37,11 +34,11 @@ PngFrameSink::PngFrameSink(std::filesystem::path folder, std::shared_ptr<FrameRe
 void PngFrameSink::on_frame(const ColumnSnapshot& snap) {
   if (finished_) throw std::logic_error("PngFrameSink::on_frame after finish");
   const RgbaImage& img = render_timed(*renderer_, snap, report_);
-  const auto t0 = Clock::now();
+  const auto t0 = WallClock::now();
   char name[32];
   std::snprintf(name, sizeof name, "frame_%06ld.png", report_.frames);
   write_png(folder_ / name, img);
-  report_.encode_s += since(t0);
+  report_.encode_s += seconds_since(t0);
   ++report_.frames;
 }
 
@@ -54,10 +51,10 @@ Mp4FrameSink::Mp4FrameSink(std::filesystem::path file, std::shared_ptr<FrameRend
   report_.path = file.string();
   BoundedWorker<Image>::Stage stage;
   stage.handle = [this](Image& img) {
-    const auto t0 = Clock::now();
+    const auto t0 = WallClock::now();
     encoder_.add_frame(img.data());
     std::lock_guard lock(mu_);
-    report_.encode_s += since(t0);
+    report_.encode_s += seconds_since(t0);
     report_.frames = encoder_.frames();
     spare_.push_back(std::move(img));
   };
@@ -95,11 +92,11 @@ void Mp4FrameSink::finish() {
   } catch (...) {
     error = std::current_exception();
   }
-  const auto t0 = Clock::now();
+  const auto t0 = WallClock::now();
   encoder_.finish();  // flush + trailer + rename, after an error too: the frames so far stay playable
   {
     std::lock_guard lock(mu_);
-    report_.encode_s += since(t0);
+    report_.encode_s += seconds_since(t0);
   }
   if (error) std::rethrow_exception(error);
 }

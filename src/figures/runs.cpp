@@ -1,7 +1,6 @@
 #include "figures/runs.hpp"
 
 #include <atomic>
-#include <chrono>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
@@ -9,19 +8,15 @@
 #include <fmt/format.h>
 
 #include "analysis/shock.hpp"
+#include "run/wall_clock.hpp"
 #include "scene/scene.hpp"
 
 namespace gp::figures {
 
-namespace {
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-}  // namespace
-
 RunOutcome run_spec(const RunSpec& spec) {
   RunOutcome out;
   out.name = spec.name;
-  const auto t0 = Clock::now();
+  const auto t0 = WallClock::now();
   try {
     Scene scene = parse_scene(default_scene_text(), "<figures: " + spec.name + ">", spec.overrides);
     out.sim = std::make_unique<Simulation>(scene);
@@ -44,12 +39,12 @@ RunOutcome run_spec(const RunSpec& spec) {
     out.sim.reset();
     out.error = e.what();
   }
-  out.wall_s = since(t0);
+  out.wall_s = seconds_since(t0);
   return out;
 }
 
 RunSet::RunSet(const std::vector<RunSpec>& specs, int jobs, const std::function<void(const std::string&)>& log) {
-  const auto t0 = Clock::now();
+  const auto t0 = WallClock::now();
   std::vector<RunOutcome> results(specs.size());
   std::atomic<std::size_t> next{0};
   std::mutex log_mutex;
@@ -70,7 +65,7 @@ RunSet::RunSet(const std::vector<RunSpec>& specs, int jobs, const std::function<
     if (runs_.count(specs[i].name)) throw std::logic_error("duplicate figure run " + specs[i].name);
     runs_.emplace(specs[i].name, std::move(results[i]));
   }
-  wall_s_ = since(t0);
+  wall_s_ = seconds_since(t0);
 }
 
 const RunOutcome& RunSet::at(const std::string& name) const {

@@ -20,6 +20,7 @@
 #include "observers/speed_profile.hpp"
 #include "run/checkpoint.hpp"
 #include "run/time_step.hpp"
+#include "run/wall_clock.hpp"
 #include "stepper/dopri5.hpp"
 #include "stepper/mode_analysis.hpp"
 #include "stepper/stepper.hpp"
@@ -38,10 +39,6 @@ const char* status_name(RunStatus s) {
 }
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 // Flush denormals to zero while stepping: the numerical precursor ahead of the
 // pulse decays super-exponentially through the denormal range, where x86
@@ -177,7 +174,7 @@ struct Simulation::Impl {
 };
 
 Simulation::Simulation(const Scene& scene) : impl_(std::make_unique<Impl>()) {
-  auto t0 = Clock::now();
+  auto t0 = WallClock::now();
   Impl& I = *impl_;
   I.scene = scene;
   I.law = {scene.physics.n, scene.physics.a};
@@ -276,30 +273,24 @@ std::int64_t Simulation::advance(std::int64_t max_steps) {
   Impl& I = *impl_;
   if (I.status != RunStatus::Running) return 0;
   FlushDenormals ftz;
-  auto t0 = Clock::now();
+  AddElapsed timed(I.stats.wall_step_s);  // also when a numerical failure ends the run
   std::int64_t taken = 0;
   const std::int64_t effective = I.model.free_grain_count();
-  try {
-    while (taken < max_steps && !I.done()) {
-      I.stepper->step(I.state);
-      ++taken;
-      I.stats.grain_steps += I.stepper->integrated_grains();
-      I.stats.grain_steps_effective += effective;
-      if (I.step_observer) I.step_observer(I.state);
-      if (I.state.step % I.sample_every == 0) I.check_sample(I.tracker->sample(I.state));
-      if (I.velocities) I.velocities->sample(I.state);
-      if (I.ke_profiles) I.ke_profiles->sample(I.state);
-      if (I.state.step % I.energy_every == 0) I.sample_energy();
-    }
-  } catch (...) {
-    I.stats.wall_step_s += seconds_since(t0);
-    throw;
+  while (taken < max_steps && !I.done()) {
+    I.stepper->step(I.state);
+    ++taken;
+    I.stats.grain_steps += I.stepper->integrated_grains();
+    I.stats.grain_steps_effective += effective;
+    if (I.step_observer) I.step_observer(I.state);
+    if (I.state.step % I.sample_every == 0) I.check_sample(I.tracker->sample(I.state));
+    if (I.velocities) I.velocities->sample(I.state);
+    if (I.ke_profiles) I.ke_profiles->sample(I.state);
+    if (I.state.step % I.energy_every == 0) I.sample_energy();
   }
   if (I.done()) {
     if (I.energies.empty() || I.energies.back().step != I.state.step) I.sample_energy();
     I.status = RunStatus::Completed;
   }
-  I.stats.wall_step_s += seconds_since(t0);
   return taken;
 }
 
