@@ -56,12 +56,6 @@ EnergySample measure_energy(const ColumnModel& m, const ColumnState& s, int from
   return e;
 }
 
-double max_overlap(const ColumnModel& m, const ColumnState& s, int from_row) {
-  std::vector<double> overlaps;
-  contact_overlaps(m, s, from_row, overlaps);
-  return max_overlap(m, from_row, overlaps);
-}
-
 double max_overlap(const ColumnModel& m, int from_row, std::span<const double> overlaps) {
   double worst = 0.0;
   for (std::size_t c = first_contact_from(m, from_row); c < m.contact_count(); ++c) {

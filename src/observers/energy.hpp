@@ -30,8 +30,8 @@ void contact_overlaps(const ColumnModel& m, const ColumnState& s, int from_row, 
 // First contact of rows >= from_row − 1.
 std::size_t first_contact_from(const ColumnModel& m, int from_row);
 
-// Largest overlap over all contacts in rows >= from_row (NaN propagates).
-double max_overlap(const ColumnModel& m, const ColumnState& s, int from_row);
+// Largest overlap over the contacts in rows >= from_row, from overlaps computed by
+// contact_overlaps (NaN propagates).
 double max_overlap(const ColumnModel& m, int from_row, std::span<const double> overlaps);
 
 }  // namespace gp
