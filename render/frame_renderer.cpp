@@ -1,9 +1,9 @@
 #include "frame_renderer.hpp"
 
-#include <chrono>
 #include <cmath>
 
 #include "png_writer.hpp"
+#include "run/wall_clock.hpp"
 
 namespace gp::render {
 
@@ -43,11 +43,11 @@ const RgbaImage& FrameRenderer::render(const ColumnSnapshot& snap) {
   cached_ = have_frame_ && snap.time == key_time_ && snap.rows == key_rows_ &&
             (snap.front_depth == key_front_ || (std::isnan(snap.front_depth) && std::isnan(key_front_)));
   if (cached_) return image_;
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = WallClock::now();
   update_view(snap);
   build_draw_list(snap, view_, list_);
   raster_->render(list_, image_.pixels);
-  last_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  last_s_ = seconds_since(t0);
   have_frame_ = true;
   key_time_ = snap.time;
   key_rows_ = snap.rows;

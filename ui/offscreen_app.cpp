@@ -1,6 +1,5 @@
 #include "offscreen_app.hpp"
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -14,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "gl_backend.hpp"
+#include "run/wall_clock.hpp"
 #include "gl_context.hpp"
 #include "image.hpp"
 #include "input_driver.hpp"
@@ -25,7 +25,6 @@
 namespace gp::ui {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
 
 CLI::App* add_ui_command(CLI::App& app, UiOptions& opt) {
   auto* cmd = app.add_subcommand("ui", "run the explorer panel off-screen, driven by a script of user actions (docs/ui.md)");
@@ -85,7 +84,7 @@ class App {
   }
 
   void frame() {
-    const auto t0 = Clock::now();
+    const auto t0 = WallClock::now();
     ImGuiIO& io = ImGui::GetIO();
     io.DeltaTime = 1.0f / 60.0f;
     driver_.feed(io, panel_.widgets());
@@ -98,7 +97,7 @@ class App {
       movie_->add_frame(pixels_.data());
     }
     ++frames_;
-    const double dt = std::chrono::duration<double>(Clock::now() - t0).count();
+    const double dt = seconds_since(t0);
     wall_ += dt;
     // Frame rate shown in the panel's footer: from a running mean of the frame
     // time (not of 1/dt, which a few empty frames would blow up), so it does not flicker.
@@ -241,14 +240,14 @@ int run_ui_script(const UiOptions& opt) {
   }
   try {
     App app(opt, w, h);
-    const auto t0 = Clock::now();
+    const auto t0 = WallClock::now();
     try {
       app.run(script);
     } catch (const ActionFailure& e) {
       std::fprintf(stderr, "%s\n", e.what());
       return 1;
     }
-    const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+    const double wall = seconds_since(t0);
     if (!opt.quiet)
       std::printf("%s: %zu actions, %ld frames at %dx%d in %.2f s (%.1f frames/s; %s)\n", opt.script.c_str(),
                   script.actions.size(), app.frames(), w, h, wall, app.frames() / std::max(1e-9, app.wall()),

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
@@ -17,6 +16,7 @@
 #include "cli/progress.hpp"
 #include "cli/resume.hpp"
 #include "run/checkpoint.hpp"
+#include "run/wall_clock.hpp"
 #include "sinks/checkpoint_io.hpp"
 #include "run/simulation.hpp"
 #include "scene/scene.hpp"
@@ -177,8 +177,7 @@ std::nullptr_t frame_pipeline(const RunStart& r) {
 }  // namespace
 
 int run_command(const RunOptions& opt) {
-  using Clock = std::chrono::steady_clock;
-  const auto t0 = Clock::now();
+  const auto t0 = WallClock::now();
 
   RunStart start = prepare(opt);
   const Scene& scene = start.scene;
@@ -242,9 +241,9 @@ int run_command(const RunOptions& opt) {
           break;
         }
         const std::int64_t n = std::min({steps_to_next(frame_steps), steps_to_next(checkpoint_steps), chunk.next()});
-        const auto c0 = Clock::now();
+        const auto c0 = WallClock::now();
         const std::int64_t taken = sim.advance(n);
-        chunk.took(taken, std::chrono::duration<double>(Clock::now() - c0).count());
+        chunk.took(taken, seconds_since(c0));
         if (taken == 0) continue;  // the run ended exactly at a boundary already handled
         if (sim.state().step % frame_steps == 0) emit_frame();
         if (checkpoint_steps > 0 && sim.state().step % checkpoint_steps == 0 && !sim.finished()) {
@@ -266,7 +265,7 @@ int run_command(const RunOptions& opt) {
       reports = pictures->reports();
     }
 #endif
-    const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+    const double wall = seconds_since(t0);
     summary = make_summary(sim, status, wall, reports);
 #ifdef GRAINPULSE_HAVE_RENDER
     if (pictures)  // what the pictures cost the run beyond their own threads

@@ -1,18 +1,17 @@
-#include <chrono>
 #include <cstdio>
 #include <functional>
 
 #include <fmt/format.h>
 
 #include "figures/catalogue.hpp"
+#include "run/wall_clock.hpp"
 #include "figures/figures.hpp"
 #include "sinks/atomic_file.hpp"
 
 namespace gp::figures {
 
 int figures_command(const FiguresOptions& opt) {
-  using Clock = std::chrono::steady_clock;
-  const auto t0 = Clock::now();
+  const auto t0 = WallClock::now();
   FigureConfig cfg = make_config(opt.quick);
   cfg.jobs = std::max(1, opt.jobs);
   ensure_writable_dir(opt.out);
@@ -79,7 +78,7 @@ int figures_command(const FiguresOptions& opt) {
                         {"status", r.sim ? "completed" : "refused"}, {"error", r.error}});
   }
   j["runs"] = run_list;
-  j["wall_s"] = std::chrono::duration<double>(Clock::now() - t0).count();
+  j["wall_s"] = seconds_since(t0);
   j["runs_wall_s"] = runs.total_wall_s();
   j["threads"] = cfg.jobs;
   write_file_atomically(opt.out / "figures.json", j.dump(2) + "\n");

@@ -1,10 +1,10 @@
 #include "study/error_estimate.hpp"
 
-#include <chrono>
 #include <cmath>
 
 #include <fmt/format.h>
 
+#include "run/wall_clock.hpp"
 #include "run/simulation.hpp"
 #include "stepper/mode_analysis.hpp"
 
@@ -35,7 +35,7 @@ nlohmann::json num(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlo
 
 nlohmann::json step_doubling_estimate(const Simulation& main, const std::vector<double>& depths,
                                       const std::vector<double>& main_peaks, const std::function<bool()>& stop) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = WallClock::now();
   Scene s = main.scene();
   const double dt = main.time_step().dt;
   const Method method = s.integrator.method;
@@ -82,7 +82,7 @@ nlohmann::json step_doubling_estimate(const Simulation& main, const std::vector<
   j["max_relative_error"] = all && !depths.empty() ? num(worst * ratio / (ratio - 1)) : nlohmann::json(nullptr);
   j["tracker_max_relative_difference"] = worst_tracker;
   j["rerun_status"] = status_name(half.status());
-  j["rerun_wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  j["rerun_wall_s"] = seconds_since(t0);
   return j;
 }
 

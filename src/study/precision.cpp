@@ -1,7 +1,6 @@
 #include "study/precision.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <ctime>
 #include <memory>
@@ -9,6 +8,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "run/wall_clock.hpp"
 #include "run/simulation.hpp"
 #include "run/time_step.hpp"
 #include "sinks/atomic_file.hpp"
@@ -98,7 +98,7 @@ PrecisionPoint run_point(const Scene& base, Method method, double dt, double tol
   sim->set_step_observer([&](const ColumnState& st) {
     for (auto& pr : probes) pr.observe(st);
   });
-  const auto w0 = std::chrono::steady_clock::now();
+  const auto w0 = WallClock::now();
   const double c0 = thread_cpu_seconds();
   try {
     while (!sim->finished()) sim->advance(1 << 20);
@@ -108,7 +108,7 @@ PrecisionPoint run_point(const Scene& base, Method method, double dt, double tol
     p.failure = e.what();
   }
   p.cpu_s = thread_cpu_seconds() - c0;
-  p.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+  p.wall_s = seconds_since(w0);
   const SimulationStats st = sim->stats();
   p.force_evaluations = st.force_evaluations;
   p.steps = sim->state().step;
