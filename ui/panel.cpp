@@ -70,9 +70,9 @@ Scene scene_from_settings(const PanelSettings& p) {
   s.integrator.method = p.method == 1 ? Method::Gear3 : Method::Verlet;
   if (p.dt != 0) s.integrator.dt = p.dt;  // negative values go through so the parser names them
   // The run ends near the bottom; the fit covers what an interactive run travels.
-  s.run.until_depth = std::max(1.0, std::floor(0.9 * (p.height - 1)));
+  s.run.until_depth_auto = true;
   s.analysis.fit_from = std::clamp(0.02 * p.height, 2.0, 100.0);
-  s.analysis.fit_to = std::max(s.run.until_depth, 2 * s.analysis.fit_from);
+  s.analysis.fit_to = std::max(std::floor(kAutoUntilDepthFraction * p.height), 2 * s.analysis.fit_from);
   s.render.colour = p.colouring == 1 ? Colouring::ForceTotal : p.colouring == 2 ? Colouring::ForceDynamic : Colouring::Kinetic;
   if (p.column_type == 2) s.defects.void_fraction = p.void_percent / 100.0;
   if (p.column_type == 3) {

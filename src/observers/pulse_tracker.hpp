@@ -1,10 +1,26 @@
-// Pulse front: the grain (1D) or row (2D) of largest speed, as in the paper.
+// The pulse front, tracked two ways at every sample.
 //
-// The search runs over a window around the last known front (physics.md: with
-// voids, energy scattered near the surface can outweigh the pulse, so the
-// global fastest grain stops marking the front). The fastest row is refined to
-// a sub-row depth by a parabola through its neighbours' speeds, which turns the
-// staircase of integer rows into a smooth track for the derivative.
+// Leading edge (`FrontSample::edge`): the deepest row whose speed exceeds a
+// threshold, refined to a sub-row depth by interpolating log speed to the
+// threshold between that row and the next deeper one. The threshold is
+// kEdgeFraction of the fastest row near the edge (the pulse's own amplitude,
+// not the column's: a heavy surface grain still rattling at the kick's speed
+// is far behind) and at least kNoiseFactor × the noise floor measured ahead
+// of the edge (sideways noise or rattlers ahead must not be taken for the
+// pulse). Nothing behind the edge can capture it: heavy or light surfaces,
+// rattlers and voids leave it where the disturbance has reached. It decides
+// whether the front is still advancing (Simulation's stall guard).
+//
+// Fastest row (`FrontSample::depth`, the paper's definition): the row of
+// largest speed, searched over a window around the last one (physics.md: with
+// voids, energy scattered near the surface can outweigh the pulse) and never
+// deeper than the leading edge nor more than `track_window` rows behind it,
+// so it is carried along when something behind the pulse stays faster. The
+// fastest row is refined by a parabola through its neighbours' speeds, which
+// turns the staircase of integer rows into a smooth track for the derivative;
+// c(z) and the arrival times are read from it. In a pristine column the edge
+// runs ahead of the fastest row, so the fastest-row track is the one the
+// paper's protocol gives.
 #pragma once
 
 #include <utility>
@@ -17,26 +33,34 @@ namespace gp {
 
 class PulseTracker {
  public:
-  // The search covers track_window rows ahead of the last front and at most
+  // The fastest-row search covers track_window rows ahead of the last front and at most
   // kBehindRows behind it (a pulse is narrower than that; rattlers behind it are not the front).
   static constexpr int kBehindRows = 16;
+  // Leading-edge threshold, relative to the fastest row within track_window rows behind the edge.
+  // The precursor ahead of a pulse in a discrete chain falls off super-exponentially, so the
+  // edge's depth depends only logarithmically on this fraction (1e-2 … 1e-5 move it by a few rows).
+  static constexpr double kEdgeFraction = 1e-3;
+  // The threshold is at least this multiple of the largest row speed measured ahead of the edge.
+  static constexpr double kNoiseFactor = 10.0;
   PulseTracker(const ColumnModel& m, int track_window);
   FrontSample sample(const ColumnState& s);
   const std::vector<FrontSample>& track() const { return track_; }
-  double deepest() const { return deepest_; }  // deepest front depth seen so far
-  int front_row() const { return front_row_; }  // centre of the next search window
-  // Continues from a checkpoint (run/checkpoint.hpp).
-  void restore(std::vector<FrontSample> track, int front_row, double deepest) {
-    track_ = std::move(track), front_row_ = front_row, deepest_ = deepest;
-  }
+  double deepest() const { return deepest_; }            // deepest fastest-row depth seen so far
+  double deepest_edge() const { return deepest_edge_; }  // deepest leading-edge depth seen so far
+  int front_row() const { return front_row_; }           // centre of the next fastest-row search
+  // Continues from a checkpoint (run/checkpoint.hpp); the edge's memory is read off the track.
+  void restore(std::vector<FrontSample> track, int front_row, double deepest);
 
  private:
   double row_speed2(const ColumnState& s, int row) const;
+  double find_edge(const ColumnState& s);  // updates edge_row_, returns the refined edge depth
   const ColumnModel& m_;
   int window_;
   int front_row_;
-  double deepest_ = 0.0;
+  int edge_row_;
+  double deepest_ = 0.0, deepest_edge_ = 0.0;
   std::vector<FrontSample> track_;
+  std::vector<double> speed_, ahead_;  // scratch: row speeds around the edge, and those well ahead of it
 };
 
 }  // namespace gp

@@ -35,7 +35,7 @@ std::uint64_t model_hash(const ColumnModel& m, double dt) {
 std::uint64_t observer_hash(const std::vector<FrontSample>& track, const std::vector<EnergySample>& energies) {
   Fnv f;
   f.value(std::uint64_t(track.size()));
-  for (const auto& s : track) f.value(s.step), f.value(s.time), f.value(s.depth), f.value(s.row), f.value(s.speed);
+  for (const auto& s : track) f.value(s.step), f.value(s.time), f.value(s.depth), f.value(s.row), f.value(s.speed), f.value(s.edge);
   f.value(std::uint64_t(energies.size()));
   for (const auto& e : energies)
     f.value(e.step), f.value(e.time), f.value(e.kinetic), f.value(e.contact), f.value(e.gravitational), f.value(e.total),

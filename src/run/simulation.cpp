@@ -87,11 +87,41 @@ struct Simulation::Impl {
     check_progress();
   }
 
-  // Never a hang: a front that stops advancing (reflected from the bottom before run.until_depth, or lost by
-  // the tracker) would otherwise run to run.max_time. Patience: half the time taken so far plus the time to
-  // cross 50 rows at the mean speed so far (the fastest grain hops back by ~30 rows between lobes at depth).
+  // Never a hang: a front that stops advancing would otherwise run to run.max_time. Two guards.
+  //
+  // The leading edge (observers/pulse_tracker.hpp) stalls when the pulse itself is stopped or scattered
+  // (heavy defects that trap the kick near the surface, say). Patience: the time sound at c0(z) needs to
+  // cross kStallRows rows at the edge's depth (c0 with the mean mass m̄ in a defective column), plus a
+  // tenth of the time the edge took to get there (a disordered column slows the pulse locally).
+  static constexpr double kStallRows = 50.0;
+  double edge_seen = 0.0, edge_time = 0.0;
+  void check_edge_progress() {
+    const double e = std::floor(tracker->deepest_edge());
+    if (e > edge_seen) {
+      edge_seen = e;
+      edge_time = state.time;
+      return;
+    }
+    const int bottom = model.rows - 2;  // deepest free row: the peak guard below names a reflection there
+    if (edge_seen >= bottom - 2) return;
+    const double c0 = std::max(c0_pristine(model.dimension, law, model.g, c0_mass, std::max(1.0, edge_seen)), 1e-12);
+    const double patience = kStallRows / c0 + 0.1 * edge_time;
+    if (state.time - edge_time > patience)
+      fail(fmt::format("the pulse front stalled at depth {:.0f}: its leading edge has not gone deeper since t = {:.4g} "
+                       "(now t = {:.4g}; waited {:.3g}, the time sound at c0 = {:.3g} rows/time needs to cross {:g} rows, "
+                       "plus a tenth of the run so far), so it cannot reach run.until_depth = {:g}; the kick's energy is "
+                       "trapped or scattered near the surface{}. Lower run.until_depth, or raise impulse.velocity{}",
+                       edge_seen, edge_time, state.time, patience, c0, kStallRows, scene.run.until_depth,
+                       defects.any ? " by the column's defects" : "",
+                       defects.mass_defects > 0 ? ", or lower defects.mass_ratio or defects.mass_fraction" : ""));
+  }
+
+  // The fastest row stops going deeper when the pulse reflected from the bottom before run.until_depth,
+  // or when the tracker lost it. Patience: half the time taken so far plus the time to cross 50 rows at
+  // the mean speed so far (the fastest grain hops back by ~30 rows between lobes at depth).
   double deepest_seen = 0.0, progress_time = 0.0;
   void check_progress() {
+    check_edge_progress();
     const double d = tracker->deepest();
     if (d > deepest_seen) {
       deepest_seen = d;

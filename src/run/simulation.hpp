@@ -27,6 +27,7 @@ struct FrontSample {
   double depth;     // front depth in rows below the surface (sub-row, parabolic refinement)
   int row;          // row index of the fastest grain/row
   double speed;     // speed of the fastest grain/row
+  double edge;      // leading edge: deepest depth the pulse has reached (sub-row; observers/pulse_tracker.hpp)
 };
 
 struct SpeedPoint {

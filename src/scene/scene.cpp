@@ -246,8 +246,26 @@ const std::vector<KeyDef>& registry() {
                              {{"jerk", false}, {"zero", true}},
                              [](Scene& s) -> bool& { return s.integrator.gear_zero_start; }));
     // run
-    k.push_back(num("run.until_depth", "9000", "stop when the pulse front reaches this depth (grains/rows)", positive(),
-                    [](Scene& s) -> double& { return s.run.until_depth; }));
+    {
+      KeyDef d{{"run.until_depth", "number or \"auto\"", "\"auto\"",
+                fmt::format("stop when the pulse front reaches this depth (grains/rows); \"auto\" = {:g} × column.grains "
+                            "(rounded down)",
+                            kAutoUntilDepthFraction)},
+               nullptr};
+      d.set = [](Scene& s, const toml::value& v, const Origin& o) {
+        const std::string key = "run.until_depth";
+        if (v.is_string()) {
+          require(v.as_string().str == "auto", o, key, fmt::format("must be a number > 0 or \"auto\" (got '{}')", show(v)));
+          s.run.until_depth_auto = true;
+          return;
+        }
+        double x = as_number(v, o, key);
+        require(x > 0, o, key, fmt::format("must be > 0 or \"auto\" (got {})", x));
+        s.run.until_depth = x;
+        s.run.until_depth_auto = false;
+      };
+      k.push_back(d);
+    }
     k.push_back(num("run.max_time", "1e9", "stop at this simulation time", positive(),
                     [](Scene& s) -> double& { return s.run.max_time; }));
     k.push_back(integer("run.sample_every", "0", "front sampling interval in steps (0 = auto)", 0, 1000000,
@@ -457,6 +475,7 @@ void validate(Scene& s) {
   Origin o{s.source_name};
   auto& c = s.column;
   if (c.dimension == 2) require(c.width >= 3, o, "column.width", fmt::format("must be ≥ 3 in 2D (got {})", c.width));
+  if (s.run.until_depth_auto) s.run.until_depth = std::floor(kAutoUntilDepthFraction * c.grains);
   require(s.run.until_depth <= c.grains - 1, o, "run.until_depth",
           fmt::format("is deeper than the column ({} > {} = column.grains − 1)", s.run.until_depth, c.grains - 1));
   require(s.analysis.fit_from < s.analysis.fit_to, o, "analysis.fit_from",
@@ -526,7 +545,7 @@ method = "verlet"
 dt = "auto"
 
 [run]
-until_depth = 9000
+until_depth = "auto"  # 0.9 × column.grains
 
 [analysis]
 fit_from = 100
@@ -620,7 +639,7 @@ std::string scene_to_toml(const Scene& s) {
                    s.integrator.dt ? fmt::format("{}", *s.integrator.dt) : q("auto"), s.integrator.tolerance,
                    q(s.integrator.gear_zero_start ? "zero" : "jerk"));
   t += fmt::format("[run]\nuntil_depth = {}\nmax_time = {}\nsample_every = {}\nactive_region = {}\nenergy_every = {}\ncheckpoint_every = {}\nthreads = {}\n\n",
-                   s.run.until_depth, s.run.max_time, s.run.sample_every, s.run.active_region ? "true" : "false",
+                   s.run.until_depth_auto ? q("auto") : fmt::format("{}", s.run.until_depth), s.run.max_time, s.run.sample_every, s.run.active_region ? "true" : "false",
                    s.run.energy_every, s.run.checkpoint_every, s.run.threads);
   t += fmt::format("[analysis]\nfit_from = {}\nfit_to = {}\nwindow = {}\ntrack_window = {}\nspectra_depths = {}\nke_profile_times = {}\n\n",
                    s.analysis.fit_from, s.analysis.fit_to, s.analysis.window, s.analysis.track_window,

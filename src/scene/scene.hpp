@@ -47,8 +47,16 @@ struct IntegratorDef {
   bool gear_zero_start = false;  // gear3: start with jerk b = 0 (textbook; 2nd order after a kick) instead of b = da/dt
 };
 
+// run.until_depth = "auto": this fraction of column.grains (rounded down), so the front stops
+// short of the bottom, whose reflection would otherwise meet it.
+inline constexpr double kAutoUntilDepthFraction = 0.9;
+
 struct RunDef {
-  double until_depth = 9000;  // stop when the pulse front reaches this depth (grains/rows)
+  // Stop when the pulse front reaches this depth (grains/rows). "auto" (the default) is
+  // kAutoUntilDepthFraction of column.grains, resolved by parse_scene: a column a user
+  // shortens or deepens keeps a reachable end.
+  double until_depth = 9000;
+  bool until_depth_auto = true;
   double max_time = 1e9;      // stop at this simulation time regardless
   int sample_every = 0;       // front sampling interval in steps; 0 = auto (≤ 0.2 grain of travel)
   bool active_region = true;  // integrate only grains the disturbance has reached (bitwise identical)

@@ -113,8 +113,9 @@ StoredCheckpoint read_group(hid_t root) {
     auto step = exactly<std::int64_t>(g, "step", nf);
     auto time = exactly<double>(g, "time", nf), depth = exactly<double>(g, "depth", nf), speed = exactly<double>(g, "speed", nf);
     auto row = exactly<int>(g, "row", nf);
+    auto edge = exactly<double>(g, "edge", nf);
     c.front_track.resize(nf);
-    for (std::size_t i = 0; i < nf; ++i) c.front_track[i] = {step[i], time[i], depth[i], row[i], speed[i]};
+    for (std::size_t i = 0; i < nf; ++i) c.front_track[i] = {step[i], time[i], depth[i], row[i], speed[i], edge[i]};
   }
   {
     Id g(h5::checked(H5Gopen2(root, "energy", H5P_DEFAULT), "open checkpoint/energy"));
@@ -164,6 +165,7 @@ void write_checkpoint_group(hid_t file, const Checkpoint& c, std::int64_t snapsh
     write_vector(g, "depth", column<double>(t, [](const FrontSample& s) { return s.depth; }));
     write_vector(g, "row", column<int>(t, [](const FrontSample& s) { return s.row; }));
     write_vector(g, "speed", column<double>(t, [](const FrontSample& s) { return s.speed; }));
+    write_vector(g, "edge", column<double>(t, [](const FrontSample& s) { return s.edge; }));
   }
   {
     Id g(h5::checked(H5Gcreate2(root, "energy", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "create checkpoint/energy"));

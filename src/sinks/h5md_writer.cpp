@@ -312,7 +312,7 @@ void H5mdWriter::close_impl(const Simulation& sim, const std::string& status, co
   {
     const auto& tr = sim.front_track();
     std::vector<std::int64_t> step;
-    std::vector<double> time, depth, speed;
+    std::vector<double> time, depth, speed, edge;
     std::vector<int> row;
     for (const auto& s : tr) {
       step.push_back(s.step);
@@ -320,11 +320,13 @@ void H5mdWriter::close_impl(const Simulation& sim, const std::string& status, co
       depth.push_back(s.depth);
       row.push_back(s.row);
       speed.push_back(s.speed);
+      edge.push_back(s.edge);
     }
     Handle pf = group(f, "observables/pulse_front");
     element(pf, "depth", step, time, depth);
     element(pf, "row", step, time, row);
     element(pf, "speed", step, time, speed);
+    element(pf, "leading_edge", step, time, edge);
   }
   {
     const auto& es = sim.energies();

@@ -176,6 +176,7 @@ PrecisionResult run_precision_study(const PrecisionOptions& opt, const std::func
     throw std::invalid_argument(fmt::format(
         "precision: probe depth {} needs the run to go ~10 % deeper (until depth {}); raise --until-depth", depths.back(), until));
   scene.run.until_depth = until;
+  scene.run.until_depth_auto = false;
   scene.run.max_time = 1e9;
   scene.analysis.fit_to = std::max(scene.analysis.fit_from * 2, std::min(scene.analysis.fit_to, until / 1.2));
   r.scene = scene;
