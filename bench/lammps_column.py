@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Write a LAMMPS input + data file for the column a grainpulse run built.
 
-    lammps_column.py RUN.h5 OUTDIR --steps S [--sample-every K] [--trace]
+    lammps_column.py RUN.h5 OUTDIR --steps S [--sample-every K] [--trace] [--trace-rows]
 
 The positions are grainpulse's exact ground state (/particles/column/ground_state/position),
 written with 17 significant digits, and every physical parameter (n, a, g, mass, dt, impulse)
@@ -17,6 +17,13 @@ of one overlapping pair against a n δ^1.5 before it times anything.
 With --trace the input also writes front.txt: every K steps the id and squared speed of the
 fastest free grain (compute reduce max ... replace), from which the pulse's arrival time at
 each depth is read exactly as grainpulse's tracker defines it (the depth of the fastest grain).
+
+With --trace-rows the input also writes front_rows.txt: every K steps (step 0 included) the id of
+a grain in the free row of largest kinetic energy (m (vx² + vy²)/2 summed over the row's W grains,
+i.e. of largest mean squared speed in a pristine column) and the row sums of that row and of the
+rows just below and above it (clamped to the bottom and top rows; meaningless there). That is what grainpulse's PulseTracker reads (the fastest row and its
+two neighbours, for the parabolic sub-row refinement), so the front and the arrival times can be
+computed from LAMMPS's trajectory with grainpulse's own definition (tests/lammps/lammps_arrivals.py).
 """
 import argparse
 import math
@@ -42,6 +49,8 @@ def main():
     ap.add_argument("--steps", type=int, required=True)
     ap.add_argument("--sample-every", type=int, default=10)
     ap.add_argument("--trace", action="store_true", help="write the fastest grain every K steps to front.txt")
+    ap.add_argument("--trace-rows", action="store_true",
+                    help="write the fastest row and its neighbours' speed sums every K steps to front_rows.txt")
     ap.add_argument("--neighbor-skin", type=float, default=0.05)
     args = ap.parse_args()
 
@@ -112,11 +121,27 @@ def main():
         lines += ["variable gid atom id", "variable speed2 atom vx*vx+vy*vy",
                   "compute front free reduce max v_gid v_speed2 replace 1 2",
                   f"fix front all ave/time {K} 1 {K} c_front[1] c_front[2] file front.txt"]
+    if args.trace_rows:
+        # Rows numbered 1..rows from the bottom (LAMMPS chunk ids start at 1); ids are grainpulse's
+        # indices + 1, so row = floor((id - 1)/W) + 1, assigned once ("ids once"). Compiled computes
+        # only (ke/atom, reduce/chunk): atom-style variables evaluated every K steps would cost more
+        # than the force loop. Row sums are of ke = m v²/2 (the driver converts them back to v²).
+        lines += [f"variable row atom floor((id-1)/{W})+1",
+                  "compute rows all chunk/atom v_row nchunk once ids once discard no compress no",
+                  "compute ke all ke/atom", "compute gid all property/atom id",
+                  "compute rowke all reduce/chunk rows sum c_ke",
+                  "compute rowke_atom all chunk/spread/atom rows c_rowke",
+                  "compute frontrow free reduce max c_gid c_rowke_atom replace 1 2",
+                  f"variable frow equal floor((c_frontrow[1]-1)/{W})+1",
+                  "variable rbelow equal v_frow-1+(v_frow==1)", f"variable rabove equal v_frow+1-(v_frow=={rows})",
+                  "variable kebelow equal c_rowke[v_rbelow]", "variable keabove equal c_rowke[v_rabove]",
+                  f"fix frontrows all ave/time {K} 1 {K} c_frontrow[1] c_frontrow[2] v_kebelow v_keabove"
+                  " file front_rows.txt format \" %.17g\""]
     lines += [f"thermo {max(args.steps // 10, 1)}", "thermo_style custom step time pe ke", f"run {args.steps}"]
     with open(os.path.join(args.outdir, "in.column"), "w") as out:
         out.write("\n".join(lines) + "\n")
     with open(os.path.join(args.outdir, "meta.txt"), "w") as out:
-        out.write(f"dim {dim}\nW {W}\nrows {rows}\nfree {N - W}\ndt {dt!r}\n")
+        out.write(f"dim {dim}\nW {W}\nrows {rows}\nfree {N - W}\ndt {dt!r}\nmass {float(masses[0])!r}\n")
 
 
 if __name__ == "__main__":
