@@ -1,6 +1,8 @@
 #!/bin/sh
 # Installs exactly the Debian 12 packages grainpulse needs to build and test.
 # Non-interactive and idempotent: packages already present are left alone.
+# lammps (its `lmp`) with python3-h5py/numpy: the independent engine of tests/lammps/ and
+# bench/compare-lammps.sh (the tests skip, visibly, where they are absent).
 set -eu
 PACKAGES="
   cmake g++ make pkg-config
@@ -11,6 +13,7 @@ PACKAGES="
   catch2 libbenchmark-dev
   clang libclang-rt-14-dev
   xvfb xauth
+  lammps python3-h5py python3-numpy
 "
 missing=""
 for p in $PACKAGES; do
