@@ -92,6 +92,15 @@ for r in 1e-2 1e-1 10 1e2; do
 done
 run_case "mass_ratio_1e2_all" $COL --set defects.mass_fraction=1 --set defects.mass_ratio=1e2
 
+echo "== strong kicks on heavy and light defects (issue 15: the surface must not hold the front)"
+run_case "heavy_1e2_v1" --set defects.mass_fraction=0.3 --set defects.mass_ratio=100 --set impulse.velocity=1 --set run.until_depth=5000
+run_case "heavy_1e3_v1_a1e7" --set defects.mass_fraction=0.3 --set defects.mass_ratio=1000 --set impulse.velocity=1 --set physics.a=1e7 --set run.until_depth=5000
+run_case "light_1e-2_v1" --set defects.mass_fraction=0.3 --set defects.mass_ratio=0.01 --set impulse.velocity=1 --set run.until_depth=5000
+run_case "heavy_0.9_of_grains_v1" --set defects.mass_fraction=0.9 --set defects.mass_ratio=10 --set impulse.velocity=1 --set physics.a=1e5
+run_case "2d_heavy_1e2_v1" --set column.dimension=2 --set column.width=6 --set column.grains=600 --set physics.n=3 --set physics.a=1e5 \
+  --set defects.mass_fraction=0.3 --set defects.mass_ratio=100 --set impulse.velocity=1 --set run.until_depth=500
+run_case "stall_heavy_1e6" --set column.grains=2000 --set defects.mass_fraction=0.3 --set defects.mass_ratio=1e6 --set physics.a=1e9 --set impulse.velocity=1
+
 echo "== voids at the 12.5 % limit (2D, W = 8, 2000 rows), weak and strong"
 V2="--set column.dimension=2 --set column.grains=2000 --set run.until_depth=1800 --set analysis.fit_to=1500"
 run_case "2d_voids_0.125" $V2 --set defects.void_fraction=0.125
@@ -108,6 +117,7 @@ L2="--set column.dimension=2 --set column.grains=2000 --set run.until_depth=1800
 run_case "2d_symmetric" $L2
 run_case "2d_noise_1e-12" $L2 --set impulse.sideways_noise=1e-12
 run_case "2d_noise_1e-12_v1e-3" $L2 --set impulse.sideways_noise=1e-12 --set impulse.velocity=1e-3
+run_case "2d_noise_1e-6" $L2 --set impulse.sideways_noise=1e-6
 
 echo "== a depth the pulse cannot reach (never a hang)"
 run_case "until_bottom" --set column.grains=$N --set run.until_depth=$((N - 1))

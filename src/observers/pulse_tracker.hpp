@@ -39,7 +39,7 @@ class PulseTracker {
   // Leading-edge threshold, relative to the fastest row within track_window rows behind the edge.
   // The precursor ahead of a pulse in a discrete chain falls off super-exponentially, so the
   // edge's depth depends only logarithmically on this fraction (1e-2 … 1e-5 move it by a few rows).
-  static constexpr double kEdgeFraction = 1e-3;
+  static constexpr double kEdgeFraction = 1e-6;
   // The threshold is at least this multiple of the largest row speed measured ahead of the edge.
   static constexpr double kNoiseFactor = 10.0;
   PulseTracker(const ColumnModel& m, int track_window);

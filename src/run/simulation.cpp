@@ -109,8 +109,8 @@ struct Simulation::Impl {
     if (state.time - edge_time > patience)
       fail(fmt::format("the pulse front stalled at depth {:.0f}: its leading edge has not gone deeper since t = {:.4g} "
                        "(now t = {:.4g}; waited {:.3g}, the time sound at c0 = {:.3g} rows/time needs to cross {:g} rows, "
-                       "plus a tenth of the run so far), so it cannot reach run.until_depth = {:g}; the kick's energy is "
-                       "trapped or scattered near the surface{}. Lower run.until_depth, or raise impulse.velocity{}",
+                       "plus a tenth of the run so far), so it cannot reach run.until_depth = {:g}: the kick's energy is "
+                       "trapped or scattered near the surface{}. Lower run.until_depth (c(z) covers the depths reached){}",
                        edge_seen, edge_time, state.time, patience, c0, kStallRows, scene.run.until_depth,
                        defects.any ? " by the column's defects" : "",
                        defects.mass_defects > 0 ? ", or lower defects.mass_ratio or defects.mass_fraction" : ""));
@@ -345,6 +345,7 @@ double Simulation::front_depth() const {
   const auto& t = impl_->tracker->track();
   return t.empty() ? 0.0 : t.back().depth;
 }
+double Simulation::leading_edge_depth() const { return impl_->tracker->deepest_edge(); }
 double Simulation::predicted_slope() const { return (1.0 - 1.0 / (impl_->scene.physics.n - 1.0)) / 2.0; }
 double Simulation::c0_at_depth(double depth) const {
   return c0_pristine(impl_->model.dimension, impl_->law, impl_->model.g, impl_->c0_mass, depth);

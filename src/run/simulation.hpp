@@ -123,7 +123,8 @@ class Simulation {
   const std::vector<FrontSample>& front_track() const;
   const std::vector<EnergySample>& energies() const;
   double injected_energy() const;
-  double front_depth() const;          // latest front depth (rows)
+  double front_depth() const;          // latest front depth (rows): the fastest row
+  double leading_edge_depth() const;   // deepest the pulse's leading edge has reached (rows)
   double current_speed() const;        // latest local c estimate (rows/time), 0 if unknown
   // Analytic long-wave speed (rows/time) of the pristine column; with mass
   // defects, of a pristine column of grains of the mean mass m̄ (Eq. 18).

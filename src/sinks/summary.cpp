@@ -42,6 +42,7 @@ nlohmann::json make_summary(const Simulation& sim, const std::string& status, do
   j["steps"] = sim.state().step;
   j["time"] = sim.state().time;
   j["front_depth"] = sim.front_depth();
+  j["leading_edge_depth"] = sim.leading_edge_depth();
   // Cost.
   j["wall_s"] = wall_s;
   j["wall_build_s"] = st.wall_build_s;
@@ -148,9 +149,9 @@ std::string human_summary(const nlohmann::json& j) {
                    j["status"].get<std::string>(), j["dimension"].get<int>(), j["grains"].get<long>(), j["rows"].get<int>(),
                    d("n"), d("a"), d("v_impact"));
   if (j.contains("failure")) s += fmt::format("  FAILED: {}\n", j["failure"].get<std::string>());
-  s += fmt::format("  integrator {}  dt = {:.4g} ({})  steps = {}  t = {:.4g}  front depth = {:.1f}\n",
+  s += fmt::format("  integrator {}  dt = {:.4g} ({})  steps = {}  t = {:.4g}  front depth = {:.1f} (leading edge {:.1f})\n",
                    j["integrator"].get<std::string>(), d("dt"), j["dt_auto"].get<bool>() ? "auto" : "given",
-                   j["steps"].get<long>(), d("time"), d("front_depth"));
+                   j["steps"].get<long>(), d("time"), d("front_depth"), d("leading_edge_depth"));
   s += fmt::format("  slope of c(z): {:.4f} ± {:.4f}   predicted {:.4f}\n", d("slope"), d("slope_err"), d("slope_predicted"));
   for (const auto& row : j["c_table"])
     s += fmt::format("    z = {:>6g}: c = {:.4f}  c0 = {:.4f}  c/c0 = {:.4f}\n", row["depth"].get<double>(),

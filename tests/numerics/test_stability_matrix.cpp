@@ -285,3 +285,68 @@ TEST_CASE("Matrix 2D: voids at the 12.5 % limit complete with a bounded error an
                           "analysis.fit_to=100", "defects.void_fraction=0.13"}),
              Contains("defects.void_fraction"));
 }
+
+// Issue 15: with 30 % of the grains 100 times heavier and a strong kick, a heavy kicked surface grain stays the
+// fastest grain of the column long after the pulse has left it; a front defined by the fastest row alone stayed
+// at depth 0 and the run went on towards run.max_time. The leading edge carries the front down.
+TEST_CASE("Matrix: strong kicks on heavy (×100) and light (×0.01) defects reach their depth; the surface does not hold the front") {
+  for (double ratio : {100.0, 0.01}) {
+    const Scene s = test::scene_with({"column.grains=2000", "defects.mass_fraction=0.3",
+                                      fmt::format("defects.mass_ratio={}", ratio), "impulse.velocity=1",
+                                      "analysis.fit_from=20", "analysis.fit_to=1500"});
+    Simulation sim(s);
+    INFO("mass ratio " << ratio);
+    REQUIRE(test::run_to_end(sim) == "");
+    CHECK(sim.status() == RunStatus::Completed);
+    CHECK(sim.front_depth() >= s.run.until_depth);
+    CHECK(sim.leading_edge_depth() >= sim.front_depth());
+    CHECK(sim.stats().energy_drift_max < kEnergyBound);
+    // The front got there at a speed of the order of c0 with the mean mass (Eq. 18), not by crawling:
+    // the travel time is within a factor 3 of ∫ dz / c0(z), computed here from c0 at three depths.
+    double t_c0 = 0;
+    for (int k = 0; k < 100; ++k) {
+      const double z0 = s.run.until_depth * k / 100.0, z1 = s.run.until_depth * (k + 1) / 100.0;
+      t_c0 += (z1 - z0) / sim.c0_at_depth(std::max(1.0, 0.5 * (z0 + z1)));
+    }
+    INFO("t = " << sim.state().time << ", ∫ dz/c0 = " << t_c0);
+    CHECK(sim.state().time < 3.0 * t_c0);
+    CHECK(sim.state().time > t_c0 / 3.0);
+  }
+}
+
+TEST_CASE("Matrix 2D: a strong kick on 30 % heavy (×100) grains (W = 6, n = 3) reaches its depth") {
+  Simulation sim(test::scene_with({"column.dimension=2", "column.width=6", "column.grains=150", "physics.n=3",
+                                   "physics.a=1e5", "defects.mass_fraction=0.3", "defects.mass_ratio=100",
+                                   "impulse.velocity=1", "analysis.fit_from=10", "analysis.fit_to=100"}));
+  REQUIRE(test::run_to_end(sim) == "");
+  CHECK(sim.front_depth() >= sim.scene().run.until_depth);
+  CHECK(sim.stats().energy_drift_max < kEnergyBound);
+}
+
+TEST_CASE("Matrix: a pulse trapped by grains a million times heavier stops as a named stall, soon, with a remedy") {
+  Simulation sim(test::scene_with({"column.grains=2000", "defects.mass_fraction=0.3", "defects.mass_ratio=1e6",
+                                   "physics.a=1e9", "impulse.velocity=1", "analysis.fit_from=20", "analysis.fit_to=1500"}));
+  const std::string why = test::run_to_end(sim);
+  INFO(why);
+  CHECK(sim.status() == RunStatus::Failed);
+  CHECK_THAT(why, Contains("the pulse front stalled at depth") && Contains("Lower run.until_depth") &&
+                      Contains("defects.mass_ratio"));
+  // The guard's patience is the time sound needs to cross 50 rows plus a tenth of the run: seconds, not max_time.
+  CHECK(sim.state().time < 10.0);
+  CHECK(sim.leading_edge_depth() < 100);
+}
+
+TEST_CASE("Matrix 2D: sideways noise of 1e-6 (whole column moving) does not capture the leading edge") {
+  // The edge's threshold is at least 10 × the median row speed ahead of it, so noise everywhere is not a pulse.
+  Simulation sim(test::scene_with({"column.dimension=2", "column.grains=300", "impulse.sideways_noise=1e-6",
+                                   "run.active_region=false", "analysis.fit_from=10", "analysis.fit_to=200"}));
+  double worst_lead = 0;
+  while (!sim.finished()) {
+    sim.advance(200);
+    const auto& f = sim.front_track().back();
+    worst_lead = std::max(worst_lead, f.edge - f.depth);
+  }
+  INFO("largest lead of the edge over the fastest row: " << worst_lead << " rows");
+  CHECK(sim.status() == RunStatus::Completed);
+  CHECK(worst_lead < 40);  // a pulse's precursor at depth ≤ 300 (measured ≤ …); noise would put it at the bottom
+}
