@@ -2,6 +2,7 @@ add_executable(core_tests
   test_ground_state.cpp
   test_integrators.cpp
   test_pulse_speed.cpp
+  test_c0_reference.cpp
   test_scene.cpp
   test_outputs.cpp
 )
