@@ -4,6 +4,7 @@
 #include <cmath>
 #include <set>
 
+#include "../reference/c0_reference.hpp"
 #include "builder/defects.hpp"
 #include "builder/ground_state.hpp"
 #include "helpers.hpp"
@@ -135,11 +136,32 @@ TEST_CASE("2D mass defects relax to rest (no voids, all contacts kept) and repor
   CHECK(dc.model.contact_count() == build_lattice_2d(s).contact_count());
 }
 
-TEST_CASE("A Simulation with mass defects uses m̄ in c0 (Eq. 18)") {
+// Eq. (18): c0 of a column with mass defects is that of a pristine column of grains of the
+// mean mass m̄. The reference is physics.md's formula written out (tests/reference), not the
+// program's c0_pristine; both are closed forms (2D: one root of the per-bond sum rule), so they
+// agree to round-off (measured ≤ 1.1e-15 in test_c0_reference.cpp): 1e-12. For n = 5/2 the 1D
+// c0 = sqrt(k(δ(m̄ g z))/m̄) ∝ m̄^(1/6 − 1/2) = m̄^(−1/3) exactly: the pristine value (m = 1) is
+// 12.6 % away at m̄ = 1.5, and the 2D one (m̄ = 0.75) 10 % the other way.
+TEST_CASE("A Simulation with mass defects uses m̄ in c0 (Eq. 18): the reference c0 of grains of mass m̄ to 1e-12, m̄^(−1/3) times the pristine one in 1D") {
+  const ref::Law L{2.5, 1e4};
   Scene s = scene_with({"column.grains=1001", "run.until_depth=900", "analysis.fit_to=800", "defects.mass_fraction=0.5",
                         "defects.mass_ratio=2"});
   Simulation sim(s);
-  const ContactLaw law{2.5, 1e4};
-  CHECK(sim.c0_at_depth(500) == Approx(c0_pristine(1, law, 0.01, sim.defects().mean_mass, 500)).epsilon(1e-14));
-  CHECK(sim.defects().mean_mass == Approx(1.5).epsilon(1e-12));
+  const double mbar = sim.defects().mean_mass;
+  CHECK(mbar == Approx(1.5).epsilon(1e-12));
+  for (double z : {10.0, 100.0, 500.0, 999.0}) {
+    INFO("1D z = " << z);
+    CHECK(std::fabs(sim.c0_at_depth(z) / ref::c0_1d(L, 0.01, mbar, z) - 1) < 1e-12);
+    CHECK(std::fabs(sim.c0_at_depth(z) / (std::pow(mbar, -1.0 / 3.0) * ref::c0_1d(L, 0.01, 1.0, z)) - 1) < 1e-12);
+  }
+  Scene s2 = scene_with({"column.dimension=2", "column.width=8", "column.grains=150", "run.until_depth=100",
+                         "analysis.fit_from=10", "analysis.fit_to=80", "defects.mass_fraction=0.5", "defects.mass_ratio=0.5"});
+  Simulation sim2(s2);
+  const double mbar2 = sim2.defects().mean_mass;
+  CHECK(mbar2 == Approx(0.75).epsilon(1e-3));
+  for (double z : {10.0, 100.0, 148.0}) {
+    INFO("2D z = " << z << ", m̄ = " << mbar2);
+    CHECK(std::fabs(sim2.c0_at_depth(z) / ref::c0_2d(L, 0.01, mbar2, z) - 1) < 1e-12);
+    CHECK(std::fabs(sim2.c0_at_depth(z) / ref::c0_2d(L, 0.01, 1.0, z) - 1) > 0.05);
+  }
 }

@@ -3,9 +3,9 @@
 #include <cmath>
 #include <cstdio>
 
+#include "../reference/c0_reference.hpp"
 #include "analysis/harmonic_chain.hpp"
 #include "analysis/spectrum.hpp"
-#include "builder/ground_state.hpp"
 #include "helpers.hpp"
 #include "sinks/summary.hpp"
 
@@ -51,18 +51,22 @@ TEST_CASE("A thermal harmonic chain reproduces Eq. (16): no power above 2ω0 (be
 // The paper: single-grain spectra during a pulse approach Eq. (16) as z grows.
 // physics.md: an independent calculation found they do not — they stay cut off
 // near a frequency set at shallow depth. Both checks below are what we see.
-TEST_CASE("Pulse spectra (1D, n = 5/2, v = 0.05): less power above 2ω0 deep than shallow, and deep spectra stay far inside 2ω0") {
+// Eq. (16) puts 2/3 of the power above ω0 and 99 % of it below 0.9999 · 2ω0. Measured: above ω0
+// 5.1e-4 (z = 100) and 7.2e-9 (z = 1600); ω99/2ω0 = 0.387 and 0.162. The power above ω0 falls by
+// orders of magnitude with depth, so its bound is a decade above the measurement (1e-7); the
+// ω99 bound (0.25) is 1.5× the measurement and 4× below Eq. (16).
+TEST_CASE("Pulse spectra (1D, n = 5/2, v = 0.05): less power above 2ω0 deep than shallow; deep, 99 % of it below 0.25 · 2ω0 and < 1e-7 above ω0 (Eq. 16: 0.9999 and 2/3)") {
   Simulation sim(scene_with({"column.grains=1800", "run.until_depth=1750", "analysis.fit_to=1400", "impulse.velocity=0.05",
                              "analysis.spectra_depths=[100, 1600]"}));
   run_to_end(sim);
   const auto& tr = sim.velocity_traces();
   REQUIRE(tr.size() == 2);
-  const ContactLaw law{2.5, 1e4};
+  const ref::Law L{2.5, 1e4};
   double above[2], w99_rel[2], above_half[2];
   for (int i = 0; i < 2; ++i) {
     auto p = velocity_power_spectrum(tr[i].vz, tr[i].interval, first_significant_sample(tr[i].vz));
     p.normalise();
-    const double cut = 2 * c0_pristine(1, law, 0.01, 1.0, tr[i].depth);
+    const double cut = 2 * ref::c0_1d(L, 0.01, 1.0, tr[i].depth);  // 2ω0, ω0 = sqrt(k/m) of the contact carrying z grains
     above[i] = power_fraction_above(p, cut);
     above_half[i] = power_fraction_above(p, 0.5 * cut);
     w99_rel[i] = frequency_containing(p, 0.99) / cut;
@@ -71,8 +75,8 @@ TEST_CASE("Pulse spectra (1D, n = 5/2, v = 0.05): less power above 2ω0 deep tha
   }
   CHECK(above[1] < above[0]);
   CHECK(w99_rel[1] < w99_rel[0]);
-  // Eq. (16) puts 2/3 of the power above ω0; the deep grain has almost none there.
-  CHECK(above_half[1] < 0.05);
+  CHECK(w99_rel[1] < 0.25);
+  CHECK(above_half[1] < 1e-7);
 }
 
 TEST_CASE("Nothing is recorded for spectra or kinetic-energy profiles unless the scene asks") {
@@ -82,7 +86,7 @@ TEST_CASE("Nothing is recorded for spectra or kinetic-energy profiles unless the
   CHECK(sim.kinetic_profiles().empty());
 }
 
-TEST_CASE("summary.json carries the spectra and kinetic-energy profiles the scene asked for, and no such keys otherwise") {
+TEST_CASE("summary.json carries the spectra (ω0 = the reference sqrt(k/m) at z to 1e-12) and kinetic-energy profiles the scene asked for, and no such keys otherwise") {
   Simulation sim(scene_with({"column.grains=400", "run.until_depth=300", "analysis.fit_to=250", "impulse.velocity=0.05",
                              "analysis.spectra_depths=[50, 200]", "analysis.ke_profile_times=[1, 3]"}));
   run_to_end(sim);
@@ -90,14 +94,22 @@ TEST_CASE("summary.json carries the spectra and kinetic-energy profiles the scen
   REQUIRE(j.contains("spectra"));
   const auto& rows = j["spectra"]["depths"];
   REQUIRE(rows.size() == 2);
-  const ContactLaw law{2.5, 1e4};
+  const ref::Law L{2.5, 1e4};
   for (const auto& r : rows) {
     INFO("z = " << r["z"]);
-    // ω0 is the pristine chain's sqrt(k(δ(z))/m), computed independently here.
-    CHECK(r["omega0"].get<double>() == Approx(c0_pristine(1, law, 0.01, 1.0, r["z"].get<double>())));
-    // A pulse carries less than the local cutoff 2ω0 (physics.md): 99 % of its power lies below it.
-    CHECK(r["omega_99"].get<double>() < r["cutoff_2omega0"].get<double>());
-    CHECK(r["fraction_above_2omega0"].get<double>() < 0.01);
+    // ω0 = sqrt(k/m) of the contact carrying z grains (the program's depth convention, the
+    // contact above the grain at depth z), from physics.md's sum rule written out
+    // (tests/reference), not the program's c0_pristine. Closed forms on both sides: 1e-12.
+    const double w0 = ref::c0_1d(L, 0.01, 1.0, r["z"].get<double>());
+    CHECK(std::fabs(r["omega0"].get<double>() / w0 - 1) < 1e-12);
+    CHECK(std::fabs(r["cutoff_2omega0"].get<double>() / (2 * w0) - 1) < 1e-12);
+    std::printf("summary spectrum z = %g: omega_99/2w0 = %.3f, fraction above 2w0 %.3e\n", r["z"].get<double>(),
+                r["omega_99"].get<double>() / (2 * w0), r["fraction_above_2omega0"].get<double>());
+    // A pulse carries less than the local cutoff 2ω0 (physics.md). Measured at z = 50 / 200:
+    // ω99/2ω0 = 0.53 / 0.39 (bound 0.8, 1.5×), power above 2ω0 1.1e-4 / 7.6e-7 (bound 1e-3: it
+    // falls by decades with depth, so a decade above the shallower one).
+    CHECK(r["omega_99"].get<double>() < 0.8 * r["cutoff_2omega0"].get<double>());
+    CHECK(r["fraction_above_2omega0"].get<double>() < 1e-3);
   }
   REQUIRE(j["ke_profiles"].size() == 2);
   CHECK(j["ke_profiles"][0]["ke_by_depth"].size() == 400);
