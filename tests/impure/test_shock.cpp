@@ -51,23 +51,35 @@ TEST_CASE("Shock excess ξ(z) (n = 3, v = 1) is positive, decreases with depth, 
   CHECK(xi.back().xi < 0.12 * at(100));
 }
 
-// physics.md: Eq. (14) is reproduced "to a few per cent" at Π ≈ 6e5; tolerance 10 % of ξ.
-TEST_CASE("At a = 3.6e5 the measured ξ(z) reproduces the paper's Eq. (14) within 10 % for 100 ≤ z ≤ 4500") {
+// physics.md: Eq. (14) is reproduced "to a few per cent" at Π ≈ 6e5. Measured at the 11 depths
+// 100 … 4500 (6 per decade): ξ/ξ_Eq14 − 1 from −1.8 % to −3.6 % (the paper's a is not stated,
+// 3.6e5 is a fit); band 6 % (1.7× the largest, within 2×); was 10 %.
+// Nesterenko's long-wave ξ from the measured F_m/F0 at the same depths: ξ_N/ξ − 1 from −2.7 %
+// (z = 4500) to −4.9 % (z = 146), always low; absolute ξ_N − ξ from −0.039 (z = 146) to
+// −0.0027 (z = 4500). Part of it is the probe: F_m sampled every 4 steps under-reads the peak
+// (sampling every step, measured: −4.5 % at z = 146, −2.7 % at 4500, 1.5× the run time); the
+// rest is the long-wave theory's own error for a pulse a few grains wide. Band 8 % of ξ (1.6×
+// the largest, within 2×); was 0.02 + 0.1 ξ, i.e. 0.030 at z = 4500 where the offset is 0.0027.
+TEST_CASE("At a = 3.6e5 the measured ξ(z) reproduces the paper's Eq. (14) within 6 %, and Nesterenko's ξ from the measured force amplitude within 8 %, for 100 ≤ z ≤ 4500") {
   ShockRun strong(scene_with(shock_scene(3.6e5, 1.0)));
   Simulation weak(scene_with(shock_scene(3.6e5, 0.01)));
   run_to_end(weak);
   for (const auto& p : xi_profile(strong.sim, weak, log_spaced_depths(100, 4500, 6))) {
     INFO("z = " << p.z << " ξ = " << p.xi << " Eq. 14: " << paper_eq14(p.z));
-    CHECK(std::fabs(p.xi / paper_eq14(p.z) - 1) < 0.10);
+    std::printf("shock z = %.0f: xi/xi_Eq14 - 1 = %+.4f\n", p.z, p.xi / paper_eq14(p.z) - 1);
+    CHECK(std::fabs(p.xi / paper_eq14(p.z) - 1) < 0.06);
   }
-  // And Nesterenko's long-wave theory from the measured force amplitude, within 0.02 + 10 % of ξ.
+  // And Nesterenko's long-wave theory from the measured force amplitude (PeakForceProbe: the
+  // bond below the grain at depth z, so F0 carries z + 1 grains; one grain's shift in ξ is
+  // ~1e-3 of ξ at z = 100).
   for (double z : log_spaced_depths(100, 4500, 6)) {
     const int i = int(std::lround(z));
     const double fr = strong.fm[i] / strong.f0[i];
     const double xi_n = nesterenko_speed_ratio(fr, 3.0) - 1.0;
     const double xi = strong.sim.speed_at(z).c / weak.speed_at(z).c - 1.0;
     INFO("z = " << z << " f_r = " << fr << " ξ_Nesterenko = " << xi_n << " ξ = " << xi);
-    CHECK(std::fabs(xi_n - xi) < 0.02 + 0.1 * xi);
+    std::printf("shock z = %.0f: f_r = %.3f, xi_N/xi - 1 = %+.4f (xi_N - xi = %+.5f)\n", z, fr, xi_n / xi - 1, xi_n - xi);
+    CHECK(std::fabs(xi_n - xi) < 0.08 * xi);
   }
 }
 
