@@ -52,7 +52,7 @@ int layer_contact(const ColumnModel& m, int row) {
 // over these 36 cases). 1e-12 leaves a factor 1000 for other compilers and libms, and is
 // still 4e6 times below the smallest effect tested elsewhere in this file (the 2D
 // tangential term at z = 1: 4.2e-6).
-TEST_CASE("c0(z) written out from physics.md: c0_pristine and Simulation::c0_at_depth equal it to 1e-12 (1D, 2D; n = 5/2, 3, 6; z = 1…3000)") {
+TEST_CASE("c0(z) written out from physics.md: c0_pristine and Simulation::c0_at_depth equal it to 1e-12 (1D and 2D, n = 5/2, 3 and 6, z = 1…3000)") {
   double worst = 0;
   for (auto cs : kCases) {
     const ref::Law L{cs.n, cs.a};

@@ -90,7 +90,7 @@ void report(const char* name, const Curves& cv, const CurveSpread& cs, const Cur
 // Spreads, measured: m̄^(1/3) c rms 2.46 % (max 4.05 %); unscaled rms 13.7 % (max 16.8 %); with
 // p = 1/6 or 1/2, 7.0 % rms. Bands: rms < 3.5 % (1.4× the measurement, within 2×), max < 6 %
 // (1.5×), and the scaled rms below 0.3 of the unscaled (measured 0.18).
-TEST_CASE("2D mass defects: c ∝ m̄^(−p) with p = 1/3 ± 0.07 (Eq. 18); m̄^(1/3) c(z) collapses to rms < 3.5 % (max < 6 %), under 0.3 of the unscaled spread (> 10 %)") {
+TEST_CASE("2D mass defects: c ∝ m̄^(−p) with p = 1/3 ± 0.07 (Eq. 18), and m̄^(1/3) c(z) collapses to rms < 3.5 % (max < 6 %), under 0.3 of the unscaled spread (> 10 %)") {
   const Curves cv = curves(2);
   const auto cs = curve_spread(cv.scaled(1.0 / 3.0)), cr = curve_spread(cv.c);
   const Exponent e = mass_exponent(cv);
@@ -109,7 +109,7 @@ TEST_CASE("2D mass defects: c ∝ m̄^(−p) with p = 1/3 ± 0.07 (Eq. 18); m̄^
 // ±0.1 (3.7 of them; still excludes 1/2 and 1/6 by > 6). m̄^(1/3) c rms 4.77 % (max 10.7 %),
 // unscaled rms 14.2 %, at p = 1/6 or 1/2 ~8 %. Bands: rms < 6 % (1.26×, within 2×) and below
 // 0.5 of the unscaled (measured 0.34).
-TEST_CASE("1D mass defects: c ∝ m̄^(−p) with p = 1/3 ± 0.1 (Eq. 18); m̄^(1/3) c(z) collapses to rms < 6 %, under 0.5 of the unscaled spread (> 10 %)") {
+TEST_CASE("1D mass defects: c ∝ m̄^(−p) with p = 1/3 ± 0.1 (Eq. 18), and m̄^(1/3) c(z) collapses to rms < 6 %, under 0.5 of the unscaled spread (> 10 %)") {
   const Curves cv = curves(1);
   const auto cs = curve_spread(cv.scaled(1.0 / 3.0)), cr = curve_spread(cv.c);
   const Exponent e = mass_exponent(cv);

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "analysis/shock.hpp"
+#include "builder/ground_state.hpp"
 #include "helpers.hpp"
 #include "observers/speed_profile.hpp"
 
@@ -94,4 +95,27 @@ TEST_CASE("Nesterenko's speed ratio: physics.md's Hertz form for n = 5/2, sqrt((
   // Continuous across the small-amplitude series branch.
   CHECK(nesterenko_speed_ratio(1.0 + 1e-7, 2.5) == Approx(nesterenko_speed_ratio(1.0 + 1e-5, 2.5)).epsilon(1e-5));
   CHECK(nesterenko_speed_ratio(1.0 + 1e-7, 2.5) > 1.0);
+}
+
+// Two depth conventions side by side (physics.md "Depth convention"): c0(z) is that of the
+// contact carrying z grains (the one above the grain at depth z), while PeakForceProbe indexes
+// the bonds *below* the grain at depth z, which carry z + 1. Nesterenko's f_r = F_m/F0 is one
+// bond's ratio either way; this pins the probe's convention down so the two are not confused.
+TEST_CASE("PeakForceProbe's F0(z) is the static force of the bonds below the grain (row) at depth z: the load of z + 1 grains (rows)") {
+  for (int dim : {1, 2}) {
+    Scene s = scene_with({"column.dimension=" + std::to_string(dim), "column.width=8", "column.grains=400", "run.until_depth=300",
+                          "analysis.fit_to=250"});
+    const ColumnModel m = dim == 1 ? build_chain_1d(s) : build_lattice_2d(s);
+    const PeakForceProbe probe(m);
+    for (int z : {0, 1, 10, 100, 398}) {
+      INFO(dim << "D z = " << z);
+      // 1D: the force itself; 2D: per bond a n δ^(n−1) cos θ = m g (load)/2, cos θ from the bond.
+      double load = probe.static_force()[z] / 0.01;
+      if (dim == 2) {
+        const int c = m.contact_row_begin[m.row_of_depth(z + 1)] + (m.row_of_depth(z + 1) >= 1 ? m.width : 0);
+        load *= 2.0 * m.d0z[c] / m.r0[c];
+      }
+      CHECK(load == Approx(z + 1.0).epsilon(1e-12));
+    }
+  }
 }

@@ -55,7 +55,7 @@ TEST_CASE("A thermal harmonic chain reproduces Eq. (16): no power above 2ω0 (be
 // 5.1e-4 (z = 100) and 7.2e-9 (z = 1600); ω99/2ω0 = 0.387 and 0.162. The power above ω0 falls by
 // orders of magnitude with depth, so its bound is a decade above the measurement (1e-7); the
 // ω99 bound (0.25) is 1.5× the measurement and 4× below Eq. (16).
-TEST_CASE("Pulse spectra (1D, n = 5/2, v = 0.05): less power above 2ω0 deep than shallow; deep, 99 % of it below 0.25 · 2ω0 and < 1e-7 above ω0 (Eq. 16: 0.9999 and 2/3)") {
+TEST_CASE("Pulse spectra (1D, n = 5/2, v = 0.05): less power above 2ω0 deep than shallow, and at depth 99 % of it below 0.25 · 2ω0 with < 1e-7 above ω0 (Eq. 16: 0.9999 and 2/3)") {
   Simulation sim(scene_with({"column.grains=1800", "run.until_depth=1750", "analysis.fit_to=1400", "impulse.velocity=0.05",
                              "analysis.spectra_depths=[100, 1600]"}));
   run_to_end(sim);
