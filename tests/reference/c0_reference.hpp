@@ -206,7 +206,7 @@ inline double plane_wave_omega2(const ColumnModel& m, const Law& L, int row, dou
 
 // c0 = lim_{q→0} ω(q)/q. ω/q = c0 (1 + O(q²)); the Richardson step (4 c(q/2) − c(q))/3
 // cancels the q² term. The tests measure the error of this against q.
-inline LongWave long_wave_speed(const ColumnModel& m, const Law& L, int depth, double q = 0.02, bool tangential = true) {
+inline LongWave long_wave_speed(const ColumnModel& m, const Law& L, int depth, double q = 0.01, bool tangential = true) {
   const int row = m.row_of_depth(depth);
   LongWave out;
   double ov1 = 0, ov2 = 0;
