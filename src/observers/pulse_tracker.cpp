@@ -8,8 +8,8 @@ namespace gp {
 PulseTracker::PulseTracker(const ColumnModel& m, int track_window)
     : m_(m), window_(track_window), front_row_(m.rows - 1), edge_row_(m.rows - 1) {}
 
-void PulseTracker::restore(std::vector<FrontSample> track, int front_row, double deepest) {
-  track_ = std::move(track), front_row_ = front_row, deepest_ = deepest;
+void PulseTracker::restore(std::vector<FrontSample> track, int front_row, double deepest, double noise_floor) {
+  track_ = std::move(track), front_row_ = front_row, deepest_ = deepest, noise_ = noise_floor;
   deepest_edge_ = 0.0;
   for (const auto& f : track_) deepest_edge_ = std::max(deepest_edge_, f.edge);
   edge_row_ = track_.empty() ? m_.rows - 1 : m_.row_of_depth(int(std::floor(track_.back().edge)));
@@ -44,16 +44,16 @@ double PulseTracker::find_edge(const ColumnState& s) {
     amplitude = std::max(amplitude, speed_[d - lo]);
   }
   // Noise floor: the median row speed well ahead of the edge, where only noise (or the pulse's
-  // super-exponentially small precursor) lives.
-  double noise = 0.0;
+  // super-exponentially small precursor) lives. Near the bottom that band runs out: the last
+  // measured floor stands (without it, noise near the bottom would pull the edge down to it).
   const int ahead_from = E + 32;
   if (hi - ahead_from >= 16) {
     ahead_.assign(speed_.begin() + (ahead_from - lo), speed_.end());
     auto mid = ahead_.begin() + ahead_.size() / 2;
     std::nth_element(ahead_.begin(), mid, ahead_.end());
-    noise = *mid;
+    noise_ = *mid;
   }
-  const double threshold = std::max(kEdgeFraction * amplitude, kNoiseFactor * noise);
+  const double threshold = std::max(kEdgeFraction * amplitude, kNoiseFactor * noise_);
   if (!(threshold > 0.0)) return double(E);
   int edge = -1;
   for (int d = hi; d >= lo; --d)

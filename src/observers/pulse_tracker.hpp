@@ -48,8 +48,9 @@ class PulseTracker {
   double deepest() const { return deepest_; }            // deepest fastest-row depth seen so far
   double deepest_edge() const { return deepest_edge_; }  // deepest leading-edge depth seen so far
   int front_row() const { return front_row_; }           // centre of the next fastest-row search
-  // Continues from a checkpoint (run/checkpoint.hpp); the edge's memory is read off the track.
-  void restore(std::vector<FrontSample> track, int front_row, double deepest);
+  double noise_floor() const { return noise_; }          // last measured row-speed noise ahead of the edge
+  // Continues from a checkpoint (run/checkpoint.hpp); the edge's depth is read off the track.
+  void restore(std::vector<FrontSample> track, int front_row, double deepest, double noise_floor);
 
  private:
   double row_speed2(const ColumnState& s, int row) const;
@@ -59,6 +60,7 @@ class PulseTracker {
   int front_row_;
   int edge_row_;
   double deepest_ = 0.0, deepest_edge_ = 0.0;
+  double noise_ = 0.0;  // last measured noise floor (row speed) ahead of the edge
   std::vector<FrontSample> track_;
   std::vector<double> speed_, ahead_;  // scratch: row speeds around the edge, and those well ahead of it
 };

@@ -21,6 +21,7 @@ struct Checkpoint {
   std::vector<FrontSample> front_track;
   int front_row = 0;     // the tracker's search centre
   double deepest = 0.0;  // deepest front depth seen so far
+  double edge_noise = 0.0;  // the leading edge's last measured noise floor (observers/pulse_tracker.hpp)
   std::vector<EnergySample> energies;
   SimulationStats stats;
   std::uint64_t model_hash = 0;     // model_hash() of the column it belongs to

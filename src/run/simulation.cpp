@@ -425,6 +425,7 @@ Checkpoint Simulation::checkpoint() const {
   c.front_track = I.tracker->track();
   c.front_row = I.tracker->front_row();
   c.deepest = I.tracker->deepest();
+  c.edge_noise = I.tracker->noise_floor();
   c.energies = I.energies;
   c.stats = I.stats;
   c.model_hash = model_hash(I.model, I.dt_choice.dt);
@@ -443,7 +444,7 @@ void Simulation::restore(const Checkpoint& c) {
         "cannot resume this run: analysis.spectra_depths / analysis.ke_profile_times record from t = 0 and their "
         "samples are not kept in checkpoints; run the scene again from the start");
   I.state = c.state;
-  I.tracker->restore(c.front_track, c.front_row, c.deepest);
+  I.tracker->restore(c.front_track, c.front_row, c.deepest, c.edge_noise);
   I.energies = c.energies;
   // Costs keep accumulating across the interruption; the build cost is this process's.
   const double build = I.stats.wall_build_s;

@@ -94,6 +94,7 @@ StoredCheckpoint read_group(hid_t root) {
   c.state.substep = h5::read_attr<double>(root, "substep");
   c.front_row = h5::read_attr<int>(root, "front_row");
   c.deepest = h5::read_attr<double>(root, "deepest");
+  c.edge_noise = h5::read_attr<double>(root, "edge_noise");
   c.model_hash = h5::read_attr<std::uint64_t>(root, "model_hash");
   c.state_hash = h5::read_attr<std::uint64_t>(root, "state_hash");
   c.observer_hash = h5::read_attr<std::uint64_t>(root, "observer_hash");
@@ -184,6 +185,7 @@ void write_checkpoint_group(hid_t file, const Checkpoint& c, std::int64_t snapsh
   h5::write_attr(root, "substep", c.state.substep);
   h5::write_attr(root, "front_row", c.front_row);
   h5::write_attr(root, "deepest", c.deepest);
+  h5::write_attr(root, "edge_noise", c.edge_noise);
   h5::write_attr(root, "front_samples", std::int64_t(c.front_track.size()));
   h5::write_attr(root, "energy_samples", std::int64_t(c.energies.size()));
   h5::write_attr(root, "snapshot_frames", snapshot_frames);

@@ -15,26 +15,66 @@ struct Case {
   double n, a;
 };
 const Case kCases[] = {{2, 1e4}, {2.5, 1e4}, {3, 1e5}, {6, 1e8}, {10, 1e13}};
+
+// Net force on every free grain, written out here rather than taken from the program's
+// ground_state_residual(): each bond of the built column (its stored bond vector d0 = x_b − x_a, the
+// geometry under test) pushes its two grains apart with a n δ^(n−1), δ = r_c − |d0|, and gravity pulls
+// each grain down with m g. Returns max |net force| / max contact force, summed in long double so the
+// sum itself adds no round-off to what is measured.
+double net_force_residual(const ColumnModel& m, double n, double a, double g) {
+  std::vector<long double> fx(m.grain_count(), 0.0L), fz(m.grain_count(), 0.0L);
+  long double fmax = 0;
+  for (std::size_t c = 0; c < m.contact_count(); ++c) {
+    const long double dx = m.d0x.empty() ? 0.0L : m.d0x[c], dz = m.d0z[c];
+    const long double r = std::sqrt(dx * dx + dz * dz), delta = 1.0L - r;
+    if (delta <= 0) continue;
+    const long double f = a * n * std::pow(delta, n - 1.0L);
+    fmax = std::max(fmax, f);
+    fx[m.cb[c]] += f * dx / r, fz[m.cb[c]] += f * dz / r;
+    fx[m.ca[c]] -= f * dx / r, fz[m.ca[c]] -= f * dz / r;
+  }
+  long double worst = 0;
+  for (std::size_t i = 0; i < m.grain_count(); ++i) {
+    if (m.inv_mass[i] == 0) continue;  // fixed bottom (and voids)
+    const long double net = std::hypot(fx[i], fz[i] - m.mass[i] * g);
+    worst = std::max(worst, net);
+  }
+  return double(worst / fmax);
+}
+
+// What the net force can be checked to: each bond's overlap δ = r_c − |d0| is formed from a length near 1,
+// so it carries a relative error ε/δ (ε = 2.2e-16) and its force (n − 1) ε/δ; the largest absolute error is at
+// the largest overlap, so relative to the largest force the check resolves (n − 1) ε / δ_max. Measured (gcc 12
+// -O3) in those units: 1D 0.31 … 0.50 (n = 5/2: residual 6.2e-15), 2D 1.2 … 1.7 (n = 2, whose δ_max is only
+// 5.7e-4: residual 6.4e-13). The bound is 20 of them — a grain sums up to six bonds, each rounded — which is
+// 1e-13 … 1e-11 of the largest force, and still 10 … 1000 times below the ~1e-10 that absolute positions near
+// z = 1e4 would allow (physics.md): it is the displacement form's exactness that this checks.
+double residual_bound(const ColumnModel& m, double n) {
+  const double dmax = *std::max_element(m.delta0.begin(), m.delta0.end());
+  return 20.0 * (n - 1.0) * 2.220446e-16 / dmax;
+}
 }  // namespace
 
-TEST_CASE("1D ground state: net force on every free grain below 1e-9 of the largest contact force") {
+TEST_CASE("1D ground state: net force on every free grain at the round-off of its overlaps, 20 (n−1) ε/δ_max of the largest force") {
   for (auto c : kCases) {
     Scene s = test::scene_with({"physics.n=" + std::to_string(c.n), "physics.a=" + std::to_string(c.a), "column.grains=10000"});
     ColumnModel m = build_chain_1d(s);
-    INFO("n = " << c.n);
-    CHECK(ground_state_residual(m) < 1e-9);
+    const double r = net_force_residual(m, c.n, c.a, 0.01), bound = residual_bound(m, c.n);
+    INFO("n = " << c.n << ": residual " << r << ", bound " << bound << " (" << r / bound * 20 << " (n−1)ε/δ_max)");
+    CHECK(r < bound);
     double dmax = *std::max_element(m.delta0.begin(), m.delta0.end());
     CHECK(dmax < 0.1);
   }
 }
 
-TEST_CASE("2D ground state: net force on every free grain below 1e-9 of the largest contact force") {
+TEST_CASE("2D ground state: net force on every free grain at the round-off of its overlaps, 20 (n−1) ε/δ_max of the largest force") {
   for (auto c : kCases) {
     Scene s = test::scene_with({"physics.n=" + std::to_string(c.n), "physics.a=" + std::to_string(c.a), "column.dimension=2", "column.width=8",
                                 "column.grains=2000", "run.until_depth=1000", "analysis.fit_to=900"});
     ColumnModel m = build_lattice_2d(s);
-    INFO("n = " << c.n);
-    CHECK(ground_state_residual(m) < 1e-9);
+    const double r = net_force_residual(m, c.n, c.a, 0.01), bound = residual_bound(m, c.n);
+    INFO("n = " << c.n << ": residual " << r << ", bound " << bound << " (" << r / bound * 20 << " (n−1)ε/δ_max)");
+    CHECK(r < bound);
   }
 }
 

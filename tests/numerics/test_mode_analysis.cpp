@@ -28,7 +28,7 @@ TEST_CASE("Verlet's mode response matches its closed form: limit ω dt = 2, phas
   CHECK(mode_response(Method::Verlet, 2.001).spectral_radius > 1.0);
 }
 
-TEST_CASE("Yoshida4 is fourth order and symplectic on a mode; Gear3 damps it") {
+TEST_CASE("Yoshida4 is fourth order and symplectic on a mode, and Gear3 damps it") {
   // Phase error ∝ x^4: halving x divides it by 16 (to the next-order term).
   const double y1 = mode_response(Method::Yoshida4, 0.1).phase_error, y2 = mode_response(Method::Yoshida4, 0.05).phase_error;
   CHECK(y1 / y2 == Approx(16.0).epsilon(0.01));

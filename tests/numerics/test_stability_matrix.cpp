@@ -109,7 +109,7 @@ TEST_CASE("Matrix: stiff contacts (a up to 1e16) cost the same steps per depth a
   for (long s : steps) CHECK(double(s) == Approx(double(steps[0])).epsilon(0.25));
 }
 
-TEST_CASE("Matrix: dt at each method's stability limit is refused; just below it the run ends bounded or stops named") {
+TEST_CASE("Matrix: dt at each method's stability limit is refused, and just below it the run ends bounded or stops named") {
   for (Method m : {Method::Verlet, Method::Gear3, Method::Yoshida4}) {
     Scene s = test::scene_with(with({std::string("integrator.method=") + method_name(m)}));
     const double limit = choose_time_step(build_chain_1d(s), s).stability_dt;
@@ -289,7 +289,7 @@ TEST_CASE("Matrix 2D: voids at the 12.5 % limit complete with a bounded error an
 // Issue 15: with 30 % of the grains 100 times heavier and a strong kick, a heavy kicked surface grain stays the
 // fastest grain of the column long after the pulse has left it; a front defined by the fastest row alone stayed
 // at depth 0 and the run went on towards run.max_time. The leading edge carries the front down.
-TEST_CASE("Matrix: strong kicks on heavy (×100) and light (×0.01) defects reach their depth; the surface does not hold the front") {
+TEST_CASE("Matrix: strong kicks on heavy (×100) and light (×0.01) defects reach their depth: the surface does not hold the front") {
   for (double ratio : {100.0, 0.01}) {
     const Scene s = test::scene_with({"column.grains=2000", "defects.mass_fraction=0.3",
                                       fmt::format("defects.mass_ratio={}", ratio), "impulse.velocity=1",
@@ -337,16 +337,21 @@ TEST_CASE("Matrix: a pulse trapped by grains a million times heavier stops as a 
 }
 
 TEST_CASE("Matrix 2D: sideways noise of 1e-6 (whole column moving) does not capture the leading edge") {
-  // The edge's threshold is at least 10 × the median row speed ahead of it, so noise everywhere is not a pulse.
-  Simulation sim(test::scene_with({"column.dimension=2", "column.grains=300", "impulse.sideways_noise=1e-6",
-                                   "run.active_region=false", "analysis.fit_from=10", "analysis.fit_to=200"}));
-  double worst_lead = 0;
-  while (!sim.finished()) {
-    sim.advance(200);
-    const auto& f = sim.front_track().back();
-    worst_lead = std::max(worst_lead, f.edge - f.depth);
-  }
-  INFO("largest lead of the edge over the fastest row: " << worst_lead << " rows");
-  CHECK(sim.status() == RunStatus::Completed);
-  CHECK(worst_lead < 40);  // a pulse's precursor at depth ≤ 300 (measured ≤ …); noise would put it at the bottom
+  // The edge's threshold is at least 10 × the median row speed ahead of it, so noise everywhere is not a pulse:
+  // the edge leads the fastest row by what the pulse's precursor gives it in the noiseless column.
+  auto largest_lead = [](double noise) {
+    Simulation sim(test::scene_with({"column.dimension=2", "column.grains=300", fmt::format("impulse.sideways_noise={}", noise),
+                                     "run.active_region=false", "analysis.fit_from=10", "analysis.fit_to=200"}));
+    double lead = 0;
+    while (!sim.finished()) {
+      sim.advance(200);
+      const auto& f = sim.front_track().back();
+      lead = std::max(lead, f.edge - f.depth);
+    }
+    CHECK(sim.status() == RunStatus::Completed);
+    return lead;
+  };
+  const double quiet = largest_lead(0.0), noisy = largest_lead(1e-6);
+  INFO("largest lead of the edge over the fastest row: " << quiet << " rows without noise, " << noisy << " with");
+  CHECK(noisy <= quiet + 5);  // noise would put the edge at the bottom, 270 rows ahead at the start
 }
