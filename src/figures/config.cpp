@@ -8,10 +8,14 @@ FigureConfig make_config(bool quick) {
   FigureConfig c;
   c.quick = quick;
   if (!quick) return c;
+  // Weak-pulse slopes: fits from z = 100, as in the full set. Shallower than that a v = 0.01 kick is
+  // not yet weak (c/c0 − 1 = +1 … +3 % at z = 20–30, falling with depth), which pulled the quick slopes
+  // 0.001 (1D, n = 5/2) to 0.009 (2D, n = 5/2) below the prediction when the fits began at z = 20–30.
+  // 600 rows give the 2D fit z = 100–440 (0.5 s per weak run).
   c.grains_1d = 2000;
-  c.fit_from_1d = 30, c.fit_to_1d = 1500;
-  c.rows_2d = 300;
-  c.fit_from_2d = 20, c.fit_to_2d = 220;
+  c.fit_from_1d = 100, c.fit_to_1d = 1500;
+  c.rows_2d = 600;
+  c.fit_from_2d = 100, c.fit_to_2d = 440;
   c.strong_v_2d = {0.5};
   c.rows_defects = 300;
   c.fit_from_defects = 20, c.fit_to_defects = 220;

@@ -17,14 +17,62 @@ namespace gp::figures {
 
 namespace {
 
+// The exponent q for which m̄^q c collapses best: at each depth, least squares of ln c against ln m̄
+// over the fractions; q = −(pooled slope). Eq. (18) predicts q = 1/3 for n = 5/2. Also the standard
+// deviation of the per-depth slopes (neighbouring depths share data through the z(1 ± window) windows).
+struct BestExponent {
+  double q = NAN, depth_sd = NAN;
+  int depths = 0;
+};
+BestExponent best_collapse_exponent(const std::vector<double>& mean_mass, const std::vector<std::vector<double>>& c) {
+  BestExponent out;
+  if (c.size() < 2) return out;
+  double xm = 0;
+  for (double m : mean_mass) xm += std::log(m);
+  xm /= double(mean_mass.size());
+  double num = 0, den = 0;
+  std::vector<double> per_depth;
+  for (std::size_t z = 0; z < c.front().size(); ++z) {
+    double ym = 0;
+    bool ok = true;
+    for (const auto& cf : c) ok = ok && z < cf.size() && cf[z] > 0 && std::isfinite(cf[z]);
+    if (!ok) continue;
+    for (const auto& cf : c) ym += std::log(cf[z]);
+    ym /= double(c.size());
+    double n1 = 0, d1 = 0;
+    for (std::size_t f = 0; f < c.size(); ++f) {
+      const double x = std::log(mean_mass[f]) - xm;
+      n1 += x * (std::log(c[f][z]) - ym), d1 += x * x;
+    }
+    if (!(d1 > 0)) continue;
+    num += n1, den += d1;
+    per_depth.push_back(-n1 / d1);
+  }
+  out.depths = int(per_depth.size());
+  if (!(den > 0)) return out;
+  out.q = -num / den;
+  if (per_depth.size() > 1) {
+    double m = 0, v = 0;
+    for (double q : per_depth) m += q;
+    m /= double(per_depth.size());
+    for (double q : per_depth) v += (q - m) * (q - m);
+    out.depth_sd = std::sqrt(v / double(per_depth.size() - 1));
+  }
+  return out;
+}
+
 struct Collapse {
   std::vector<std::string> names;
   std::vector<double> fractions, mean_mass;
   CurveSpread scaled, unscaled;
+  BestExponent exponent;
   json to_json() const {
     return {{"fractions", fractions}, {"mean_mass", mean_mass},
             {"spread_rel", scaled.max_rel}, {"spread_rel_rms", scaled.rms_rel}, {"depths", scaled.depths},
-            {"spread_rel_unscaled", unscaled.max_rel}, {"spread_rel_unscaled_rms", unscaled.rms_rel}};
+            {"spread_rel_unscaled", unscaled.max_rel}, {"spread_rel_unscaled_rms", unscaled.rms_rel},
+            {"collapse_exponent", {{"q", num(exponent.q)}, {"depth_sd", num(exponent.depth_sd)}, {"depths", exponent.depths},
+                                   {"predicted", 1.0 / 3.0},
+                                   {"definition", "q minimising the spread of m̄^q c: −(slope of ln c against ln m̄ at each depth, pooled)"}}}};
   }
 };
 
@@ -56,6 +104,7 @@ Collapse collapse(int dim, const FigureConfig& cfg, const RunSet& runs, plot::Pa
   }
   out.scaled = curve_spread(scaled);
   out.unscaled = curve_spread(unscaled);
+  out.exponent = best_collapse_exponent(out.mean_mass, unscaled);
   return out;
 }
 

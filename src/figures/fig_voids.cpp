@@ -59,7 +59,7 @@ FigureResult figure_voids(const FigureConfig& cfg, const RunSet& runs, const std
   a.notes_at = plot::Panel::Corner::BottomRight;
   std::vector<double> eps, A, A_err, one_minus;
   json free_fits = json::array(), relax = json::array(), refused = json::array();
-  double A0 = NAN;
+  double A0 = NAN, A0_free = NAN;
   int k = 0;
   for (double e : cfg.void_fractions) {
     const auto& name = void_run(e);
@@ -74,7 +74,7 @@ FigureResult figure_voids(const FigureConfig& cfg, const RunSet& runs, const std
     profile_in_range(s, an.fit_from, an.fit_to, z, c);
     const auto P = prefactor_at_fixed_exponent(z, c, 1.0 / 6.0);
     const auto fit = s.fit();
-    if (e == 0) A0 = P.A;
+    if (e == 0) A0 = P.A, A0_free = std::exp(fit.intercept);
     eps.push_back(e_actual), A.push_back(P.A), A_err.push_back(P.A_err);
     const auto colour = plot::nth_colour(k);
     a.series.push_back(speed_points(s, fmt::format("ε = {:.2f} %", 100 * e_actual), colour, marker(k)));
@@ -87,6 +87,10 @@ FigureResult figure_voids(const FigureConfig& cfg, const RunSet& runs, const std
   std::vector<double> rel;
   for (std::size_t i = 0; i < A.size(); ++i) rel.push_back(A[i] / A0), one_minus.push_back(1.0 - eps[i]);
   const LinearFit lf = linear_fit(one_minus, rel);
+  // The paper's protocol: A of the free-exponent fit c = A z^b, relative to the pristine column's.
+  std::vector<double> rel_free;
+  for (const auto& ff : free_fits) rel_free.push_back(ff["A"].get<double>() / A0_free);
+  const LinearFit lf_free = linear_fit(one_minus, rel_free);
   {
     plot::Series pts;
     pts.label = "measured";
@@ -141,6 +145,15 @@ FigureResult figure_voids(const FigureConfig& cfg, const RunSet& runs, const std
                    {"paper", {{"claim", "c ∝ (1 − ε) z^(1/6), ε ≤ 12.5 %"}, {"slope", 1.0}, {"intercept", 0.0}}},
                    {"independent", {{"claim", "A/A0 ≈ 1 − 1.2 ε (W = 8, H = 1000)"}, {"slope", 1.2}, {"intercept", -0.2}}},
                    {"free_exponent_fits", free_fits},
+                   {"free_exponent_linear_fit",
+                    {{"x", "1 - eps"},
+                     {"y", "A/A0, A of the free-exponent fit c = A z^b (the paper's protocol)"},
+                     {"prefactor_rel", rel_free},
+                     {"slope", lf_free.slope},
+                     {"slope_err", lf_free.slope_err},
+                     {"intercept", lf_free.intercept},
+                     {"r2", lf_free.r2},
+                     {"points", lf_free.points}}},
                    {"relaxation", relax},
                    {"refused", refused}}}};
   return out;

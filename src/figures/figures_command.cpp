@@ -63,7 +63,9 @@ int figures_command(const FiguresOptions& opt) {
     j["mass_collapse"] = {{"spread_rel", m["2d"]["spread_rel"]}, {"spread_rel_rms", m["2d"]["spread_rel_rms"]},
                           {"spread_rel_unscaled", m["2d"]["spread_rel_unscaled"]}, {"fractions", m["2d"]["fractions"]},
                           {"mean_mass", m["2d"]["mean_mass"]}, {"mass_ratio", m["mass_ratio"]},
-                          {"spread_rel_1d", m["1d"]["spread_rel"]}, {"definition", "max over depths of (max − min)/mean of m̄^(1/3) c(z)"}};
+                          {"spread_rel_1d", m["1d"]["spread_rel"]}, {"definition", "max over depths of (max − min)/mean of m̄^(1/3) c(z)"},
+                          {"exponent", m["2d"]["collapse_exponent"]["q"]}, {"exponent_1d", m["1d"]["collapse_exponent"]["q"]},
+                          {"exponent_predicted", 1.0 / 3.0}};
   } else {
     j["mass_collapse"] = nullptr;
   }
