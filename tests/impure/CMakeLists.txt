@@ -8,8 +8,11 @@ add_executable(impure_tests
   test_spectra.cpp
   test_ke_profile.cpp
   test_figures_quick.cpp
+  png_content.cpp
 )
-target_link_libraries(impure_tests PRIVATE grainpulse_core gp_catch_main)
-target_compile_definitions(impure_tests PRIVATE GP_BINARY="$<TARGET_FILE:grainpulse>")
+target_link_libraries(impure_tests PRIVATE grainpulse_core grainpulse_figures gp_catch_main)
+# GP_FIGURES_QUICK_DIR: the `figures --quick` output the figures test cases share (stamped with the binary).
+target_compile_definitions(impure_tests PRIVATE GP_BINARY="$<TARGET_FILE:grainpulse>"
+                           GP_FIGURES_QUICK_DIR="${CMAKE_CURRENT_BINARY_DIR}/figures_quick")
 add_dependencies(impure_tests grainpulse)
 catch_discover_tests(impure_tests TEST_PREFIX "impure: " PROPERTIES TIMEOUT 300)
