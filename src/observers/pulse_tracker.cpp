@@ -35,40 +35,56 @@ double PulseTracker::find_edge(const ColumnState& s) {
   const int d_max = m_.depth_of_row(std::max(1, s.active_from));
   const int E = m_.depth_of_row(edge_row_);
   const int reach = window_ > 0 ? window_ : m_.rows;
-  const int lo = std::max(0, E - reach), hi = std::min(d_max, E + reach);
-  if (hi < lo) return double(E);
-  speed_.assign(std::size_t(hi - lo + 1), 0.0);
-  double amplitude = 0.0;
-  for (int d = lo; d <= hi; ++d) {
-    speed_[d - lo] = std::sqrt(row_speed2(s, m_.row_of_depth(d)));
-    amplitude = std::max(amplitude, speed_[d - lo]);
-  }
-  // Noise floor: the median row speed well ahead of the edge, where only noise (or the pulse's
-  // super-exponentially small precursor) lives. Near the bottom that band runs out: the last
-  // measured floor stands (without it, noise near the bottom would pull the edge down to it).
-  const int ahead_from = E + 32;
-  if (hi - ahead_from >= 16) {
-    ahead_.assign(speed_.begin() + (ahead_from - lo), speed_.end());
+  const int hi = std::min(d_max, E + reach);
+  if (hi < 0) return double(E);
+  auto speed2 = [&](int d) { return row_speed2(s, m_.row_of_depth(d)); };
+  // Noise floor, every kNoiseEvery samples: the median row speed well ahead of the edge, where only
+  // noise (or the pulse's super-exponentially small precursor) lives. Near the bottom that band runs
+  // out: the last measured floor stands (without it, noise near the bottom would pull the edge down).
+  const int ahead_from = E + 32, ahead_to = std::min(hi, E + 32 + 128);
+  if (track_.size() % kNoiseEvery == 0 && ahead_to - ahead_from >= 16) {
+    ahead_.clear();
+    for (int d = ahead_from; d <= ahead_to; ++d) ahead_.push_back(speed2(d));
     auto mid = ahead_.begin() + ahead_.size() / 2;
     std::nth_element(ahead_.begin(), mid, ahead_.end());
-    noise_ = *mid;
+    noise_ = std::sqrt(*mid);
   }
-  const double threshold = std::max(kEdgeFraction * amplitude, kNoiseFactor * noise_);
+  // Amplitude: the fastest row at the last sample (the first sample has none: the kicked surface).
+  double amplitude2 = track_.empty() ? 0.0 : track_.back().speed * track_.back().speed;
+  if (track_.empty())
+    for (int d = 0; d <= std::min(hi, E + kBehindRows); ++d) amplitude2 = std::max(amplitude2, speed2(d));
+  const double threshold = std::max(kEdgeFraction * std::sqrt(amplitude2), kNoiseFactor * noise_);
   if (!(threshold > 0.0)) return double(E);
+  const double threshold2 = threshold * threshold;
+  // Walk from a few rows ahead of the last edge: deeper while rows are above the threshold, else
+  // shallower to the first row above it. The edge moves ≤ 0.2 rows per sample at c0 (sample_every),
+  // so this reads a handful of rows; the precursor ahead falls off monotonically, and an isolated
+  // fast row far ahead (a rattler, noise) is never reached.
+  int d = std::min(hi, E + 8);
   int edge = -1;
-  for (int d = hi; d >= lo; --d)
-    if (speed_[d - lo] > threshold) {
-      edge = d;
-      break;
+  double s0 = speed2(d), s1 = 0.0;
+  if (s0 > threshold2) {
+    while (d < hi) {
+      const double next = speed2(d + 1);
+      if (!(next > threshold2)) {
+        s1 = next;
+        break;
+      }
+      s0 = next, ++d;
     }
+    edge = d;
+  } else {
+    for (s1 = s0, --d; d >= std::max(0, E - kBehindRows); s1 = s0, --d)
+      if ((s0 = speed2(d)) > threshold2) {
+        edge = d;
+        break;
+      }
+  }
   if (edge < 0) return double(E);
   edge_row_ = m_.row_of_depth(edge);
   // Sub-row depth: where log speed crosses the threshold between the edge row and the next deeper one.
   double frac = 0.0;
-  if (edge < hi) {
-    const double s0 = speed_[edge - lo], s1 = speed_[edge + 1 - lo];
-    if (s1 > 0.0) frac = std::clamp(std::log(s0 / threshold) / std::log(s0 / s1), 0.0, 1.0);
-  }
+  if (edge < hi && s1 > 0.0) frac = std::clamp(std::log(s0 / threshold2) / std::log(s0 / s1), 0.0, 1.0);
   return edge + frac;
 }
 

@@ -36,12 +36,16 @@ class PulseTracker {
   // The fastest-row search covers track_window rows ahead of the last front and at most
   // kBehindRows behind it (a pulse is narrower than that; rattlers behind it are not the front).
   static constexpr int kBehindRows = 16;
-  // Leading-edge threshold, relative to the fastest row within track_window rows behind the edge.
-  // The precursor ahead of a pulse in a discrete chain falls off super-exponentially, so the
-  // edge's depth depends only logarithmically on this fraction (1e-2 … 1e-5 move it by a few rows).
+  // Leading-edge threshold, relative to the pulse's amplitude: the fastest row (at most track_window
+  // rows behind the edge) at the last sample, or any faster row around the edge now. The precursor
+  // ahead of a pulse falls off super-exponentially, so the edge leads the fastest row by only a little
+  // (measured: 28 rows at depth 270 in 2D, 101 at depth 9000 in 1D). It is small so that a pulse
+  // crossing a much heavier grain (which transmits ~2 m/M of the speed) still moves the edge: at 1e-3
+  // a 30 % × 1000-heavier column stalled at depth 18.
   static constexpr double kEdgeFraction = 1e-6;
   // The threshold is at least this multiple of the largest row speed measured ahead of the edge.
   static constexpr double kNoiseFactor = 10.0;
+  static constexpr std::size_t kNoiseEvery = 16;  // samples between noise-floor measurements
   PulseTracker(const ColumnModel& m, int track_window);
   FrontSample sample(const ColumnState& s);
   const std::vector<FrontSample>& track() const { return track_; }
@@ -62,7 +66,7 @@ class PulseTracker {
   double deepest_ = 0.0, deepest_edge_ = 0.0;
   double noise_ = 0.0;  // last measured noise floor (row speed) ahead of the edge
   std::vector<FrontSample> track_;
-  std::vector<double> speed_, ahead_;  // scratch: row speeds around the edge, and those well ahead of it
+  std::vector<double> ahead_;  // scratch: squared row speeds well ahead of the edge
 };
 
 }  // namespace gp

@@ -119,13 +119,32 @@ struct Simulation::Impl {
   // The fastest row stops going deeper when the pulse reflected from the bottom before run.until_depth,
   // or when the tracker lost it. Patience: half the time taken so far plus the time to cross 50 rows at
   // the mean speed so far (the fastest grain hops back by ~30 rows between lobes at depth).
+  // Progress is a whole row: the sub-row refinement lets a fastest row that wanders behind the edge
+  // creep deeper by fractions of a row for ever.
   double deepest_seen = 0.0, progress_time = 0.0;
   void check_progress() {
     check_edge_progress();
-    const double d = tracker->deepest();
+    check_time_budget();
+    const double d = std::floor(tracker->deepest());
     if (d > deepest_seen) {
       deepest_seen = d;
       progress_time = state.time;
+      return;
+    }
+    const bool edge_at_bottom = edge_seen >= model.rows - 4;
+    if (edge_at_bottom && deepest_seen < 50.0) {
+      // Something behind the pulse (heavy or rattling grains near the surface) stays faster than the pulse,
+      // which has already reached the bottom: the fastest row will not get to run.until_depth.
+      const double c0 = std::max(c0_pristine(model.dimension, law, model.g, c0_mass, std::max(1.0, deepest_seen)), 1e-12);
+      if (state.time - std::max(progress_time, edge_time) > 0.5 * edge_time + 50.0 / c0)
+        fail(fmt::format("the fastest row (the paper's pulse front) has stayed at depth {:.0f} since t = {:.4g} while the "
+                         "pulse's leading edge reached the bottom (depth {:.0f}) at t = {:.4g}: grains behind the pulse "
+                         "stay faster than it{}, so c(z) cannot be measured to run.until_depth = {:g}; lower "
+                         "run.until_depth, or use a column more than analysis.track_window = {} rows deeper than it "
+                         "(the fastest row is then kept within that many rows of the edge)",
+                         deepest_seen, progress_time, edge_seen, edge_time,
+                         defects.mass_defects > 0 ? " (the column's heavy grains rattle near the surface)" : "",
+                         scene.run.until_depth, scene.analysis.track_window));
       return;
     }
     if (deepest_seen < 50.0 || progress_time <= 0.0) return;
@@ -135,6 +154,19 @@ struct Simulation::Impl {
                        "reach run.until_depth = {:g}: it reflected from the bottom (the deepest free grain is at depth {}) or "
                        "the tracker lost it; lower run.until_depth or set analysis.track_window = 0 (whole column)",
                        deepest_seen, progress_time, state.time, scene.run.until_depth, model.rows - 2));
+  }
+
+  // The backstop: however the front moves, a run that has taken kTimeBudget times the time sound at
+  // c0(z) needs to reach run.until_depth (t_expected; with m̄ in a defective column) is stopped. Shocks
+  // are faster than c0 and disordered columns slower by a few times; none comes near this.
+  static constexpr double kTimeBudget = 20.0;
+  void check_time_budget() {
+    if (t_expected > 0 && state.time > kTimeBudget * t_expected && scene.run.max_time > kTimeBudget * t_expected)
+      fail(fmt::format("the pulse front is at depth {:.1f} (leading edge {:.1f}) after t = {:.4g}, {:g} times the time "
+                       "sound at c0(z) needs to reach run.until_depth = {:g} (t = {:.4g}): the pulse is trapped or lost; "
+                       "lower run.until_depth (c(z) covers the depths reached)",
+                       tracker->deepest(), tracker->deepest_edge(), state.time, kTimeBudget, scene.run.until_depth,
+                       t_expected));
   }
 
   void fail(const std::string& why) {

@@ -314,12 +314,22 @@ TEST_CASE("Matrix: strong kicks on heavy (×100) and light (×0.01) defects reac
   }
 }
 
-TEST_CASE("Matrix 2D: a strong kick on 30 % heavy (×100) grains (W = 6, n = 3) reaches its depth") {
+TEST_CASE("Matrix 2D: a strong kick on 30 % heavy (×100) grains (W = 6, n = 3) ends soon, with a named stop when the surface stays fastest") {
+  // 150 rows: the pulse reaches the bottom while the heavy kicked surface grains stay the fastest row (the
+  // paper's front), so c(z) cannot be read to run.until_depth; the run must say so within a few crossing times.
   Simulation sim(test::scene_with({"column.dimension=2", "column.width=6", "column.grains=150", "physics.n=3",
                                    "physics.a=1e5", "defects.mass_fraction=0.3", "defects.mass_ratio=100",
                                    "impulse.velocity=1", "analysis.fit_from=10", "analysis.fit_to=100"}));
-  REQUIRE(test::run_to_end(sim) == "");
-  CHECK(sim.front_depth() >= sim.scene().run.until_depth);
+  const std::string why = test::run_to_end(sim);
+  INFO(why << " (t = " << sim.state().time << ", expected " << sim.expected_duration() << ")");
+  if (why.empty()) {
+    CHECK(sim.front_depth() >= sim.scene().run.until_depth);
+  } else {
+    CHECK_THAT(why, Contains("the fastest row") && Contains("leading edge reached the bottom") &&
+                        Contains("lower run.until_depth"));
+    CHECK(sim.leading_edge_depth() >= 140);
+  }
+  CHECK(sim.state().time < 3 * sim.expected_duration());
   CHECK(sim.stats().energy_drift_max < kEnergyBound);
 }
 
