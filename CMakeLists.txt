@@ -30,6 +30,13 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(OpenMP)
+# Sweeps across MPI ranks (`mpirun -n P grainpulse sweep ...`): on when Debian's OpenMPI is installed.
+find_package(MPI COMPONENTS CXX QUIET)
+option(GRAINPULSE_MPI "Build the MPI transport of grainpulse sweep (needs MPI, e.g. libopenmpi-dev)" ${MPI_CXX_FOUND})
+if(GRAINPULSE_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "GRAINPULSE_MPI=ON but no MPI was found (Debian: apt-get install libopenmpi-dev openmpi-bin)")
+endif()
+message(STATUS "grainpulse sweep over MPI ranks (GRAINPULSE_MPI): ${GRAINPULSE_MPI}")
 
 enable_testing()
 

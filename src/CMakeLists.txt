@@ -50,6 +50,9 @@ add_subdirectory(figures)   # the figure generator (PLplot), linked by the CLI
 # Studies (work–precision, error estimates): src/study/.
 add_subdirectory(study)
 
+# Sweeps (`grainpulse sweep`): src/sweep/.
+add_subdirectory(sweep)
+
 # Step kernels: errno and FP-trap flags are never read, and dropping them lets
 # sqrt and the contact select vectorise. Neither changes a computed value.
 set_source_files_properties(stepper/chain_kernel.cpp stepper/contact_list_kernel.cpp

@@ -1,6 +1,6 @@
 # The command-line program links the core and, when present, the renderer and UI.
-add_executable(grainpulse main.cpp run_command.cpp render_command.cpp progress.cpp precision_command.cpp resume.cpp preflight.cpp figure_pictures.cpp)
-target_link_libraries(grainpulse PRIVATE grainpulse_core grainpulse_figures grainpulse_study)
+add_executable(grainpulse main.cpp run_command.cpp render_command.cpp progress.cpp precision_command.cpp resume.cpp preflight.cpp figure_pictures.cpp sweep_command.cpp)
+target_link_libraries(grainpulse PRIVATE grainpulse_core grainpulse_figures grainpulse_study grainpulse_sweep)
 if(TARGET grainpulse_render)
   target_link_libraries(grainpulse PRIVATE grainpulse_render)
   target_compile_definitions(grainpulse PRIVATE GRAINPULSE_HAVE_RENDER=1)

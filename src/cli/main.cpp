@@ -9,6 +9,7 @@
 #include "cli/precision_command.hpp"
 #include "cli/render_command.hpp"
 #include "cli/run_command.hpp"
+#include "cli/sweep_command.hpp"
 #include "figures/figures.hpp"
 #include "sinks/h5md_reader.hpp"
 #include "run/simulation.hpp"
@@ -51,6 +52,9 @@ int main(int argc, char** argv) {
   render_cmd->add_option("--frames", render.frames, "folder for PNG frames");
   render_cmd->add_flag("--quiet", render.quiet, "print nothing on success");
 
+  gp::SweepOptions sweep;
+  auto* sweep_cmd = gp::add_sweep_command(app, sweep);
+
   auto* keys_cmd = app.add_subcommand("keys", "list every scene key with its type, default and meaning");
   auto* scene_cmd = app.add_subcommand("scene", "print the embedded default scene (a starting point for your own)");
 #ifdef GRAINPULSE_HAVE_UI
@@ -88,6 +92,10 @@ int main(int argc, char** argv) {
     if (*run_cmd) {
       gp::install_stop_handlers();
       return gp::run_command(run);
+    }
+    if (*sweep_cmd) {
+      gp::install_stop_handlers();
+      return gp::sweep_command(sweep);
     }
   } catch (const gp::SceneError& e) {
     std::fprintf(stderr, "grainpulse: bad scene: %s\n", e.what());

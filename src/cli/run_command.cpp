@@ -37,6 +37,7 @@ namespace fs = std::filesystem;
 
 namespace {
 std::atomic<int> g_stop_signal{0};
+std::atomic<int> g_requested_stop{0};  // request_stop(): a stop asked for without a signal here
 
 // First signal: ask the loop to stop at the next step boundary and save.
 // Second signal: the user insists — leave at once (run.h5 is not written, so
@@ -69,8 +70,15 @@ void install_stop_handlers() {
   // by name, instead of the default SIGXFSZ killing us without a word.
   std::signal(SIGXFSZ, SIG_IGN);
 }
-bool stop_requested() { return g_stop_signal.load() != 0; }
-int stop_signal() { return g_stop_signal.load(); }
+bool stop_requested() { return g_stop_signal.load() != 0 || g_requested_stop.load() != 0; }
+int stop_signal() {
+  const int sig = g_stop_signal.load();
+  return sig != 0 ? sig : g_requested_stop.load();
+}
+void request_stop(int sig) {
+  int none = 0;
+  g_requested_stop.compare_exchange_strong(none, sig);
+}
 
 namespace {
 

@@ -25,5 +25,8 @@ int run_command(const RunOptions& opt);
 void install_stop_handlers();
 bool stop_requested();
 int stop_signal();
+// Asks running loops to stop as if `sig` had arrived (a stop relayed from another MPI rank of a
+// sweep). A real signal afterwards still counts as the first one, so it does not exit at once.
+void request_stop(int sig);
 
 }  // namespace gp
