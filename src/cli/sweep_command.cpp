@@ -145,7 +145,9 @@ class Coordinator {
   void begin(int ranks, int jobs) {
     ranks_ = ranks, jobs_ = jobs;
     t0_ = Clock::now();
-    progress_.emplace(members_.size(), before_, cost_to_run_, stdout_is_terminal(), !opt_.quiet);
+    // Under an MPI launcher stdout is a pseudo-terminal even when it ends in a batch log: log lines then.
+    progress_.emplace(members_.size(), before_, cost_to_run_, stdout_is_terminal() && ranks == 1 && !launched_by_mpi_launcher(),
+                      !opt_.quiet);
     write_tables();
   }
 
@@ -155,12 +157,13 @@ class Coordinator {
     h.not_run = [this](std::size_t i) { return pending_row(sw_.runs[i]); };
     h.on_start = [this](std::size_t i, const std::string& worker) {
       timeline_[i] = {worker, since(t0_), NAN};
+      ran_any_ = true;
       progress_->started();
     };
     h.on_finish = [this](std::size_t i, const std::string& worker, const SweepRow& row) {
       timeline_[i].end = since(t0_);
       rows_[i] = row;
-      if (row.status == "pending") {  // handed out as a stop came: never started
+      if (row.status == "pending" || row.status == "interrupted") {  // stopped (or never started): to run again
         progress_->cancelled();
         return;
       }
@@ -185,7 +188,7 @@ class Coordinator {
   int finish(int sig) {
     const double wall = since(t0_);
     write_tables();
-    write_timeline(wall);
+    if (ran_any_) write_timeline(wall);  // a sweep with nothing left to run keeps the timeline of the one that ran
     progress_->done();
     std::size_t completed = 0, interrupted = 0, pending = 0;
     for (std::size_t i : members_) {
@@ -277,7 +280,7 @@ class Coordinator {
   double cost_to_run_ = 0, idle_at_end_s_ = 0;
   int ranks_ = 1, jobs_ = 1;
   Clock::time_point t0_ = Clock::now(), last_write_ = Clock::now();
-  bool dirty_ = false;
+  bool dirty_ = false, ran_any_ = false;
   std::optional<ProgressLine> progress_;
 };
 

@@ -8,6 +8,7 @@ namespace gp::sweep {
 
 std::string format_duration(double s) {
   if (!std::isfinite(s) || s < 0) return "--";
+  if (s < 10) return fmt::format("{:.1f} s", s);
   if (s < 60) return fmt::format("{:.0f} s", s);
   if (s < 3600) return fmt::format("{} min {:02d} s", int(s / 60), int(std::fmod(s, 60)));
   return fmt::format("{} h {:02d} min", int(s / 3600), int(std::fmod(s, 3600) / 60));
