@@ -154,11 +154,19 @@ std::vector<std::string> table_columns(const SweepFile& sweep) {
   return c;
 }
 
+namespace {
+void append_csv_line(std::string& out, const std::vector<std::string>& fields) {
+  for (std::size_t i = 0; i < fields.size(); ++i) {
+    if (i > 0) out += ',';
+    out += csv_field(fields[i]);
+  }
+  out += '\n';
+}
+}  // namespace
+
 std::string table_csv(const SweepFile& sweep, const std::vector<SweepRow>& rows) {
   std::string out;
-  const auto cols = table_columns(sweep);
-  for (std::size_t i = 0; i < cols.size(); ++i) out += (i ? "," : "") + csv_field(cols[i]);
-  out += "\n";
+  append_csv_line(out, table_columns(sweep));
   for (const auto& r : rows) {
     std::vector<std::string> f = {r.id};
     for (const auto& v : r.values) f.push_back(cell_text(v));
@@ -170,8 +178,7 @@ std::string table_csv(const SweepFile& sweep, const std::vector<SweepRow>& rows)
     f.push_back(csv_number(r.wall_s));
     f.push_back(r.state_hash);
     f.push_back(r.scene_hash);
-    for (std::size_t i = 0; i < f.size(); ++i) out += (i ? "," : "") + csv_field(f[i]);
-    out += "\n";
+    append_csv_line(out, f);
   }
   return out;
 }
