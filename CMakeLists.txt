@@ -31,8 +31,14 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(OpenMP)
 # Sweeps across MPI ranks (`mpirun -n P grainpulse sweep ...`): on when Debian's OpenMPI is installed.
+# Not by default in sanitizer builds: LeakSanitizer reports Open MPI's own allocations left at
+# MPI_Finalize, and those builds test everything else (sweeps run locally there).
 find_package(MPI COMPONENTS CXX QUIET)
-option(GRAINPULSE_MPI "Build the MPI transport of grainpulse sweep (needs MPI, e.g. libopenmpi-dev)" ${MPI_CXX_FOUND})
+set(GRAINPULSE_MPI_DEFAULT ${MPI_CXX_FOUND})
+if(GRAINPULSE_SANITIZE)
+  set(GRAINPULSE_MPI_DEFAULT OFF)
+endif()
+option(GRAINPULSE_MPI "Build the MPI transport of grainpulse sweep (needs MPI, e.g. libopenmpi-dev)" ${GRAINPULSE_MPI_DEFAULT})
 if(GRAINPULSE_MPI AND NOT MPI_CXX_FOUND)
   message(FATAL_ERROR "GRAINPULSE_MPI=ON but no MPI was found (Debian: apt-get install libopenmpi-dev openmpi-bin)")
 endif()

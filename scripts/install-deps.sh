@@ -3,6 +3,8 @@
 # Non-interactive and idempotent: packages already present are left alone.
 # lammps (its `lmp`) with python3-h5py/numpy: the independent engine of tests/lammps/ and
 # bench/compare-lammps.sh (the tests skip, visibly, where they are absent).
+# libopenmpi-dev/openmpi-bin: `grainpulse sweep` across MPI ranks (the build turns GRAINPULSE_MPI on
+# when it finds them) and its mpirun tests.
 set -eu
 PACKAGES="
   cmake g++ make pkg-config
@@ -14,6 +16,7 @@ PACKAGES="
   clang libclang-rt-14-dev
   xvfb xauth
   lammps python3-h5py python3-numpy
+  libopenmpi-dev openmpi-bin
 "
 missing=""
 for p in $PACKAGES; do
