@@ -25,31 +25,36 @@ command -v mpirun >/dev/null || { echo "sweep-scaling: no mpirun (apt-get instal
 mkdir -p "$OUT"
 echo "load before: $(uptime)" | tee "$OUT/load.txt"
 
-summarise() {  # DIR LABEL
+summarise() {  # DIR LABEL  (DIR/cpu.txt: "wall user sys" of the whole command, mpirun's ranks included)
   python3 - "$1" "$2" "$(cut -d' ' -f1 /proc/loadavg)" <<'PY'
 import json, sys
 d, label, load = sys.argv[1:]
+wall, user, sys_ = (float(x) for x in open(d + "/cpu.txt").read().split()[-3:])
 t = json.load(open(d + "/timeline.json"))
 runs = [r for r in t["runs"] if r["end_s"] is not None]
 busy = sum(r["end_s"] - r["start_s"] for r in runs)
 own = sum(r["wall_s"] for r in runs)
 workers = t["ranks"] * t["jobs"]
 print(f"| {label} | {load} | {t['wall_s']:.1f} s | {busy:.1f} s | {own:.1f} s | {busy / (workers * t['wall_s']):.2f} | "
-      f"{t['idle_at_end_s']:.2f} s ({100 * t['idle_at_end_s'] / (workers * t['wall_s']):.1f} %) |")
+      f"{t['idle_at_end_s']:.2f} s ({100 * t['idle_at_end_s'] / (workers * t['wall_s']):.1f} %) | "
+      f"{user + sys_:.1f} s ({(user + sys_) / wall:.2f}) |")
 PY
 }
 
-echo "| sweep | load (1 min) | wall | runs' time (dispatch to row) | runs' own wall_s | efficiency | idle at the end |"
-echo "|---|---:|---:|---:|---:|---:|---:|"
+echo "| sweep | load (1 min) | wall | runs' time (dispatch to row) | runs' own wall_s | efficiency | idle at the end | CPU time (cores used) |"
+echo "|---|---:|---:|---:|---:|---:|---:|---:|"
 for p in $(seq 1 "$PAIRS"); do
   for mode in 1 2 J; do
     d=$OUT/p$p-$mode
     rm -rf "$d"
+    mkdir -p "$d.cpu"
+    timed=(/usr/bin/time -f "%e %U %S" -o "$d.cpu/cpu.txt")
     case $mode in
-      1) "$GP" sweep "$SWEEP" --out "$d" --quiet; label="1 rank" ;;
-      2) mpirun -n 2 --oversubscribe "$GP" sweep "$SWEEP" --out "$d" --quiet; label="2 ranks (mpirun -n 2)" ;;
-      J) "$GP" sweep "$SWEEP" --out "$d" --quiet --jobs 2; label="1 process, --jobs 2" ;;
+      1) "${timed[@]}" "$GP" sweep "$SWEEP" --out "$d" --quiet; label="1 rank" ;;
+      2) "${timed[@]}" mpirun -n 2 --oversubscribe "$GP" sweep "$SWEEP" --out "$d" --quiet; label="2 ranks (mpirun -n 2)" ;;
+      J) "${timed[@]}" "$GP" sweep "$SWEEP" --out "$d" --quiet --jobs 2; label="1 process, --jobs 2" ;;
     esac
+    mv "$d.cpu/cpu.txt" "$d/cpu.txt" && rmdir "$d.cpu"
     summarise "$d" "$label, pair $p"
   done
   # Same rows whatever the ranks or jobs (wall_s aside).
