@@ -325,8 +325,9 @@ int run_sweep(const SweepOptions& opt, const Ranks& ranks) {
   const SweepDir dir{opt.out_dir};
   std::optional<Coordinator> coordinator;
   std::vector<std::size_t> order;
+  SweepLock lock;  // held by rank 0 until the sweep ends
   const std::string verdict = agree(ranks, [&] {
-    prepare_sweep_dir(dir, sw);
+    lock = prepare_sweep_dir(dir, sw, shard ? shard->index : -1, shard ? shard->count : 1);
     coordinator.emplace(sw, dir, shard, members, opt);
     order = coordinator->resume();
   });
@@ -367,6 +368,13 @@ int merge_sweep(const SweepOptions& opt, const Ranks& ranks) {
   std::string text;
   try {
     text = read_manifest(dir);
+  } catch (const SweepDirError& e) {
+    std::fprintf(stderr, "grainpulse: %s\n", e.what());
+    return 2;
+  }
+  SweepLock lock;
+  try {
+    lock = SweepLock::acquire(dir, -1, 1);  // no shard or sweep may be writing runs meanwhile
   } catch (const SweepDirError& e) {
     std::fprintf(stderr, "grainpulse: %s\n", e.what());
     return 2;

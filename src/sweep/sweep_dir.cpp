@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cstring>
 #include <fcntl.h>
+#include <sys/file.h>
 #include <fstream>
 #include <sstream>
 #include <unistd.h>
@@ -83,7 +84,7 @@ bool only_sweep_files(const fs::path& root) {
   for (const auto& e : fs::directory_iterator(root, ec)) {
     const std::string name = e.path().filename().string();
     const bool temp = name.size() > 5 && name.front() == '.' && name.ends_with(".tmp");
-    if (name != "base_scene.toml" && !temp) return false;
+    if (name != "base_scene.toml" && name != ".sweep.lock" && name != "shards" && !temp) return false;
   }
   return true;
 }
@@ -96,15 +97,54 @@ void write_shared_file(const fs::path& path, const std::string& content) {
   commit_temp(tmp, path);
 }
 
-void prepare_sweep_dir(const SweepDir& dir, const SweepFile& sweep) {
+SweepLock& SweepLock::operator=(SweepLock&& o) noexcept {
+  if (this != &o) {
+    for (int fd : fds_) ::close(fd);
+    fds_ = std::move(o.fds_);
+    o.fds_.clear();
+  }
+  return *this;
+}
+
+SweepLock::~SweepLock() {
+  for (int fd : fds_) ::close(fd);
+}
+
+SweepLock SweepLock::acquire(const SweepDir& dir, int shard, int shards) {
+  SweepLock lock;
+  auto take = [&](const fs::path& path, int how, const std::string& holder) {
+    const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd < 0) throw std::runtime_error(fmt::format("{}: cannot create: {}", path.string(), std::strerror(errno)));
+    if (::flock(fd, how | LOCK_NB) != 0) {
+      ::close(fd);
+      throw SweepDirError(fmt::format("{}: {} is running in it now; wait for it to finish, or use another --out",
+                                      dir.root.string(), holder));
+    }
+    lock.fds_.push_back(fd);
+  };
+  // The whole sweep and --merge hold the folder's lock exclusively; shards share it and each holds its own.
+  const fs::path folder = dir.root / ".sweep.lock";
+  if (shard < 0) {
+    take(folder, LOCK_EX, "another grainpulse sweep (or a shard of it)");
+  } else {
+    take(folder, LOCK_SH, "a whole-sweep grainpulse sweep or --merge");
+    ensure_writable_dir(dir.root / "shards");
+    take(dir.root / "shards" / fmt::format(".shard-{}-of-{}.lock", shard, shards), LOCK_EX,
+         fmt::format("another grainpulse sweep of shard {} of {}", shard, shards));
+  }
+  return lock;
+}
+
+SweepLock prepare_sweep_dir(const SweepDir& dir, const SweepFile& sweep, int shard, int shards) {
   std::error_code ec;
-  const bool existed = fs::exists(dir.root, ec);
+  // Refused before anything is written into someone else's folder.
+  if (fs::exists(dir.root, ec) && !fs::exists(dir.manifest(), ec) && !only_sweep_files(dir.root))
+    throw SweepDirError(fmt::format("{}: not a sweep folder (it is not empty and holds no sweep.toml); give --out a new "
+                                    "or empty folder",
+                                    dir.root.string()));
   ensure_writable_dir(dir.root);
+  SweepLock lock = SweepLock::acquire(dir, shard, shards);
   if (!fs::exists(dir.manifest(), ec)) {
-    if (existed && !only_sweep_files(dir.root))
-      throw SweepDirError(fmt::format("{}: not a sweep folder (it is not empty and holds no sweep.toml); give --out a new "
-                                      "or empty folder",
-                                      dir.root.string()));
     // The scene every run reads goes in first: a process that finds sweep.toml finds it too.
     write_shared_file(dir.base_scene(), sweep.scene_text);
     const fs::path tmp = private_temp(dir.manifest());
@@ -114,7 +154,7 @@ void prepare_sweep_dir(const SweepDir& dir, const SweepFile& sweep) {
     ::unlink(tmp.c_str());
     if (rc != 0 && err != EEXIST)
       throw std::runtime_error(fmt::format("{}: cannot create: {}", dir.manifest().string(), std::strerror(err)));
-    if (rc == 0) return;
+    if (rc == 0) return lock;
   }
   const auto stored = slurp(dir.manifest());
   if (!stored) throw std::runtime_error(fmt::format("{}: cannot read: {}", dir.manifest().string(), std::strerror(errno)));
@@ -133,6 +173,7 @@ void prepare_sweep_dir(const SweepDir& dir, const SweepFile& sweep) {
   // Same sweep (comments may differ): make sure the runs' scene file is there and current.
   const auto base = slurp(dir.base_scene());
   if (!base || *base != sweep.scene_text) write_shared_file(dir.base_scene(), sweep.scene_text);
+  return lock;
 }
 
 std::string read_manifest(const SweepDir& dir) {

@@ -15,6 +15,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "sweep/sweep_file.hpp"
 #include "sweep/sweep_table.hpp"
@@ -37,9 +38,26 @@ struct SweepDir {
   }
 };
 
+// Who may work in DIR at once: one whole sweep (or one --merge), or any number of different shards.
+// Two processes running the same runs would write the same files; the second is refused instead.
+// (flock: released when the process ends, however it ends.)
+class SweepLock {
+ public:
+  SweepLock() = default;
+  SweepLock(SweepLock&& o) noexcept : fds_(std::move(o.fds_)) { o.fds_.clear(); }
+  SweepLock& operator=(SweepLock&& o) noexcept;
+  ~SweepLock();
+  // shard < 0: the whole sweep (or a merge). Throws SweepDirError when another process holds it.
+  static SweepLock acquire(const SweepDir& dir, int shard, int shards);
+
+ private:
+  std::vector<int> fds_;
+};
+
 // Makes DIR a folder for this sweep, or checks that it is one (same sweep file up to comments
-// and blank lines). Throws SweepDirError with the reason, std::runtime_error for I/O problems.
-void prepare_sweep_dir(const SweepDir& dir, const SweepFile& sweep);
+// and blank lines), and locks it for this whole sweep or shard. Throws SweepDirError with the
+// reason, std::runtime_error for I/O problems.
+SweepLock prepare_sweep_dir(const SweepDir& dir, const SweepFile& sweep, int shard = -1, int shards = 1);
 
 // The sweep file DIR was made from (for --merge). Throws SweepDirError when DIR is no sweep folder.
 std::string read_manifest(const SweepDir& dir);

@@ -204,6 +204,7 @@ TEST_CASE("Two shards merged equal the whole sweep, and --merge names the runs s
 }
 
 TEST_CASE("A sweep stopped by SIGINT or killed outright continues where it stopped, to the rows of an uninterrupted sweep") {
+  // (While it runs, a second sweep of the same folder is refused: both would write the same runs.)
   const fs::path d = fresh_dir("resume");
   const fs::path file = write_sweep(d, kLongerSweep);
   REQUIRE(grainpulse({"sweep", file.string(), "--out", (d / "ref").string(), "--jobs", "2", "--quiet"}).code == 0);
@@ -216,6 +217,11 @@ TEST_CASE("A sweep stopped by SIGINT or killed outright continues where it stopp
     {
       Process p({GP_BINARY, "sweep", file.string(), "--out", out.string()});
       REQUIRE(wait_for_summaries(out / "runs", 1, 60));
+      if (sig == SIGINT) {  // meanwhile, a second sweep of the same folder is turned away
+        const auto second = grainpulse({"sweep", file.string(), "--out", out.string()});
+        CHECK(second.code == 2);
+        CHECK_THAT(second.err, Contains("is running in it now"));
+      }
       p.signal(sig);
       const int code = p.wait();
       if (sig == SIGINT) {
