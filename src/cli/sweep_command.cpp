@@ -42,6 +42,7 @@ CLI::App* add_sweep_command(CLI::App& app, SweepOptions& o) {
                 "run shard k of N (k = 0 … N−1) only; default from SLURM_ARRAY_TASK_ID / SLURM_ARRAY_TASK_COUNT when set");
   c->add_option("--merge", o.merge_dir, "join the rows every shard left in DIR into DIR/sweep.csv and DIR/sweep.h5");
   c->add_flag("--quiet", o.quiet, "print only problems");
+  c->add_flag("--list", o.list, "check the sweep file and print its runs (id, values, expected cost, shard); run nothing");
   return c;
 }
 
@@ -119,6 +120,18 @@ void print_warnings(const SweepFile& sw, const std::vector<std::size_t>& members
     }
   }
   if (more > 0) std::fprintf(stderr, "grainpulse: warning: %zu more runs have warnings (their summary.json lists them)\n", more);
+}
+
+// --list: what the sweep would run, in the order it would hand the runs out.
+void list_runs(const SweepFile& sw, const std::optional<Shard>& shard, const std::vector<std::size_t>& members) {
+  std::printf("%s: %zu runs (%s)%s, mode %s, keep_h5 %s; in the order they are handed out (dearest expected first):\n",
+              sw.path.c_str(), sw.runs.size(), axes_text(sw).c_str(),
+              shard ? fmt::format(", shard {} of {}: {} runs", shard->index, shard->count, members.size()).c_str() : "",
+              sw.mode == SweepMode::Zip ? "zip" : "product", sw.keep_h5 ? "true" : "false");
+  for (std::size_t i : dearest_first(sw, members))
+    std::printf("  %s  %-60s  expected %.3g grain-steps\n", sw.runs[i].id.c_str(), point_label(sw, sw.runs[i]).c_str(),
+                sw.runs[i].expected_cost);
+  print_warnings(sw, members);
 }
 
 // Rank 0's view of a sweep in progress: rows, progress line, tables, the timeline.
@@ -321,6 +334,11 @@ int run_sweep(const SweepOptions& opt, const Ranks& ranks) {
   if (shard) members = shard_members(sw, *shard);
   else
     for (std::size_t i = 0; i < sw.runs.size(); ++i) members.push_back(i);
+
+  if (opt.list) {
+    if (ranks.rank == 0) list_runs(sw, shard, members);
+    return 0;
+  }
 
   const SweepDir dir{opt.out_dir};
   std::optional<Coordinator> coordinator;

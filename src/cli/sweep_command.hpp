@@ -17,6 +17,7 @@ struct SweepOptions {
   std::string shard;           // "k/N"; empty = from SLURM_ARRAY_TASK_ID/COUNT when set, else the whole sweep
   std::string merge_dir;       // --merge DIR
   bool quiet = false;
+  bool list = false;           // --list: check the file and print its runs, run nothing
 };
 
 CLI::App* add_sweep_command(CLI::App& app, SweepOptions& opt);

@@ -126,6 +126,11 @@ std::vector<double> h5_column(const fs::path& file, const std::string& name) {
 TEST_CASE("A small local sweep writes every run and both tables, and a row's state_hash equals grainpulse run --set of its point") {
   const fs::path d = fresh_dir("local");
   const fs::path file = write_sweep(d, kSmallSweep);
+  // --list checks the file and prints the runs without running (or writing) anything.
+  const auto listed = grainpulse({"sweep", file.string(), "--out", (d / "out").string(), "--list"});
+  CHECK(listed.code == 0);
+  CHECK_THAT(listed.out, Contains("4 runs (physics.n × 2, impulse.velocity × 2)") && Contains("0003  physics.n = 3, impulse.velocity = 0.02"));
+  CHECK_FALSE(fs::exists(d / "out"));
   const auto r = grainpulse({"sweep", file.string(), "--out", (d / "out").string(), "--jobs", "2"});
   INFO(r.out << r.err);
   REQUIRE(r.code == 0);
