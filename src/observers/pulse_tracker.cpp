@@ -38,11 +38,11 @@ double PulseTracker::find_edge(const ColumnState& s) {
   const int hi = std::min(d_max, E + reach);
   if (hi < 0) return double(E);
   auto speed2 = [&](int d) { return row_speed2(s, m_.row_of_depth(d)); };
-  // Noise floor, every kNoiseEvery samples: the median row speed well ahead of the edge, where only
+  // Noise floor, every kNoiseEvery samples (every sample until it is nonzero): the median row speed well ahead of the edge, where only
   // noise (or the pulse's super-exponentially small precursor) lives. Near the bottom that band runs
   // out: the last measured floor stands (without it, noise near the bottom would pull the edge down).
   const int ahead_from = E + 32, ahead_to = std::min(hi, E + 32 + 128);
-  if (track_.size() % kNoiseEvery == 0 && ahead_to - ahead_from >= 16) {
+  if ((noise_ == 0.0 || track_.size() % kNoiseEvery == 0) && ahead_to - ahead_from >= 16) {
     ahead_.clear();
     for (int d = ahead_from; d <= ahead_to; ++d) ahead_.push_back(speed2(d));
     auto mid = ahead_.begin() + ahead_.size() / 2;
@@ -98,9 +98,6 @@ FrontSample PulseTracker::sample(const ColumnState& s) {
     // near voids or the surface cannot capture the tracker once the pulse has gone.
     lo = std::max(lo, front_row_ - window_);
     hi = std::min(hi, front_row_ + std::min(window_, kBehindRows));
-    // Never more than track_window rows behind the leading edge: something behind the pulse
-    // that stays faster (a heavy kicked surface) must not hold the front back.
-    hi = std::min(hi, m_.row_of_depth(std::max(0, edge_depth - window_)));
   }
   lo = std::max(lo, edge_row_);  // never deeper than the leading edge
   if (lo > hi) lo = edge_row_, hi = std::min(m_.rows - 1, edge_row_ + kBehindRows);

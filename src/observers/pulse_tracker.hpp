@@ -14,15 +14,17 @@
 // Fastest row (`FrontSample::depth`, the paper's definition): the row of
 // largest speed, searched over a window around the last one (physics.md: with
 // voids, energy scattered near the surface can outweigh the pulse) and never
-// deeper than the leading edge nor more than `track_window` rows behind it,
-// so it is carried along when something behind the pulse stays faster. The
-// fastest row is refined by a parabola through its neighbours' speeds, which
-// turns the staircase of integer rows into a smooth track for the derivative;
-// c(z) and the arrival times are read from it. In a pristine column the edge
-// runs ahead of the fastest row, so the fastest-row track is the one the
-// paper's protocol gives.
+// deeper than the leading edge. It is refined by a parabola through its
+// neighbours' speeds, which turns the staircase of integer rows into a smooth
+// track for the derivative; c(z) and the arrival times are read from it. In a
+// pristine column the edge runs ahead of the fastest row by a little (the
+// precursor), so the fastest-row track is the one the paper's protocol gives;
+// when it falls behind the edge by more than max_lag() rows, grains behind the
+// pulse stay faster than the pulse and the paper's front is lost (Simulation
+// stops the run, naming it).
 #pragma once
 
+#include <cmath>
 #include <utility>
 #include <vector>
 
@@ -46,6 +48,10 @@ class PulseTracker {
   // The threshold is at least this multiple of the largest row speed measured ahead of the edge.
   static constexpr double kNoiseFactor = 10.0;
   static constexpr std::size_t kNoiseEvery = 16;  // samples between noise-floor measurements
+  // How far the fastest row may lag the leading edge before the pulse counts as lost: twice the
+  // largest lag measured on the asset scenes, which grows like the pulse's width, z^(1/3) (1D n = 6
+  // weak: 193 rows at depth 9193, 0.49 of this bound; n = 5/2: 101 rows at 9101, 0.25).
+  static int max_lag(int edge_depth) { return 64 + int(16.0 * std::cbrt(double(edge_depth))); }
   PulseTracker(const ColumnModel& m, int track_window);
   FrontSample sample(const ColumnState& s);
   const std::vector<FrontSample>& track() const { return track_; }

@@ -84,7 +84,28 @@ struct Simulation::Impl {
     if (!std::isfinite(f.speed))
       fail(fmt::format("non-finite grain speed at t = {:.6g} (row {}): the integration blew up; lower integrator.dt", f.time,
                        f.row));
+    check_lost_front(f);
     check_progress();
+  }
+
+  // The paper's front (the fastest row) is lost when it lags the leading edge by more than a pulse's
+  // width: something behind the pulse stays faster (heavy kicked grains, energy scattered at voids).
+  // Reading c(z) on from it would report that something's motion as the pulse's.
+  void check_lost_front(const FrontSample& f) {
+    if (scene.analysis.track_window == 0 || f.edge >= model.rows - 4) return;  // whole-column search; bottom
+    const int lag_max = PulseTracker::max_lag(int(f.edge));
+    if (f.edge - f.depth > lag_max)
+      fail(fmt::format("the fastest row (the paper's pulse front) is at depth {:.1f}, {:.0f} rows behind the pulse's leading "
+                       "edge at {:.1f} (more than a pulse's width, {} rows) at t = {:.4g}: grains behind the pulse stay "
+                       "faster than it{}, so c(z) by the fastest row is lost from there on; {}",
+                       f.depth, f.edge - f.depth, f.edge, lag_max, f.time,
+                       defects.mass_defects > 0 ? " (heavy grains near the surface)"
+                       : defects.voids > 0      ? " (energy scattered at the voids)"
+                                                : "",
+                       f.depth >= 10 ? fmt::format("lower run.until_depth below {:.0f}{}", f.depth,
+                                                   scene.analysis.track_window > 16 ? ", or narrow analysis.track_window" : "")
+                                     : std::string("the pulse itself goes on: run.h5 holds its leading edge "
+                                                   "(/observables/pulse_front/leading_edge)")));
   }
 
   // Never a hang: a front that stops advancing would otherwise run to run.max_time. Two guards.

@@ -288,29 +288,33 @@ TEST_CASE("Matrix 2D: voids at the 12.5 % limit complete with a bounded error an
 
 // Issue 15: with 30 % of the grains 100 times heavier and a strong kick, a heavy kicked surface grain stays the
 // fastest grain of the column long after the pulse has left it; a front defined by the fastest row alone stayed
-// at depth 0 and the run went on towards run.max_time. The leading edge carries the front down.
-TEST_CASE("Matrix: strong kicks on heavy (×100) and light (×0.01) defects reach their depth: the surface does not hold the front") {
+// at depth 0 and the run went on towards run.max_time. Now the leading edge carries on, and the run either
+// completes or stops at once saying that the paper's front (the fastest row) stayed behind the pulse.
+TEST_CASE("Matrix: strong kicks on heavy (×100) and light (×0.01) defects end soon, completed or with the lost front named") {
   for (double ratio : {100.0, 0.01}) {
     const Scene s = test::scene_with({"column.grains=2000", "defects.mass_fraction=0.3",
                                       fmt::format("defects.mass_ratio={}", ratio), "impulse.velocity=1",
                                       "analysis.fit_from=20", "analysis.fit_to=1500"});
     Simulation sim(s);
-    INFO("mass ratio " << ratio);
-    REQUIRE(test::run_to_end(sim) == "");
-    CHECK(sim.status() == RunStatus::Completed);
-    CHECK(sim.front_depth() >= s.run.until_depth);
-    CHECK(sim.leading_edge_depth() >= sim.front_depth());
+    const std::string why = test::run_to_end(sim);
+    INFO("mass ratio " << ratio << ": " << (why.empty() ? "completed" : why));
     CHECK(sim.stats().energy_drift_max < kEnergyBound);
-    // The front got there at a speed of the order of c0 with the mean mass (Eq. 18), not by crawling:
-    // the travel time is within a factor 3 of ∫ dz / c0(z), computed here from c0 at three depths.
+    CHECK(sim.leading_edge_depth() >= sim.front_depth());
+    // ∫ dz / c0(z) with the mean mass (Eq. 18), from c0 at 100 depths: the time sound needs to get there.
     double t_c0 = 0;
     for (int k = 0; k < 100; ++k) {
       const double z0 = s.run.until_depth * k / 100.0, z1 = s.run.until_depth * (k + 1) / 100.0;
       t_c0 += (z1 - z0) / sim.c0_at_depth(std::max(1.0, 0.5 * (z0 + z1)));
     }
     INFO("t = " << sim.state().time << ", ∫ dz/c0 = " << t_c0);
-    CHECK(sim.state().time < 3.0 * t_c0);
-    CHECK(sim.state().time > t_c0 / 3.0);
+    if (why.empty()) {
+      CHECK(sim.front_depth() >= s.run.until_depth);
+      CHECK(sim.state().time < 3.0 * t_c0);  // the front got there at about c0, not by crawling
+      CHECK(sim.state().time > t_c0 / 3.0);
+    } else {
+      CHECK_THAT(why, Contains("the fastest row (the paper's pulse front)") && Contains("behind the pulse's leading edge"));
+      CHECK(sim.state().time < t_c0);  // said as soon as it happened
+    }
   }
 }
 
