@@ -2,6 +2,9 @@
 # screenshots they leave, failures reported with FILE:LINE, and a windowed
 # smoke test under xvfb-run when it exists.
 if(NOT TARGET grainpulse_ui)
+  # Not silently nothing: one test stands for the suite and is reported Skipped, with the reason.
+  gp_skipped_test("ui:the UI suite (scripted panel runs, failing scripts, screenshots, window smoke test)"
+                  "this build has no UI target (grainpulse_ui needs the renderer and Dear ImGui, libimgui-dev; see cmake's 'ui:' message)")
   return()
 endif()
 
@@ -43,4 +46,8 @@ if(XVFB_RUN AND TARGET grainpulse-window)
            COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24" $<TARGET_FILE:grainpulse-window> --frames 40 --msaa 1 --run
                    --screenshot ${UI_OUT}/window.png)
   set_tests_properties(ui_window_smoke PROPERTIES TIMEOUT 120)
+elseif(NOT TARGET grainpulse-window)
+  gp_skipped_test(ui_window_smoke "this build has no grainpulse-window (GRAINPULSE_WINDOW=OFF, or no GLFW / libGL)")
+else()
+  gp_skipped_test(ui_window_smoke "xvfb-run not found (Debian: xvfb)")
 endif()
