@@ -3,14 +3,18 @@
 // written (the refusal comes before any work).
 #include <catch2/catch.hpp>
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sys/mount.h>
+#include <sys/statvfs.h>
 #include <unistd.h>
 
 #include "child_process.hpp"
 #include "h5_compare.hpp"
 #include "scenes.hpp"
+#include "skip.hpp"
 
 using namespace gp::test;
 using Catch::Matchers::Contains;
@@ -212,20 +216,24 @@ TEST_CASE("A full disk after a periodic checkpoint keeps it, says how to resume,
 }
 
 TEST_CASE("A file system too small for run.h5 is refused before any stepping") {
-  if (::geteuid() != 0) {
-    WARN("not root: cannot mount a small tmpfs; the RLIMIT_FSIZE tests cover a full disk");
-    return;
-  }
+  // A real 64 kB file system: mounting one needs root (CI runs as root). Elsewhere the test is
+  // skipped, not passed; the RLIMIT_FSIZE tests above cover a disk that fills mid-run.
+  if (::geteuid() != 0) GP_SKIP("not root: cannot mount a 64 kB tmpfs (the RLIMIT_FSIZE tests cover a full disk)");
   const fs::path mnt = fresh_dir("tiny_fs");
-  if (::mount("tmpfs", mnt.c_str(), "tmpfs", 0, "size=64k") != 0) {
-    WARN("mount(tmpfs) not permitted here; the RLIMIT_FSIZE tests cover a full disk");
-    return;
-  }
+  if (::mount("tmpfs", mnt.c_str(), "tmpfs", 0, "size=64k") != 0)
+    GP_SKIP("mount(tmpfs) not permitted here: " << std::strerror(errno) << " (the RLIMIT_FSIZE tests cover a full disk)");
+  struct Unmount {
+    const fs::path& at;
+    ~Unmount() { ::umount(at.c_str()); }
+  } unmount{mnt};
+  // The mount took: the folder really is a file system of 64 kB.
+  struct statvfs sv {};
+  REQUIRE(::statvfs(mnt.c_str(), &sv) == 0);
+  REQUIRE(static_cast<unsigned long long>(sv.f_blocks) * sv.f_frsize <= 64 * 1024);
   auto r = run_child({{"run", "--quiet", "--out", (mnt / "out").string()}});
-  const bool had_output = fs::exists(mnt / "out" / "run.h5") || fs::exists(mnt / "out" / ".run.h5.tmp");
-  ::umount(mnt.c_str());
   INFO(r.err);
   CHECK(r.code == 1);
   CHECK_THAT(r.err, Contains("not enough free space for run.h5") && Contains("MB free"));
-  CHECK_FALSE(had_output);
+  CHECK_FALSE(fs::exists(mnt / "out" / "run.h5"));
+  CHECK_FALSE(fs::exists(mnt / "out" / ".run.h5.tmp"));
 }
