@@ -9,6 +9,7 @@
 #include <hdf5.h>
 
 #include "child_process.hpp"
+#include "skip.hpp"
 #include "sinks/h5_util.hpp"
 
 using namespace gp::test;
@@ -57,10 +58,11 @@ TEST_CASE("render refuses a corrupt, truncated or foreign run.h5, naming it and 
 }
 
 TEST_CASE("A UI script with errors is refused naming FILE:LINE before anything is drawn") {
-  if (run_child({{"ui", "--help"}}).code != 0) {
-    WARN("this build has no UI");
-    return;
-  }
+  if (!GP_HAVE_UI) GP_SKIP("this build has no UI (no grainpulse_ui target), so grainpulse has no `ui` command");
+  // Built with the UI, `ui` must exist: a failing `ui --help` is a failure here, not a skip.
+  const auto help = run_child({{"ui", "--help"}});
+  INFO(help.err);
+  REQUIRE(help.code == 0);
   const fs::path d = fresh_dir("ui_bad");
   std::ofstream(d / "bad.gpscript") << "# a comment\nclick \"Run\"\nframes many\n";
   auto r = run_child({{"ui", "--script", (d / "bad.gpscript").string(), "--out", (d / "out").string(), "--quiet"}});
