@@ -13,6 +13,7 @@
 #include "child_process.hpp"
 #include "h5_compare.hpp"
 #include "scenes.hpp"
+#include "skip.hpp"
 #include "sinks/run_file.hpp"
 
 using namespace gp;
@@ -139,15 +140,19 @@ TEST_CASE("A run interrupted twice and resumed twice still ends with the uninter
   REQUIRE(run_scene(ref, kChain1D).code == 0);
   REQUIRE(interrupt_run(out, kChain1D, SIGINT) == 130);
   const long first = summary_of(out)["steps"].get<long>();
+  int second_code = -1;
   {
     Child c(ChildOptions({"run", "--quiet", "--resume", out.string()}));
     REQUIRE(wait_for_file(out / ".checkpoint.h5", 120));
     c.signal(SIGINT);
-    const int code = c.wait();
-    REQUIRE((code == 130 || code == 0));  // a fast machine may finish first
+    second_code = c.wait();
+    REQUIRE((second_code == 130 || second_code == 0));  // a fast machine may finish first
   }
-  CHECK(summary_of(out)["steps"].get<long>() >= first);
-  if (summary_of(out)["status"] == "interrupted") REQUIRE(run_child({{"run", "--quiet", "--resume", out.string()}}).code == 0);
+  // Finished before the second signal, the run was interrupted once, which the tests above cover.
+  if (second_code == 0) GP_SKIP("the resumed run completed before the second SIGINT arrived: not interrupted twice");
+  CHECK(summary_of(out)["status"] == "interrupted");
+  CHECK(summary_of(out)["steps"].get<long>() > first);
+  REQUIRE(run_child({{"run", "--quiet", "--resume", out.string()}}).code == 0);
   require_same_results(ref, out);
 }
 
