@@ -1,6 +1,6 @@
 // Determinism: the same scene and seed give bit-identical trajectories and
 // run.h5 datasets — in one process, across processes, across thread counts
-// (when the scene has run.threads) and across a checkpoint/restore. Compared,
+// (run.threads = 1, 2, 4) and across a checkpoint/restore. Compared,
 // as in Box2D's determinism test, by hashes of the state's bits.
 #include <catch2/catch.hpp>
 
@@ -28,18 +28,13 @@ const std::vector<std::string> kSmall2D = {"column.dimension=2", "column.width=8
                                            "run.until_depth=250", "analysis.fit_from=20", "analysis.fit_to=200",
                                            "integrator.method=gear3"};
 
-// The thread counts to compare: run.threads exists once the performance work
-// lands; until then the same single-threaded run twice.
-std::vector<int> thread_counts() {
-  const auto& keys = scene_keys();
-  const bool threaded = std::any_of(keys.begin(), keys.end(), [](const SceneKeyInfo& k) { return k.key == "run.threads"; });
-  return threaded ? std::vector<int>{1, 2, 4} : std::vector<int>{1, 1};
-}
+// The thread counts to compare. run.threads is a scene key (tests/stepper checks its range); were it
+// to disappear, the scene would be refused and these tests fail, instead of comparing one
+// single-threaded run with another.
+const std::vector<int> kThreadCounts = {1, 2, 4};
 
 std::vector<std::string> with_threads(std::vector<std::string> sets, int threads) {
-  const auto& keys = scene_keys();
-  if (std::any_of(keys.begin(), keys.end(), [](const SceneKeyInfo& k) { return k.key == "run.threads"; }))
-    sets.push_back("run.threads=" + std::to_string(threads));
+  sets.push_back("run.threads=" + std::to_string(threads));
   return sets;
 }
 
@@ -57,7 +52,7 @@ std::vector<std::uint64_t> hash_trace(const Scene& s, std::int64_t chunk) {
 }  // namespace
 
 TEST_CASE("The same scene gives bit-identical state hashes step by step, whatever the thread count") {
-  const auto threads = thread_counts();
+  const auto& threads = kThreadCounts;
   for (const auto& sets : {kSmall2D, std::vector<std::string>(kChain1D)}) {
     const auto reference = hash_trace(scene_with(with_threads(sets, threads[0])), 500);
     REQUIRE(reference.size() > 10);
@@ -118,7 +113,7 @@ TEST_CASE("A checkpoint read back from its file restores the same trajectory") {
 }
 
 TEST_CASE("Two processes running the same scene write bit-identical run.h5 datasets") {
-  const auto threads = thread_counts();
+  const auto& threads = kThreadCounts;
   const fs::path a = fresh_dir("det_a"), b = fresh_dir("det_b");
   auto sets = kLattice2D;
   REQUIRE(run_child({with_sets({"run", "--quiet", "--out", a.string()}, with_threads(sets, threads.front()))}).code == 0);
