@@ -8,7 +8,8 @@
 // fails that, which the "perturbed" test below checks.
 //
 // Regenerate after an intended change:  GP_UPDATE_GOLDEN=1 ctest --test-dir build -R golden
-// (then look at tests/render/golden/*.png before committing them).
+// (then look at tests/render/golden/*.png before committing them). That run writes the images and
+// reports these tests Skipped, not passed; the next plain run checks them, and only reads.
 #include <catch2/catch.hpp>
 
 #include <cstdlib>
@@ -17,6 +18,7 @@
 #include "frame_renderer.hpp"
 #include "png_writer.hpp"
 #include "synthetic_snapshot.hpp"
+#include "skip.hpp"
 #include "test_util.hpp"
 
 using namespace gp::render;
@@ -54,46 +56,66 @@ bool update_requested() {
   return e && std::string(e) == "1";
 }
 
-test::ImageDiff diff_against(const std::string& name, const RgbaImage& img) {
+RgbaImage golden_render(gp::Colouring c) { return render_image(synthetic_snapshot(golden_spec()), golden_view(c)); }
+
+// GP_UPDATE_GOLDEN=1: writes the golden image, which that run then does not check (see the test cases).
+void update_golden(const std::string& name, gp::Colouring c) {
   const std::filesystem::path golden = std::filesystem::path(GP_GOLDEN_DIR) / name;
-  if (update_requested()) {
-    std::filesystem::create_directories(golden.parent_path());
-    write_png(golden, img);
-    WARN("updated golden image " << golden.string());
-  }
-  if (!std::filesystem::exists(golden))
-    FAIL("missing golden image " << golden.string() << " (generate it with GP_UPDATE_GOLDEN=1)");
-  return test::compare(img, read_png(golden), kPixelTol);
+  std::filesystem::create_directories(golden.parent_path());
+  write_png(golden, golden_render(c));
 }
 
 bool matches(const test::ImageDiff& d) {
   return d.same_size && d.bad_fraction <= kBadFraction && d.mean_abs <= kMeanTol;
 }
 
+// Only reads the golden image.
 void check_golden(const std::string& name, gp::Colouring c) {
-  const RgbaImage img = render_image(synthetic_snapshot(golden_spec()), golden_view(c));
-  const test::ImageDiff d = diff_against(name, img);
-  if (!matches(d)) {
+  const std::filesystem::path golden = std::filesystem::path(GP_GOLDEN_DIR) / name;
+  if (!std::filesystem::exists(golden))
+    FAIL("missing golden image " << golden.string() << " (generate it with GP_UPDATE_GOLDEN=1)");
+  const RgbaImage img = golden_render(c);
+  const test::ImageDiff d = test::compare(img, read_png(golden), kPixelTol);
+  INFO("rendering against golden " << name << ": " << d.bad_pixels << " pixels differ (" << 100 * d.bad_fraction
+                                   << " %), mean diff " << d.mean_abs);
+  const bool same = matches(d);
+  if (!same) {
     const auto actual = test::scratch_dir("golden_actual") / name;
     write_png(actual, img);
-    FAIL_CHECK("rendering differs from golden " << name << ": " << d.bad_pixels << " pixels ("
-                                                << 100 * d.bad_fraction << " %), mean diff " << d.mean_abs
-                                                << "; actual image: " << actual.string());
+    UNSCOPED_INFO("actual image: " << actual.string());
   }
+  CHECK(same);
 }
 
 }  // namespace
 
+// A run that writes a golden image is not the run that checks it: with GP_UPDATE_GOLDEN=1 these tests
+// write the images and are reported skipped ("golden updated, not checked"); the next plain run checks.
+static std::string updated(const std::string& name) {
+  return "golden updated, not checked: wrote " + (std::filesystem::path(GP_GOLDEN_DIR) / name).string() +
+         "; look at it, then run the test without GP_UPDATE_GOLDEN";
+}
+
 TEST_CASE("golden image: tiny 2D column, dynamic force", "[golden]") {
-  check_golden("column_dynamic_480x270.png", gp::Colouring::ForceDynamic);
+  const std::string name = "column_dynamic_480x270.png";
+  if (update_requested()) {
+    update_golden(name, gp::Colouring::ForceDynamic);
+    GP_SKIP(updated(name));
+  }
+  check_golden(name, gp::Colouring::ForceDynamic);
 }
 
 TEST_CASE("golden image: tiny 2D column, kinetic energy", "[golden]") {
-  check_golden("column_kinetic_480x270.png", gp::Colouring::Kinetic);
+  const std::string name = "column_kinetic_480x270.png";
+  if (update_requested()) {
+    update_golden(name, gp::Colouring::Kinetic);
+    GP_SKIP(updated(name));
+  }
+  check_golden(name, gp::Colouring::Kinetic);
 }
 
 TEST_CASE("golden comparison fails when one grain of the scene changes", "[golden]") {
-  if (update_requested()) return;  // compares against the goldens, not meant to write them
+  if (update_requested()) GP_SKIP("GP_UPDATE_GOLDEN=1: the golden images are being rewritten, not compared against");
   for (auto [name, c] : {std::pair{"column_dynamic_480x270.png", gp::Colouring::ForceDynamic},
                          std::pair{"column_kinetic_480x270.png", gp::Colouring::Kinetic}}) {
     SyntheticColumn spec = golden_spec();
