@@ -58,11 +58,10 @@ TEST_CASE("render refuses a corrupt, truncated or foreign run.h5, naming it and 
 }
 
 TEST_CASE("A UI script with errors is refused naming FILE:LINE before anything is drawn") {
+  // Whether the build has the UI is known to CMake (GP_HAVE_UI). Probing the binary cannot tell:
+  // `grainpulse ui --help` exits 0 with or without a `ui` command (the top-level help answers).
+  // Built with the UI, the checks below fail when `ui` is missing or broken.
   if (!GP_HAVE_UI) GP_SKIP("this build has no UI (no grainpulse_ui target), so grainpulse has no `ui` command");
-  // Built with the UI, `ui` must exist: a failing `ui --help` is a failure here, not a skip.
-  const auto help = run_child({{"ui", "--help"}});
-  INFO(help.err);
-  REQUIRE(help.code == 0);
   const fs::path d = fresh_dir("ui_bad");
   std::ofstream(d / "bad.gpscript") << "# a comment\nclick \"Run\"\nframes many\n";
   auto r = run_child({{"ui", "--script", (d / "bad.gpscript").string(), "--out", (d / "out").string(), "--quiet"}});
