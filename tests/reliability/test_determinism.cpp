@@ -13,6 +13,7 @@
 #include "run/simulation.hpp"
 #include "scene/scene.hpp"
 #include "scenes.hpp"
+#include "skip.hpp"
 #include "sinks/checkpoint_io.hpp"
 
 using namespace gp;
@@ -52,6 +53,9 @@ std::vector<std::uint64_t> hash_trace(const Scene& s, std::int64_t chunk) {
 }  // namespace
 
 TEST_CASE("The same scene gives bit-identical state hashes step by step, whatever the thread count") {
+#if !defined(_OPENMP)
+  GP_SKIP("built without OpenMP: run.threads cannot start a team, so every run here would be single-threaded");
+#endif
   const auto& threads = kThreadCounts;
   for (const auto& sets : {kSmall2D, std::vector<std::string>(kChain1D)}) {
     const auto reference = hash_trace(scene_with(with_threads(sets, threads[0])), 500);
