@@ -15,11 +15,16 @@ catch_discover_tests(ui_tests TEST_PREFIX "ui: " PROPERTIES TIMEOUT 60)
 set(UI_OUT ${CMAKE_CURRENT_BINARY_DIR}/ui_out)
 set(UI_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
+# Every run starts from an empty ui_out/, so the screenshot checks never look at an earlier run's
+# pictures (a script that stopped writing one would otherwise pass on the stale file).
+add_test(NAME ui_out_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${UI_OUT})
+set_tests_properties(ui_out_clean PROPERTIES FIXTURES_SETUP ui_out_clean TIMEOUT 30)
+
 # Scripts that must pass; they leave screenshots for ui_screenshot_tests.
 foreach(name voids_run mass_defects_run invalid_values controls)
   add_test(NAME ui_script_${name}
            COMMAND grainpulse ui --script ${UI_DIR}/${name}.gpscript --out ${UI_OUT})
-  set_tests_properties(ui_script_${name} PROPERTIES TIMEOUT 300 FIXTURES_SETUP ui_screenshots)
+  set_tests_properties(ui_script_${name} PROPERTIES TIMEOUT 300 FIXTURES_SETUP ui_screenshots FIXTURES_REQUIRED ui_out_clean)
 endforeach()
 
 # Scripts that must fail, with their line number.
@@ -27,7 +32,7 @@ function(ui_failing_script name expect)
   add_test(NAME ui_script_fails_${name}
            COMMAND ${CMAKE_COMMAND} -DGRAINPULSE=$<TARGET_FILE:grainpulse> -DSCRIPT=${UI_DIR}/${name}.gpscript
                    -DOUT=${UI_OUT} "-DEXPECT=${expect}" -P ${UI_DIR}/expect_failure.cmake)
-  set_tests_properties(ui_script_fails_${name} PROPERTIES TIMEOUT 120)
+  set_tests_properties(ui_script_fails_${name} PROPERTIES TIMEOUT 120 FIXTURES_REQUIRED ui_out_clean)
 endfunction()
 ui_failing_script(unknown_label "unknown_label.gpscript:3: unknown widget \"Launch\"")
 ui_failing_script(failed_expect "failed_expect.gpscript:2: expect failed: \"front depth\" is 0, expected > 200")
@@ -37,15 +42,16 @@ ui_failing_script(rejected_input "rejected_input.gpscript:3: \"W\" holds 12 afte
 add_executable(ui_screenshot_tests test_screenshots.cpp)
 target_link_libraries(ui_screenshot_tests PRIVATE grainpulse_render gp_catch_main nlohmann_json::nlohmann_json)
 target_include_directories(ui_screenshot_tests PRIVATE ${PROJECT_SOURCE_DIR}/render)
-add_test(NAME ui_screenshots COMMAND ui_screenshot_tests)
-set_tests_properties(ui_screenshots PROPERTIES ENVIRONMENT "GP_UI_OUT=${UI_OUT}" FIXTURES_REQUIRED ui_screenshots TIMEOUT 60)
+add_test(NAME ui_screenshots COMMAND ui_screenshot_tests --warn NoAssertions)
+set_tests_properties(ui_screenshots PROPERTIES ENVIRONMENT "GP_UI_OUT=${UI_OUT}" FIXTURES_REQUIRED ui_screenshots TIMEOUT 60
+                                               SKIP_RETURN_CODE ${GP_SKIP_RETURN_CODE})
 
 find_program(XVFB_RUN xvfb-run)
 if(XVFB_RUN AND TARGET grainpulse-window)
   add_test(NAME ui_window_smoke
            COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24" $<TARGET_FILE:grainpulse-window> --frames 40 --msaa 1 --run
                    --screenshot ${UI_OUT}/window.png)
-  set_tests_properties(ui_window_smoke PROPERTIES TIMEOUT 120)
+  set_tests_properties(ui_window_smoke PROPERTIES TIMEOUT 120 FIXTURES_REQUIRED ui_out_clean)
 elseif(NOT TARGET grainpulse-window)
   gp_skipped_test(ui_window_smoke "this build has no grainpulse-window (GRAINPULSE_WINDOW=OFF, or no GLFW / libGL)")
 else()
