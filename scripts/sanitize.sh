@@ -15,6 +15,20 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 # Leaks inside system libraries (HDF5, Mesa, fontconfig), each explained in the file.
 export LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp"
 # Long physics runs add nothing a short run does not already exercise under the
-# sanitizers, and at ASan speed they would cost minutes: excluded by name.
-SLOW='core:(1D|2D) weak pulse|core:Strong pulse'
+# sanitizers, and at ASan speed they would cost minutes: excluded by name. The
+# names are the ctest names, "<module>:<test case>" (catch_discover_tests'
+# TEST_PREFIX "core: " loses its trailing space on the way, so " ?" takes either):
+#   core:1D weak pulse, n = 5/2 and n = 6; core:2D weak pulse (W = 8), n = 5/2 and
+#   n = 6; core:Strong pulse ...; numerics:The compacted lattice is linearly
+#   unstable ... (a dense eigensolve of the whole lattice); impure:Void prefactor ...
+# Check what is left out with  ctest --test-dir build-asan -N -R "$SLOW".
+SLOW='^(core: ?((1D|2D) weak pulse|Strong pulse)|numerics: ?The compacted lattice is linearly unstable|impure: ?Void prefactor)'
+# A pattern that matches nothing (the tests were renamed) would silently run everything: refuse.
+excluded=$(ctest --test-dir build-asan -N -R "$SLOW" | grep -c 'Test *#' || true)
+if [ "$excluded" -eq 0 ]; then
+  echo "sanitize.sh: the slow-test pattern matches no test; update SLOW to the names ctest -N lists" >&2
+  exit 1
+fi
+echo "sanitize.sh: leaving out $excluded long physics tests:"
+ctest --test-dir build-asan -N -R "$SLOW" | grep 'Test *#' | sed 's/^ *Test *#[0-9]*: /  /'
 ctest --test-dir build-asan --output-on-failure -j"$(nproc)" -E "$SLOW" "$@"
