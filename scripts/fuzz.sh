@@ -8,7 +8,9 @@
 set -eu
 cd "$(dirname "$0")/.."
 SECONDS_EACH=${1:-60}
-CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Release -DGRAINPULSE_FUZZ=ON -DGRAINPULSE_BENCH=OFF -DGRAINPULSE_WINDOW=OFF
+. scripts/compiler-cache.sh
+# shellcheck disable=SC2086
+CC=clang CXX=clang++ cmake -S . -B build-fuzz $CACHE_LAUNCHER -DCMAKE_BUILD_TYPE=Release -DGRAINPULSE_FUZZ=ON -DGRAINPULSE_BENCH=OFF -DGRAINPULSE_WINDOW=OFF
 NAMES="scene"
 [ -f ui/script.cpp ] && NAMES="$NAMES ui_script"
 TARGETS=""

@@ -7,7 +7,7 @@
 # when it finds them) and its mpirun tests.
 set -eu
 PACKAGES="
-  cmake g++ make pkg-config
+  cmake g++ make pkg-config ccache
   libhdf5-dev libeigen3-dev libfmt-dev nlohmann-json3-dev libtoml11-dev libcli11-dev
   libosmesa6-dev libimgui-dev libstb-dev libglfw3-dev
   libavcodec-dev libavformat-dev libavutil-dev

@@ -6,7 +6,9 @@
 #   scripts/sanitize.sh [EXTRA CTEST ARGS...]
 set -eu
 cd "$(dirname "$0")/.."
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+. scripts/compiler-cache.sh
+# shellcheck disable=SC2086
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo $CACHE_LAUNCHER \
   "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1" \
   -DGRAINPULSE_SANITIZE=ON -DGRAINPULSE_BENCH=OFF -DGRAINPULSE_WINDOW=OFF
 cmake --build build-asan -j"$(nproc)"
