@@ -2,6 +2,7 @@
 add_library(grainpulse_core STATIC
   scene/scene.cpp
   scene/utf8.cpp
+  scene/text.cpp
   model/column.cpp
   builder/ground_state.cpp
   builder/defects.cpp

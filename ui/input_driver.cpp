@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include "scene/text.hpp"
+
 namespace gp::ui {
 
 const char* widget_kind_name(WidgetKind k) {
@@ -84,18 +86,6 @@ std::vector<std::string> WidgetRegistry::items(const std::string& combo) const {
 // ---------------------------------------------------------------- helpers
 
 namespace {
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    cur[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j)
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] != b[j - 1] ? 1 : 0)});
-    std::swap(prev, cur);
-  }
-  return prev[b.size()];
-}
-
 std::string quoted_list(const std::vector<std::string>& xs) {
   std::string out;
   for (auto& x : xs) out += (out.empty() ? "" : ", ") + ("\"" + x + "\"");

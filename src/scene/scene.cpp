@@ -5,6 +5,7 @@
 // docs and setter; parsing walks the TOML tree and dispatches leaves to it, so
 // unknown keys, wrong types and out-of-range values are caught in one place.
 #include "scene/scene.hpp"
+#include "scene/text.hpp"
 #include "scene/utf8.hpp"
 
 #include <algorithm>
@@ -354,18 +355,6 @@ const KeyDef* find_key(const std::string& key) {
   return nullptr;
 }
 
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    cur[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j)
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] != b[j - 1] ? 1 : 0)});
-    std::swap(prev, cur);
-  }
-  return prev[b.size()];
-}
-
 std::string did_you_mean(const std::string& key) {
   std::string best;
   std::size_t best_d = 1000;
@@ -612,20 +601,7 @@ const std::vector<SceneKeyInfo>& scene_keys() {
 }
 
 std::string scene_to_toml(const Scene& s) {
-  // A TOML basic string: quotes, backslashes and control characters escaped
-  // (a raw control character would make the canonical scene unreadable).
-  auto q = [](const std::string& x) {
-    std::string out = "\"";
-    for (char ch : x) {
-      const auto u = static_cast<unsigned char>(ch);
-      if (ch == '"' || ch == '\\') out += '\\', out += ch;
-      else if (ch == '\n') out += "\\n";
-      else if (ch == '\t') out += "\\t";
-      else if (u < 0x20 || u == 0x7F) out += fmt::format("\\u{:04X}", unsigned(u));
-      else out += ch;
-    }
-    return out + "\"";
-  };
+  const auto q = toml_string;
   auto list = [](const std::vector<double>& xs) {
     std::string out = "[";
     for (std::size_t i = 0; i < xs.size(); ++i) out += (i ? ", " : "") + fmt::format("{}", xs[i]);

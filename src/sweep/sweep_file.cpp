@@ -14,6 +14,7 @@
 #include <toml.hpp>
 
 #include "scene/scene.hpp"
+#include "scene/text.hpp"
 #include "scene/utf8.hpp"
 #include "sweep/run_cost.hpp"
 #include "sweep/toml_lines.hpp"
@@ -49,27 +50,13 @@ std::string float_literal(double x) {
   return s;
 }
 
-// A TOML basic string, escaped as scene_to_toml escapes it.
-std::string quoted(const std::string& x) {
-  std::string out = "\"";
-  for (char ch : x) {
-    const auto u = static_cast<unsigned char>(ch);
-    if (ch == '"' || ch == '\\') out += '\\', out += ch;
-    else if (ch == '\n') out += "\\n";
-    else if (ch == '\t') out += "\\t";
-    else if (u < 0x20 || u == 0x7F) out += fmt::format("\\u{:04X}", unsigned(u));
-    else out += ch;
-  }
-  return out + "\"";
-}
-
 // The value as TOML text, for a `--set key=literal` override (which reads it back exactly).
 std::string literal(const toml::value& v, const std::string& path, const std::string& key) {
   switch (v.type()) {
     case toml::value_t::boolean: return v.as_boolean() ? "true" : "false";
     case toml::value_t::integer: return fmt::format("{}", v.as_integer());
     case toml::value_t::floating: return float_literal(v.as_floating());
-    case toml::value_t::string: return quoted(v.as_string().str);
+    case toml::value_t::string: return toml_string(v.as_string().str);
     case toml::value_t::array: {
       std::string out = "[";
       for (const auto& e : v.as_array()) out += (out.size() > 1 ? ", " : "") + literal(e, path, key);
@@ -84,18 +71,6 @@ const SceneKeyInfo* scene_key(const std::string& key) {
   for (const auto& k : scene_keys())
     if (k.key == key) return &k;
   return nullptr;
-}
-
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    cur[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j)
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
-    std::swap(prev, cur);
-  }
-  return prev[b.size()];
 }
 
 // The scene parser's own verdict on an unknown key (with its did-you-mean), placed at the sweep's line.

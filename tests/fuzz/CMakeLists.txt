@@ -35,7 +35,7 @@ function(gp_fuzz_target name)
 endfunction()
 
 gp_fuzz_target(scene
-  SOURCES ${PROJECT_SOURCE_DIR}/src/scene/scene.cpp ${PROJECT_SOURCE_DIR}/src/scene/utf8.cpp
+  SOURCES ${PROJECT_SOURCE_DIR}/src/scene/scene.cpp ${PROJECT_SOURCE_DIR}/src/scene/utf8.cpp ${PROJECT_SOURCE_DIR}/src/scene/text.cpp
   INCLUDES ${PROJECT_SOURCE_DIR}/src
   LIBS fmt::fmt
   REPLAY_LIBS grainpulse_core)
