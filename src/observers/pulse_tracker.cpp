@@ -38,9 +38,10 @@ double PulseTracker::find_edge(const ColumnState& s) {
   const int hi = std::min(d_max, E + reach);
   if (hi < 0) return double(E);
   auto speed2 = [&](int d) { return row_speed2(s, m_.row_of_depth(d)); };
-  // Noise floor, every kNoiseEvery samples (every sample until it is nonzero): the median row speed well ahead of the edge, where only
-  // noise (or the pulse's super-exponentially small precursor) lives. Near the bottom that band runs
-  // out: the last measured floor stands (without it, noise near the bottom would pull the edge down).
+  // Noise floor, every kNoiseEvery samples (every sample until it is nonzero): the median row speed
+  // well ahead of the edge, where only noise (or the pulse's super-exponentially small precursor)
+  // lives. Near the bottom that band runs out: the last measured floor stands (without it, noise near
+  // the bottom would pull the edge down).
   const int ahead_from = E + 32, ahead_to = std::min(hi, E + 32 + 128);
   if ((noise_ == 0.0 || track_.size() % kNoiseEvery == 0) && ahead_to - ahead_from >= 16) {
     ahead_.clear();
@@ -90,7 +91,6 @@ double PulseTracker::find_edge(const ColumnState& s) {
 
 FrontSample PulseTracker::sample(const ColumnState& s) {
   const double edge = find_edge(s);
-  const int edge_depth = m_.depth_of_row(edge_row_);
   int lo = std::max(1, s.active_from), hi = m_.rows - 1;
   if (window_ > 0) {
     // Ahead of the front the window is wide (a strong pulse can move many rows

@@ -3,11 +3,10 @@
 // Leading edge (`FrontSample::edge`): the deepest row whose speed exceeds a
 // threshold, refined to a sub-row depth by interpolating log speed to the
 // threshold between that row and the next deeper one. The threshold is
-// kEdgeFraction of the fastest row near the edge (the pulse's own amplitude,
-// not the column's: a heavy surface grain still rattling at the kick's speed
-// is far behind) and at least kNoiseFactor × the noise floor measured ahead
-// of the edge (sideways noise or rattlers ahead must not be taken for the
-// pulse). Nothing behind the edge can capture it: heavy or light surfaces,
+// kEdgeFraction of the pulse's amplitude (the fastest row at the last sample)
+// and at least kNoiseFactor × the noise floor, the median row speed measured
+// ahead of the edge (sideways noise or rattlers ahead must not be taken for
+// the pulse). Nothing behind the edge can capture it: heavy or light surfaces,
 // rattlers and voids leave it where the disturbance has reached. It decides
 // whether the front is still advancing (Simulation's stall guard).
 //
@@ -38,14 +37,14 @@ class PulseTracker {
   // The fastest-row search covers track_window rows ahead of the last front and at most
   // kBehindRows behind it (a pulse is narrower than that; rattlers behind it are not the front).
   static constexpr int kBehindRows = 16;
-  // Leading-edge threshold, relative to the pulse's amplitude: the fastest row (at most track_window
-  // rows behind the edge) at the last sample, or any faster row around the edge now. The precursor
+  // Leading-edge threshold, relative to the pulse's amplitude: the fastest row at the last sample
+  // (at the first sample, the kicked surface). The precursor
   // ahead of a pulse falls off super-exponentially, so the edge leads the fastest row by only a little
   // (measured: 28 rows at depth 270 in 2D, 101 at depth 9000 in 1D). It is small so that a pulse
   // crossing a much heavier grain (which transmits ~2 m/M of the speed) still moves the edge: at 1e-3
   // a 30 % × 1000-heavier column stalled at depth 18.
   static constexpr double kEdgeFraction = 1e-6;
-  // The threshold is at least this multiple of the largest row speed measured ahead of the edge.
+  // The threshold is at least this multiple of the noise floor (the median row speed 32–160 rows ahead).
   static constexpr double kNoiseFactor = 10.0;
   static constexpr std::size_t kNoiseEvery = 16;  // samples between noise-floor measurements
   // How far the fastest row may lag the leading edge before the pulse counts as lost: twice the

@@ -92,7 +92,7 @@ struct Simulation::Impl {
   // width: something behind the pulse stays faster (heavy kicked grains, energy scattered at voids).
   // Reading c(z) on from it would report that something's motion as the pulse's.
   void check_lost_front(const FrontSample& f) {
-    if (scene.analysis.track_window == 0 || f.edge >= model.rows - 4) return;  // whole-column search; bottom
+    if (scene.analysis.track_window == 0 || edge_at_bottom(f.edge)) return;  // whole-column search; bottom
     const int lag_max = PulseTracker::max_lag(int(f.edge));
     if (f.edge - f.depth > lag_max)
       fail(fmt::format("the fastest row (the paper's pulse front) is at depth {:.1f}, {:.0f} rows behind the pulse's leading "
@@ -115,24 +115,27 @@ struct Simulation::Impl {
   // cross kStallRows rows at the edge's depth (c0 with the mean mass m̄ in a defective column), plus a
   // tenth of the time the edge took to get there (a disordered column slows the pulse locally).
   static constexpr double kStallRows = 50.0;
-  double edge_seen = 0.0, edge_time = 0.0;
+  double edge_seen = 0.0, edge_time = 0.0, edge_patience = 0.0;
+  // Within two rows of the deepest free row (rows − 2): there the guards below name a reflection.
+  bool edge_at_bottom(double edge) const { return edge >= model.rows - 4; }
+  // c0(z) in rows per unit time (m̄ with mass defects), kept off zero for the patience divisions.
+  double c0(double z) const { return std::max(c0_pristine(model.dimension, law, model.g, c0_mass, z), 1e-12); }
   void check_edge_progress() {
     const double e = std::floor(tracker->deepest_edge());
-    if (e > edge_seen) {
-      edge_seen = e;
+    if (e > edge_seen || edge_patience == 0.0) {
+      edge_seen = std::max(edge_seen, e);
       edge_time = state.time;
+      edge_patience = kStallRows / c0(std::max(1.0, edge_seen)) + 0.1 * edge_time;
       return;
     }
-    const int bottom = model.rows - 2;  // deepest free row: the peak guard below names a reflection there
-    if (edge_seen >= bottom - 2) return;
-    const double c0 = std::max(c0_pristine(model.dimension, law, model.g, c0_mass, std::max(1.0, edge_seen)), 1e-12);
-    const double patience = kStallRows / c0 + 0.1 * edge_time;
+    if (edge_at_bottom(edge_seen)) return;
+    const double patience = edge_patience, c0_edge = c0(std::max(1.0, edge_seen));
     if (state.time - edge_time > patience)
       fail(fmt::format("the pulse front stalled at depth {:.0f}: its leading edge has not gone deeper since t = {:.4g} "
                        "(now t = {:.4g}; waited {:.3g}, the time sound at c0 = {:.3g} rows/time needs to cross {:g} rows, "
                        "plus a tenth of the run so far), so it cannot reach run.until_depth = {:g}: the kick's energy is "
                        "trapped or scattered near the surface{}. Lower run.until_depth (c(z) covers the depths reached){}",
-                       edge_seen, edge_time, state.time, patience, c0, kStallRows, scene.run.until_depth,
+                       edge_seen, edge_time, state.time, patience, c0_edge, kStallRows, scene.run.until_depth,
                        defects.any ? " by the column's defects" : "",
                        defects.mass_defects > 0 ? ", or lower defects.mass_ratio or defects.mass_fraction" : ""));
   }
@@ -152,20 +155,19 @@ struct Simulation::Impl {
       progress_time = state.time;
       return;
     }
-    const bool edge_at_bottom = edge_seen >= model.rows - 4;
-    if (edge_at_bottom && deepest_seen < 50.0) {
+    if (edge_at_bottom(edge_seen) && deepest_seen < 50.0) {
       // Something behind the pulse (heavy or rattling grains near the surface) stays faster than the pulse,
-      // which has already reached the bottom: the fastest row will not get to run.until_depth.
-      const double c0 = std::max(c0_pristine(model.dimension, law, model.g, c0_mass, std::max(1.0, deepest_seen)), 1e-12);
-      if (state.time - std::max(progress_time, edge_time) > 0.5 * edge_time + 50.0 / c0)
+      // which has already reached the bottom, in a column too short for the lost-front check (its bound
+      // exceeds the column): the fastest row will not get to run.until_depth.
+      if (state.time - std::max(progress_time, edge_time) > 0.5 * edge_time + 50.0 / c0(std::max(1.0, deepest_seen)))
         fail(fmt::format("the fastest row (the paper's pulse front) has stayed at depth {:.0f} since t = {:.4g} while the "
                          "pulse's leading edge reached the bottom (depth {:.0f}) at t = {:.4g}: grains behind the pulse "
                          "stay faster than it{}, so c(z) cannot be measured to run.until_depth = {:g}; lower "
-                         "run.until_depth, or use a column more than analysis.track_window = {} rows deeper than it "
-                         "(the fastest row is then kept within that many rows of the edge)",
+                         "run.until_depth, or read the pulse itself from its leading edge in run.h5 "
+                         "(/observables/pulse_front/leading_edge)",
                          deepest_seen, progress_time, edge_seen, edge_time,
                          defects.mass_defects > 0 ? " (the column's heavy grains rattle near the surface)" : "",
-                         scene.run.until_depth, scene.analysis.track_window));
+                         scene.run.until_depth));
       return;
     }
     if (deepest_seen < 50.0 || progress_time <= 0.0) return;
@@ -244,8 +246,7 @@ struct Simulation::Impl {
   double travel_time_estimate(double depth) const {
     double t = 0.0, z_prev = 0.0;
     for (double z : log_spaced_depths(1.0, std::max(2.0, depth), 32)) {
-      double c = std::max(c0_pristine(model.dimension, law, model.g, c0_mass, z), 1e-12);
-      t += (z - z_prev) / c;
+      t += (z - z_prev) / c0(z);
       z_prev = z;
     }
     return t;
