@@ -11,6 +11,8 @@ add_library(grainpulse_figures STATIC
   fig_shock.cpp
   fig_spectra.cpp
   fig_voids.cpp
+  fig_void_prefactor.cpp
+  void_study.cpp
   fig_mass.cpp
   figures_command.cpp
 )

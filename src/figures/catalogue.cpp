@@ -41,6 +41,13 @@ std::string speed_run(int dim, double n, double v) { return fmt::format("{}d_n{}
 std::string shock_run(double a, double v) { return v > 0 ? fmt::format("shock_a{:g}_v{}", a, v) : fmt::format("shock_a{:g}_weak", a); }
 std::string spectra_run() { return "spectra_1d_n2.5_v0.05"; }
 std::string void_run(double eps) { return eps > 0 ? fmt::format("2d_voids_eps{}", eps) : "2d_defect_size_pristine"; }
+std::string void_study_run(const FigureConfig& c, std::size_t column, double eps, int seed) {
+  if (column == 0 && (eps == 0 || seed == 1)) return void_run(eps);
+  const auto& col = c.void_columns.at(column);
+  if (eps == 0) return fmt::format("2d_pristine_W{}_H{}", col.width, col.rows);
+  return fmt::format("2d_voids_W{}_H{}_eps{}_seed{}", col.width, col.rows, eps, seed);
+}
+std::string zero_mass_run(double eps) { return fmt::format("2d_zero_mass_eps{}", eps); }
 std::string ke_profile_run() { return "2d_voids_ke_profile"; }
 std::string ke_profile_pristine_run() { return "2d_pristine_ke_profile"; }
 std::string mass_run(int dim, double f) {
@@ -81,13 +88,41 @@ std::vector<RunSpec> all_runs(const FigureConfig& c) {
     cols[2] = fmt::format("run.until_depth={}", c.grains_spectra - 100);
     r.push_back({spectra_run(), plus(plus(cols, law(2.5, 1e4, 0.05)), {depths})});
   }
-  // Figs. 1, 9: voids (and the pristine column of the same size, shared with Fig. 11).
   const auto defect_cols =
       plus(column_2d(c.rows_defects, c.fit_from_defects, c.fit_to_defects, c.tolerance_2d), law(2.5, 1e4, kWeakV));
-  for (double e : c.void_fractions) {
-    auto o = defect_cols;
-    if (e > 0) o.push_back(fmt::format("defects.void_fraction={}", e));
-    r.push_back({void_run(e), plus(o, kDisorderedAnalysis)});
+  // Fig. 9: a void as a zero-mass defect (the grain and its contacts kept, its mass ~0), in the first
+  // column; before the void runs, as its light grains' short time step makes it the dearest run of
+  // the quick set. The light grains rattle fast near the surface: with the fastest-row search 16
+  // rows ahead the front stays at the surface while the pulse leaves (measured, μ = 0.01); 64 rows
+  // follow it. At μ = 0.001 even 64 do not (the run stops, naming the lost front): μ = 0.01.
+  for (double e : c.zero_mass_fractions)
+    r.push_back({zero_mass_run(e), plus(plus(defect_cols, kDisorderedAnalysis),
+                                        {fmt::format("defects.mass_fraction={}", e),
+                                         fmt::format("defects.mass_ratio={}", c.zero_mass_ratio), "analysis.track_window=64"})});
+  // Figs. 1, 9: the void study. Each column pristine once and at its void fractions with placements
+  // defects.seed = 1 … seeds (the first column's pristine run is shared with Fig. 11). Dearest
+  // (tallest, widest) columns first, so that no long run starts last.
+  {
+    std::vector<std::size_t> order(c.void_columns.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return c.void_columns[a].rows * c.void_columns[a].width > c.void_columns[b].rows * c.void_columns[b].width;
+    });
+    for (std::size_t k : order) {
+      const auto& col = c.void_columns[k];
+      const auto& range = col.fit_ranges.front();
+      // The fastest-row search 64 rows ahead: with 16, one placement in eight (W = 8, ε = 12.5 %)
+      // kept the front at the surface's rattlers while the pulse left; where 16 works, 64 gives
+      // the same c(z) to the last digit (measured): ahead of the pulse the column is at rest.
+      const auto cols = plus(plus(column_2d(col.rows, range.first, range.second, c.tolerance_2d), law(2.5, 1e4, kWeakV)),
+                             plus(plus({fmt::format("column.width={}", col.width)}, kDisorderedAnalysis),
+                                  {"analysis.track_window=64"}));
+      r.push_back({void_study_run(c, k, 0, 1), cols});
+      for (double e : col.void_fractions)
+        for (int seed = 1; seed <= col.seeds; ++seed)
+          r.push_back({void_study_run(c, k, e, seed),
+                       plus(cols, {fmt::format("defects.void_fraction={}", e), fmt::format("defects.seed={}", seed)})});
+    }
   }
   // Fig. 2: kinetic energy vs depth, ε = 3.3 %, v = 0.1.
   {

@@ -14,6 +14,10 @@ std::string speed_run(int dim, double n, double v);        // Figs. 3–6
 std::string shock_run(double a, double v);                 // Fig. 7; v = 0 is the weak reference
 std::string spectra_run();                                 // Fig. 8
 std::string void_run(double eps);                          // Figs. 1, 9 (eps = 0: pristine)
+// Fig. 9's void study: column `column` of c.void_columns at void fraction eps, placement seed
+// (eps = 0: the column's pristine run, whatever the seed). The first column's seed-1 runs are void_run(eps).
+std::string void_study_run(const FigureConfig& c, std::size_t column, double eps, int seed);
+std::string zero_mass_run(double eps);                     // Fig. 9: the zero-mass-defect model of voids
 std::string ke_profile_run();                              // Fig. 2
 std::string ke_profile_pristine_run();                     // Fig. 2, the pristine column for comparison
 std::string mass_run(int dim, double fraction);            // Figs. 10, 11 (fraction 0: pristine)

@@ -45,6 +45,37 @@ void profile_in_range(const Simulation& sim, double from, double to, std::vector
     if (p.depth >= from * 0.999 && p.depth <= to * 1.001 && std::isfinite(p.c)) z.push_back(p.depth), c.push_back(p.c);
 }
 
+std::vector<plot::Series> error_bars(const std::vector<double>& x, const std::vector<double>& y,
+                                     const std::vector<double>& err, plot::Colour colour) {
+  std::vector<plot::Series> bars;
+  for (std::size_t i = 0; i < x.size() && i < y.size() && i < err.size(); ++i) {
+    if (!std::isfinite(err[i]) || !std::isfinite(y[i])) continue;
+    plot::Series b;
+    b.colour = colour;
+    b.line_width = 1.2;
+    b.x = {x[i], x[i]};
+    b.y = {y[i] - err[i], y[i] + err[i]};
+    bars.push_back(b);
+  }
+  return bars;
+}
+
+std::vector<plot::Series> split_at_gaps(const plot::Series& s, bool logy) {
+  std::vector<plot::Series> pieces;
+  plot::Series piece = s;
+  piece.x.clear(), piece.y.clear();
+  auto flush = [&] {
+    if (!piece.x.empty()) pieces.push_back(piece), piece.label.clear();
+    piece.x.clear(), piece.y.clear();
+  };
+  for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
+    if (std::isfinite(s.x[i]) && std::isfinite(s.y[i]) && (!logy || s.y[i] > 0)) piece.x.push_back(s.x[i]), piece.y.push_back(s.y[i]);
+    else flush();
+  }
+  flush();
+  return pieces;
+}
+
 void write_png(const plot::Figure& f, const std::filesystem::path& dir, const std::string& file) {
   plot::save_png(f, dir / file);
 }

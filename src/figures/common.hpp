@@ -33,6 +33,15 @@ plot::Series power_line(double A, double p, double z0, double z1, const std::str
 // Depths of sim's speed profile inside [from, to], and c there.
 void profile_in_range(const Simulation& sim, double from, double to, std::vector<double>& z, std::vector<double>& c);
 
+// Vertical error bars: one unlabelled two-point line per point, from y − err to y + err
+// (points with a non-finite error get none).
+std::vector<plot::Series> error_bars(const std::vector<double>& x, const std::vector<double>& y,
+                                     const std::vector<double>& err, plot::Colour colour);
+
+// s cut into pieces at the points a panel cannot draw (NaN, or y ≤ 0 on a log axis), so that no
+// line joins across them; the first piece keeps the label.
+std::vector<plot::Series> split_at_gaps(const plot::Series& s, bool logy);
+
 // One figure's output: its PNG and the numbers that go into figures.json.
 struct FigureResult {
   std::string key;   // "fig3"

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace gp::figures {
@@ -23,6 +24,21 @@ struct FigureConfig {
   std::vector<double> void_fractions{0.0, 0.025, 0.05, 0.075, 0.10, 0.125};
   std::vector<double> mass_fractions{0.0, 0.1, 0.3, 0.5};
   double mass_ratio = 2.0;
+  // Fig. 9, the void study: each column shape (W, H) is run at its void fractions (and once
+  // pristine: that column has no randomness) with placements defects.seed = 1 … seeds; c = A z^b
+  // is read from every run over each fit range (fits cost no runs). The first column is the
+  // paper's (W = 8, rows_defects rows, every void fraction; its seed-1 runs are void_run(ε)).
+  struct VoidColumn {
+    int width = 8, rows = 1000;
+    std::vector<double> void_fractions;  // > 0
+    int seeds = 8;
+    std::vector<std::pair<double, double>> fit_ranges;
+  };
+  std::vector<VoidColumn> void_columns;
+  // Beside the voids, the zero-mass-defect model of a void (the grain kept with its contacts,
+  // its mass nearly zero): a fraction ε of the grains of mass zero_mass_ratio · m, in the first column.
+  double zero_mass_ratio = 0.01;
+  std::vector<double> zero_mass_fractions{0.125};
   double fig2_void_fraction = 0.033, fig2_v = 0.1;
   std::vector<double> fig2_times{2, 5, 10, 15};
   // Shocks (Fig. 7): 1D, n = 3, a = 3.6e5 (Π ≈ 6e5, the value that reproduces Eq. 14).

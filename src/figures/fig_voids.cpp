@@ -1,5 +1,5 @@
-// Figs. 1, 2 and 9: columns with voids — pictures, kinetic energy vs depth,
-// and the pulse speed c(z) with its prefactor against 1 − ε.
+// Figs. 1 and 2: columns with voids — pictures, kinetic energy vs depth
+// (Fig. 9, the pulse speed with voids: fig_void_prefactor.cpp).
 #include "figures/figures.hpp"
 
 #include <algorithm>
@@ -7,7 +7,6 @@
 
 #include <fmt/format.h>
 
-#include "analysis/scaling_fits.hpp"
 #include "builder/defects.hpp"
 #include "figures/catalogue.hpp"
 #include "figures/column_picture.hpp"
@@ -16,22 +15,6 @@ namespace gp::figures {
 
 namespace {
 
-json relaxation_json(const DefectReport& d) {
-  const auto& r = d.relaxation;
-  return {{"voids", d.voids},
-          {"void_fraction", d.void_fraction},
-          {"relaxation_time", r.hold_time + r.ramp_time},
-          {"row_corrections", r.row_corrections},
-          {"net_force_after", r.force_residual},
-          {"ke_at_damping_off", r.ke_at_damping_off},
-          {"residual_ke_watch", r.ke_watch_max},
-          {"watch_time", r.watch_time},
-          {"max_bond_change", r.max_bond_change},
-          {"min_void_gap", num(r.min_void_gap < 1e299 ? r.min_void_gap : NAN)},
-          {"void_closed", r.void_closed},
-          {"reorganised", r.reorganised}};
-}
-
 double front_depth_at(const Simulation& sim, double t) {
   double best = 0, dt = INFINITY;
   for (const auto& f : sim.front_track())
@@ -39,125 +22,17 @@ double front_depth_at(const Simulation& sim, double t) {
   return best;
 }
 
-}  // namespace
-
-FigureResult figure_voids(const FigureConfig& cfg, const RunSet& runs, const std::filesystem::path& dir) {
-  FigureResult out;
-  out.key = "fig9";
-  out.file = "fig9_voids_c_vs_z_2d.png";
-  plot::Panel a, b;
-  a.vx0 = 0.08, a.vx1 = 0.56, b.vx0 = 0.66, b.vx1 = 0.97;
-  a.vy0 = b.vy0 = 0.18, a.vy1 = b.vy1 = 0.88;
-  a.logx = a.logy = true;
-  a.xlabel = "depth z (rows)";
-  a.ylabel = "pulse speed c (rows / time)";
-  a.title = "(a) c(z), lines: best fits c = A z#ub#d";
-  b.xlabel = "1 − ε";
-  b.ylabel = "A / A#d0#u  (exponent held at 1/6)";
-  b.title = "(b) prefactor";
-  a.legend_at = plot::Panel::Corner::TopLeft;
-  a.notes_at = plot::Panel::Corner::BottomRight;
-  std::vector<double> eps, A, A_err, one_minus;
-  json free_fits = json::array(), relax = json::array(), refused = json::array();
-  double A0 = NAN, A0_free = NAN;
-  int k = 0;
-  for (double e : cfg.void_fractions) {
-    const auto& name = void_run(e);
-    if (!runs.ok(name)) {
-      refused.push_back({{"eps", e}, {"error", runs.at(name).error}});
-      continue;
-    }
-    const Simulation& s = runs.sim(name);
-    const double e_actual = e > 0 ? s.defects().void_fraction : 0.0;
-    const auto& an = s.scene().analysis;
-    std::vector<double> z, c;
-    profile_in_range(s, an.fit_from, an.fit_to, z, c);
-    const auto P = prefactor_at_fixed_exponent(z, c, 1.0 / 6.0);
-    const auto fit = s.fit();
-    if (e == 0) A0 = P.A, A0_free = std::exp(fit.intercept);
-    eps.push_back(e_actual), A.push_back(P.A), A_err.push_back(P.A_err);
-    const auto colour = plot::nth_colour(k);
-    a.series.push_back(speed_points(s, fmt::format("ε = {:.2f} %", 100 * e_actual), colour, marker(k)));
-    a.series.push_back(power_line(std::exp(fit.intercept), fit.slope, fit.from, fit.to, "", colour));
-    free_fits.push_back({{"eps", e_actual}, {"slope", fit.slope}, {"slope_err", fit.slope_err}, {"A", std::exp(fit.intercept)},
-                         {"fit_range", {fit.from, fit.to}}, {"A_fixed_exponent", P.A}, {"A_fixed_exponent_err", P.A_err}});
-    if (e > 0) relax.push_back(relaxation_json(s.defects()));
-    ++k;
+// A kinetic-energy profile on the log axis, cut where a row has none (exactly at rest, or
+// below the axis): a line joining the rows on either side would draw a flat stretch of energy
+// that no row has. A row with energy between two at rest is a dot.
+void add_without_gaps(plot::Panel& p, const plot::Series& s) {
+  for (auto piece : split_at_gaps(s, p.logy)) {
+    if (piece.x.size() == 1) piece.style = plot::Style::Markers, piece.marker = "•", piece.marker_scale = 0.5;
+    p.series.push_back(piece);
   }
-  std::vector<double> rel;
-  for (std::size_t i = 0; i < A.size(); ++i) rel.push_back(A[i] / A0), one_minus.push_back(1.0 - eps[i]);
-  const LinearFit lf = linear_fit(one_minus, rel);
-  // The paper's protocol: A of the free-exponent fit c = A z^b, relative to the pristine column's.
-  std::vector<double> rel_free;
-  for (const auto& ff : free_fits) rel_free.push_back(ff["A"].get<double>() / A0_free);
-  const LinearFit lf_free = linear_fit(one_minus, rel_free);
-  {
-    plot::Series pts;
-    pts.label = "measured";
-    pts.style = plot::Style::Markers;
-    pts.colour = plot::Blue;
-    pts.x = one_minus, pts.y = rel;
-    b.series.push_back(pts);
-    plot::Series line, paper, indep;
-    line.label = fmt::format("fit: {:.3f} + {:.3f}(1 − ε), R#u2#d = {:.3f}", lf.intercept, lf.slope, lf.r2);
-    line.colour = plot::Blue;
-    paper.label = "paper: A/A#d0#u = 1 − ε";
-    paper.colour = plot::Black;
-    paper.line_style = 2;
-    indep.label = "independent calc.: 1 − 1.2ε";
-    indep.colour = plot::Vermilion;
-    indep.line_style = 3;
-    for (double x : {0.86, 1.0}) {
-      line.x.push_back(x), line.y.push_back(lf.intercept + lf.slope * x);
-      paper.x.push_back(x), paper.y.push_back(x);
-      indep.x.push_back(x), indep.y.push_back(1.0 - 1.2 * (1.0 - x));
-    }
-    b.series.push_back(line), b.series.push_back(paper), b.series.push_back(indep);
-    b.xmin = 0.86, b.xmax = 1.005, b.ymin = 0.70, b.ymax = 1.03;  // room below the data for the legend
-    b.legend_at = plot::Panel::Corner::BottomRight;  // the data run along the diagonal: keep the corners for text
-    b.notes = {fmt::format("A/A#d0#u ≈ 1 − {:.2f}ε", lf.slope)};
-    b.notes_at = plot::Panel::Corner::TopLeft;
-  }
-  a.text_scale = b.text_scale = 0.85;
-  plot::Figure f;
-  f.width = 1400, f.height = 720;
-  f.panels = {a, b};
-  f.caption = fmt::format("Fig. 9: 2D, W = 8, {} rows, n = 5/2, a = 1e4, v_impact = 0.01;\nvoids semirandom (one per block of "
-                          "1/(εW) rows, none touching, none in the top 3 rows), damped relaxation",
-                          cfg.rows_defects);
-  write_png(f, dir, out.file);
-  out.numbers = {{"file", out.file},
-                 {"void_prefactor",
-                  {{"eps", eps},
-                   {"prefactor", A},
-                   {"prefactor_err", A_err},
-                   {"prefactor_rel", rel},
-                   {"exponent_held_at", 1.0 / 6.0},
-                   {"linear_fit",
-                    {{"x", "1 - eps"},
-                     {"y", "A/A0"},
-                     {"slope", lf.slope},
-                     {"slope_err", lf.slope_err},
-                     {"intercept", lf.intercept},
-                     {"intercept_err", lf.intercept_err},
-                     {"r2", lf.r2},
-                     {"points", lf.points}}},
-                   {"paper", {{"claim", "c ∝ (1 − ε) z^(1/6), ε ≤ 12.5 %"}, {"slope", 1.0}, {"intercept", 0.0}}},
-                   {"independent", {{"claim", "A/A0 ≈ 1 − 1.2 ε (W = 8, H = 1000)"}, {"slope", 1.2}, {"intercept", -0.2}}},
-                   {"free_exponent_fits", free_fits},
-                   {"free_exponent_linear_fit",
-                    {{"x", "1 - eps"},
-                     {"y", "A/A0, A of the free-exponent fit c = A z^b (the paper's protocol)"},
-                     {"prefactor_rel", rel_free},
-                     {"slope", lf_free.slope},
-                     {"slope_err", lf_free.slope_err},
-                     {"intercept", lf_free.intercept},
-                     {"r2", lf_free.r2},
-                     {"points", lf_free.points}}},
-                   {"relaxation", relax},
-                   {"refused", refused}}}};
-  return out;
 }
+
+}  // namespace
 
 FigureResult figure_ke_profile(const FigureConfig& cfg, const RunSet& runs, const std::filesystem::path& dir) {
   FigureResult out;
@@ -182,7 +57,7 @@ FigureResult figure_ke_profile(const FigureConfig& cfg, const RunSet& runs, cons
     s.line_width = 1.5;
     for (std::size_t z = 0; z < pv[i].ke_by_depth.size(); ++z) s.x.push_back(double(z)), s.y.push_back(pv[i].ke_by_depth[z]);
     for (double x : s.y) kmax = std::max(kmax, x);
-    p.series.push_back(s);
+    add_without_gaps(p, s);
     // Where is the energy: in the pulse (within 40 rows behind to 10 ahead of the front) or behind it?
     const double front = front_depth_at(sv, pv[i].time);
     auto split = [&](const std::vector<double>& ke, double fr) {
@@ -205,10 +80,22 @@ FigureResult figure_ke_profile(const FigureConfig& cfg, const RunSet& runs, cons
       s2.line_width = 1.0;
       for (std::size_t z = 0; z < pp.ke_by_depth.size(); ++z) s2.x.push_back(double(z)), s2.y.push_back(pp.ke_by_depth[z]);
       for (double x : s2.y) kmax = std::max(kmax, x);
-      p.series.push_back(s2);
+      add_without_gaps(p, s2);
       const double fp = front_depth_at(*sp, pp.time);
       auto [pulse_p, behind_p] = split(pp.ke_by_depth, fp);
-      row["pristine"] = {{"front_depth", fp}, {"pulse_fraction", pulse_p}, {"behind_fraction", behind_p}};
+      // Behind the pulse the pristine rows move together: their kinetic energy per grain is nearly
+      // the same over hundreds of rows (a long flat stretch of the dashed line that is data, not a
+      // line drawn across rows at rest). Dots every 10 rows mark the rows, and the range is reported.
+      plot::Series dots;
+      dots.style = plot::Style::Markers, dots.colour = colour, dots.marker = "•", dots.marker_scale = 0.35;
+      double behind_lo = INFINITY, behind_hi = 0;
+      for (std::size_t z = 0; z < pp.ke_by_depth.size(); ++z) {
+        if (z % 10 == 0) dots.x.push_back(double(z)), dots.y.push_back(pp.ke_by_depth[z]);
+        if (z + 40 < fp) behind_lo = std::min(behind_lo, pp.ke_by_depth[z]), behind_hi = std::max(behind_hi, pp.ke_by_depth[z]);
+      }
+      p.series.push_back(dots);
+      row["pristine"] = {{"front_depth", fp}, {"pulse_fraction", pulse_p}, {"behind_fraction", behind_p},
+                         {"behind_ke_per_grain_range", {num(behind_hi > 0 ? behind_lo : NAN), num(behind_hi > 0 ? behind_hi : NAN)}}};
     }
     times.push_back(row);
   }
@@ -218,14 +105,19 @@ FigureResult figure_ke_profile(const FigureConfig& cfg, const RunSet& runs, cons
     p.notes = {fmt::format("t = {:.3g}: {:.0f} % of the KE in the pulse, {:.0f} % behind it",
                            times.back()["t"].get<double>(), 100 * times.back()["pulse_fraction"].get<double>(),
                            100 * times.back()["behind_fraction"].get<double>())};
-  if (!times.empty() && times.back().contains("pristine"))
-    p.notes.push_back(fmt::format("pristine: {:.0f} % in the pulse, {:.0f} % behind",
-                                  100 * times.back()["pristine"]["pulse_fraction"].get<double>(),
-                                  100 * times.back()["pristine"]["behind_fraction"].get<double>()));
+  if (!times.empty() && times.back().contains("pristine")) {
+    const auto& pr = times.back()["pristine"];
+    p.notes.push_back(fmt::format("pristine: {:.0f} % in the pulse, {:.0f} % behind", 100 * pr["pulse_fraction"].get<double>(),
+                                  100 * pr["behind_fraction"].get<double>()));
+    if (pr["behind_ke_per_grain_range"][0].is_number())
+      p.notes.push_back(fmt::format("pristine rows behind the pulse move together: {:.2g}–{:.2g} per grain",
+                                    pr["behind_ke_per_grain_range"][0].get<double>(), pr["behind_ke_per_grain_range"][1].get<double>()));
+  }
   p.notes_at = plot::Panel::Corner::TopLeft;  // above the curves, beside the legend
   plot::Figure f;
   f.panels = {p};
-  f.caption = "pulse = rows from 40 behind to 10 ahead of the tracked front; mean over the grains of each row";
+  f.caption = "pulse = rows from 40 behind to 10 ahead of the tracked front; mean over the grains of each row;\n"
+              "rows at rest (ahead of the pulse) are left out, not joined; dots mark every 10th row of the pristine column";
   write_png(f, dir, out.file);
   out.numbers = {{"file", out.file}, {"times", times}, {"void_fraction", sv.defects().void_fraction},
                  {"paper", "a large fraction of the pulse energy is converted into random motion near the surface"}};

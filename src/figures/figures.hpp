@@ -31,7 +31,7 @@ FigureResult figure_speed(int fig, int dim, double n, const FigureConfig&, const
                           const std::filesystem::path& dir);                                             // Figs. 3–6
 FigureResult figure_shock(const FigureConfig&, const RunSet&, const std::filesystem::path& dir);         // Fig. 7
 FigureResult figure_spectra(const FigureConfig&, const RunSet&, const std::filesystem::path& dir);       // Fig. 8
-FigureResult figure_voids(const FigureConfig&, const RunSet&, const std::filesystem::path& dir);         // Fig. 9
+FigureResult figure_void_prefactor(const FigureConfig&, const RunSet&, const std::filesystem::path& dir); // Fig. 9
 FigureResult figure_mass_picture(const FigureConfig&, const RunSet&, const std::filesystem::path& dir,
                                  const ColumnRenderer& renderer);                                       // Fig. 10
 FigureResult figure_mass_collapse(const FigureConfig&, const RunSet&, const std::filesystem::path& dir); // Fig. 11

@@ -35,7 +35,7 @@ int figures_command(const FiguresOptions& opt) {
       {"fig6", [&] { return figure_speed(6, 2, 6.0, cfg, runs, opt.out); }},
       {"fig7", [&] { return figure_shock(cfg, runs, opt.out); }},
       {"fig8", [&] { return figure_spectra(cfg, runs, opt.out); }},
-      {"fig9", [&] { return figure_voids(cfg, runs, opt.out); }},
+      {"fig9", [&] { return figure_void_prefactor(cfg, runs, opt.out); }},
       {"fig10", [&] { return figure_mass_picture(cfg, runs, opt.out, opt.render_columns); }},
       {"fig11", [&] { return figure_mass_collapse(cfg, runs, opt.out); }},
   };

@@ -433,16 +433,19 @@ double compaction_limit_overlap(const Scene& s) {
   return hi;
 }
 
-// Voids are placed "semirandomly", one grain removed every i rows (i ≥ 1), so
-// a W-wide column holds at most ε = 1/W; and the rows must be enough for one.
+// Voids are placed "semirandomly", one grain removed every i rows. A row holds
+// at most one void per 8 of its grains (i ≥ 1 up to W = 15, i ≥ 1/2 from W = 16):
+// no row more holed than at the study's densest case, ε = 1/8 at W = 8, so wide
+// columns reach the same ε = 12.5 %. And the rows must be enough for one void.
 void validate_void_density(const Scene& s, const Origin& o) {
   const auto& c = s.column;
   const int free_rows = c.grains - 1;  // the bottom row is fixed
   if (s.defects.void_fraction > 0) {
-    const double most = 1.0 / c.width;
+    const int per_row = std::max(1, c.width / 8);
+    const double most = double(per_row) / c.width;
     require(s.defects.void_fraction <= most, o, "defects.void_fraction",
-            fmt::format("{} is more than a {}-wide column holds: one void per row at most, ε ≤ 1/W = {:.4g}",
-                        s.defects.void_fraction, c.width, most));
+            fmt::format("{} is more than a {}-wide column holds: {} void{} per row at most (one per 8 grains), ε ≤ {:.4g}",
+                        s.defects.void_fraction, c.width, per_row, per_row > 1 ? "s" : "", most));
     require(s.defects.void_fraction * c.width * free_rows >= 1.0, o, "defects.void_fraction",
             fmt::format("{} of {} free grains is less than one void; raise it or column.grains", s.defects.void_fraction,
                         c.width * free_rows));

@@ -2,6 +2,7 @@
 add_executable(impure_tests
   test_defects.cpp
   test_void_prefactor.cpp
+  test_void_study.cpp
   test_mass_collapse.cpp
   test_shock.cpp
   test_lm_fit.cpp

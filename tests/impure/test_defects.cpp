@@ -42,6 +42,27 @@ TEST_CASE("Void sites: ε·W·(H−4) of them, one per block of rows, none touch
   CHECK(choose_void_sites(p, n, 4) != sites);
 }
 
+// A row holds one void per 8 of its grains (scene.cpp): a 16-wide column reaches ε = 12.5 % with two per row.
+TEST_CASE("Void sites in a 16-wide column at ε = 12.5 %: two in every row, none touching; a 12-wide one holds one per row") {
+  Scene s = scene_with({"column.dimension=2", "column.width=16", "column.grains=200", "run.until_depth=150",
+                        "analysis.fit_to=120", "defects.void_fraction=0.125", "defects.seed=5"});
+  ColumnModel p = build_lattice_2d(s);
+  const int n = void_count(s);
+  CHECK(n == 2 * (200 - 1 - 3));
+  auto sites = choose_void_sites(p, n, s.defects.seed);
+  REQUIRE(int(sites.size()) == n);
+  std::vector<int> per_row(200, 0);
+  for (int v : sites) per_row[v / 16]++;
+  for (int r = 1; r <= 200 - 1 - 3; ++r) CHECK(per_row[r] == 2);
+  for (std::size_t i = 0; i < sites.size(); ++i)
+    for (std::size_t j = i + 1; j < sites.size(); ++j) CHECK_FALSE(bonded(p, sites[i], sites[j]));
+  CHECK_THROWS_AS(scene_with({"column.dimension=2", "column.width=12", "column.grains=200", "run.until_depth=150",
+                              "analysis.fit_to=120", "defects.void_fraction=0.1"}),
+                  SceneError);
+  CHECK_NOTHROW(scene_with({"column.dimension=2", "column.width=12", "column.grains=200", "run.until_depth=150",
+                            "analysis.fit_to=120", "defects.void_fraction=0.0833"}));
+}
+
 TEST_CASE("Relaxed void column (ε = 12.5 %) is a metastable rest state: voids kept, net force ≤ 1e-9, residual KE negligible") {
   Scene s = scene_with({"column.dimension=2", "column.width=8", "column.grains=200", "run.until_depth=150",
                         "analysis.fit_to=120", "defects.void_fraction=0.125"});

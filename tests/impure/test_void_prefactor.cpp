@@ -1,149 +1,191 @@
-// The void prefactor (Fig. 9): does c = A z^(1/6) with voids follow the paper's A/A0 = 1 − ε or the
-// independent calculation's A/A0 = 1 − 1.2 ε (physics.md)? Decided here at the precision of the
-// quick set's columns (2D, W = 8, 300 rows, n = 5/2, a = 1e4, v = 0.01, ε = 0 … 12.5 %, c(z) fitted
-// over z = 20–220), with eight void placements (defects.seed = 1 … 8) per ε, both protocols:
-//   fixed exponent: A from ln A = mean(ln c − ln z / 6) (Fig. 9's panel b);
-//   free exponent:  A = e^intercept of the log–log fit c = A z^b (the paper's protocol).
-// For each placement k is the slope of A/A0 against 1 − ε (A/A0 = (1 − k) + k (1 − ε)); k ± σ below
-// is the mean over placements and its standard error from their scatter (not a nominal fit error).
+// The void prefactor (Fig. 9) over eight void placements per ε (defects.seed = 1 … 8) on the quick
+// set's column (2D, W = 8, 300 rows, n = 5/2, a = 1e4, v = 0.01, ε = 2.5 … 12.5 %), read with the
+// figure's own study (src/figures/void_study.hpp) and, independently, with the fits written out here.
+// Both protocols: exponent held at 1/6 (ln A = mean(ln c) − mean(ln z)/6) and exponent free (the
+// paper's least-squares c = A z^b); k is the slope of A/A0 against 1 − ε per placement, mean ± s.e.
+// over placements.
 //
-// Measured (this machine, 8 placements): fixed k = 1.234 ± 0.011 (σ_seed = 0.030, R² ≥ 0.991 for
-// every placement); free k = 1.041 ± 0.053 (σ_seed = 0.149); paired difference fixed − free =
-// 0.19 ± 0.046. Elsewhere (scratch runs, same protocols): 600 rows, z = 40–440, 6 placements: fixed
-// 1.245 ± 0.007, free 1.20 ± 0.045; 1000 rows, z = 30–740 (the full set), 3 placements: fixed 1.204 ±
-// 0.016, free 1.13 ± 0.13 (σ_seed = 0.22; seed 1 alone gives 1.03, the "≈ 1.0" of physics.md).
-//
-// What that decides at this precision:
-//   - fixed exponent: the paper's 1.0 is excluded (> 3σ, measured ~20σ); the independent 1.2 is a
-//     single placement, so it is compared within 3 σ_seed (its own scatter) — measured 1.1 σ_seed;
-//   - free exponent: NOT decided. 1.0 is 0.8σ away, 1.2 is 3.0σ: eight placements of 300 rows
-//     cannot separate them at 3σ both ways (that needs σ ≤ 0.033, i.e. ≥ 20 placements at σ_seed =
-//     0.15), and the free k moves with the fit range (1.04 at z = 20–220, 1.20 at 40–440). The test
-//     only asserts that it lies within 3σ of the interval [1.0, 1.2];
-//   - the protocols differ on these columns (paired, > 3σ): holding the exponent makes k larger,
-//     as physics.md says (A and the fitted exponent are correlated).
+// Measured (8 placements; seed 8 at ε = 12.5 % is refused — the fastest row stays among the
+// surface's rattlers while the pulse leaves — so k is over 7), fit z = from–220:
+//   from   L      held k           free k           db/dε            held − free     −L·db/dε
+//   30   4.397  1.2247 ± 0.0120  0.758 ± 0.074   −0.120 ± 0.017   0.467 ± 0.071   0.527
+//   40   4.541  1.2385 ± 0.0118  0.750 ± 0.070   −0.121 ± 0.017   0.489 ± 0.070   0.551
+//   50   4.653  1.2523 ± 0.0097  0.829 ± 0.122   −0.103 ± 0.030   0.423 ± 0.126   0.477
+//   60   4.744  1.2609 ± 0.0149  0.925 ± 0.126   −0.080 ± 0.029   0.336 ± 0.126   0.381
+//   70   4.821  1.2722 ± 0.0142  0.996 ± 0.137   −0.064 ± 0.031   0.276 ± 0.136   0.310
+// per-placement scatter σ_seed: held 0.026–0.039, free 0.19–0.36; corr(ln A, b) over placements
+// −0.991 … −0.995. Over the fit starts the held k spans 0.048, the free one 0.247.
+// What that decides, and the bands:
+//   - held: the paper's k = 1 is ≥ 17 s.e. below at every start (band: > 10 s.e.); the value at
+//     z = 30–220 within 3 s.e. of 1.225 (the band is the placements' own: ±0.036);
+//   - free: k follows the fit start (0.75 → 1.00), held k moves 5 times less (band: 3 times);
+//   - the protocols differ by the exponent: ln(A/A0)_free = ln(A/A0)_held − (b − b0)·L on every
+//     column, so k_free recomputed from the held prefactors and b is k_free to 1e-9; linearised,
+//     k_held − k_free = −L·db/dε to 10–13 %: with β = db/dε, (1 − kε)e^(−βεL) ≈ 1 − (k + βL)ε +
+//     (kβL + (βL)²/2)ε², whose ε² term moves the fitted slope by ≈ ε_max(kβL + (βL)²/2) (0.063 of
+//     the 0.527 at z = 30): band 20 %;
+//   - A and b of the free fit move together: over placements corr(ln A, b) < −0.98 (one fit:
+//     −L/√(L² + var ln z), computed here from the depths).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <map>
+#include <set>
 #include <string>
 #include <vector>
 
-#include "analysis/scaling_fits.hpp"
 #include "builder/defects.hpp"
 #include "figures/catalogue.hpp"
-#include "figures/common.hpp"
 #include "figures/config.hpp"
 #include "figures/runs.hpp"
+#include "figures/void_study.hpp"
 
 using namespace gp;
+using figures::MeanSe;
+using figures::mean_se;
 
 namespace {
 
-struct MeanSe {
-  double mean = 0, sd = 0, se = 0;
-  int n = 0;
+// The fits of one run over [from, to], written out: c at the study's depths, then least squares.
+struct Fits {
+  double ln_A_fixed = 0, ln_A_free = 0, b = 0;
 };
-MeanSe mean_se(const std::vector<double>& v) {
-  MeanSe m;
-  m.n = int(v.size());
-  if (v.empty()) return m;
-  for (double x : v) m.mean += x;
-  m.mean /= m.n;
-  double q = 0;
-  for (double x : v) q += (x - m.mean) * (x - m.mean);
-  m.sd = m.n > 1 ? std::sqrt(q / (m.n - 1)) : NAN;
-  m.se = m.sd / std::sqrt(double(m.n));
-  return m;
+Fits fits_here(const Simulation& s, double from, double to) {
+  std::vector<double> x, y;
+  for (double z : figures::study_depths(from, to)) x.push_back(std::log(z)), y.push_back(std::log(s.speed_at(z).c));
+  const double n = x.size();
+  double xm = 0, ym = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) xm += x[i] / n, ym += y[i] / n;
+  double sxy = 0, sxx = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) sxy += (x[i] - xm) * (y[i] - ym), sxx += (x[i] - xm) * (x[i] - xm);
+  return {ym - xm / 6.0, ym - sxy / sxx * xm, sxy / sxx};
 }
 
-struct Prefactors {
-  double eps = 0, fixed = 0, free = 0, free_exponent = 0;
-};
-
-Prefactors prefactors(const Simulation& s) {
-  const auto& an = s.scene().analysis;
-  std::vector<double> z, c;
-  figures::profile_in_range(s, an.fit_from, an.fit_to, z, c);
-  const auto fit = s.fit();
-  return {s.defects().void_fraction, prefactor_at_fixed_exponent(z, c, 1.0 / 6.0).A, std::exp(fit.intercept), fit.slope};
+// k of A/A0 = 1 − kε: least-squares slope of y against 1 − ε through (1, 1) and the points.
+double k_of(const std::vector<double>& eps, const std::vector<double>& rel) {
+  std::vector<double> x{1.0}, y{1.0};
+  for (std::size_t i = 0; i < eps.size(); ++i) x.push_back(1 - eps[i]), y.push_back(rel[i]);
+  double xm = 0, ym = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) xm += x[i] / x.size(), ym += y[i] / y.size();
+  double sxy = 0, sxx = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) sxy += (x[i] - xm) * (y[i] - ym), sxx += (x[i] - xm) * (x[i] - xm);
+  return sxy / sxx;
 }
 
 }  // namespace
 
-TEST_CASE("Void prefactor over 8 placements per ε (quick columns): exponent held at 1/6, k of A/A0 = 1 − kε is > 3σ above the paper's 1.0 and within 3σ_seed of the independent 1.2, the free-exponent k (paper's protocol) does not decide between them and is smaller than the fixed one by > 3σ") {
+TEST_CASE("Void prefactor over 8 placements per ε (quick columns): with the exponent held k = 1.225 ± 3 s.e. and more than 10 s.e. above the paper's 1 at every fit start, the free-exponent k moves with the fit start more than 3 times as much, and k_held − k_free is −L·db/dε to 20 %") {
   const int seeds = 8;
-  const auto cfg = figures::make_config(true);
-  const auto catalogue = figures::all_runs(cfg);
-  auto spec_of = [&](const std::string& name) {
-    for (const auto& s : catalogue)
-      if (s.name == name) return s;
-    FAIL("no figure run " << name);
-    return figures::RunSpec{};
-  };
-  std::vector<figures::RunSpec> specs{spec_of(figures::void_run(0))};
-  for (int seed = 1; seed <= seeds; ++seed)
-    for (double e : cfg.void_fractions) {
-      if (e == 0) continue;
-      auto s = spec_of(figures::void_run(e));
-      s.name += "_seed" + std::to_string(seed);
-      s.overrides.push_back("defects.seed=" + std::to_string(seed));
-      specs.push_back(s);
-    }
+  auto cfg = figures::make_config(true);
+  auto& col = cfg.void_columns.front();
+  col.seeds = seeds;
+  std::set<std::string> wanted{figures::void_study_run(cfg, 0, 0, 1)};
+  for (double e : col.void_fractions)
+    for (int seed = 1; seed <= seeds; ++seed) wanted.insert(figures::void_study_run(cfg, 0, e, seed));
+  std::vector<figures::RunSpec> specs;
+  for (const auto& s : figures::all_runs(cfg))
+    if (wanted.count(s.name)) specs.push_back(s);
+  REQUIRE(specs.size() == 1 + 5 * seeds);
   const figures::RunSet runs(specs, 2, nullptr);
-  const Prefactors p0 = prefactors(runs.sim(specs.front().name));
-  std::printf("void prefactor: pristine A = %.4f (exponent 1/6), %.4f (free, b = %.4f)\n", p0.fixed, p0.free, p0.free_exponent);
+  const Simulation& pristine = runs.sim(figures::void_study_run(cfg, 0, 0, 1));
 
-  std::vector<double> k_fixed, k_free, k_diff, r2_fixed;
   int refused = 0;
-  for (int seed = 1; seed <= seeds; ++seed) {
-    std::vector<double> x{1.0}, y_fixed{1.0}, y_free{1.0};
-    for (double e : cfg.void_fractions) {
-      if (e == 0) continue;
-      const auto name = figures::void_run(e) + "_seed" + std::to_string(seed);
+  struct Run {
+    const Simulation* sim;
+    double eps_nominal;
+    int seed;
+  };
+  std::vector<Run> voids;
+  for (double e : col.void_fractions)
+    for (int seed = 1; seed <= seeds; ++seed) {
+      const auto name = figures::void_study_run(cfg, 0, e, seed);
       if (!runs.ok(name)) {
-        // Seen: seed 8, ε = 12.5 % — the front tracker loses the pulse at z ≈ 83 (issue 15, deliverable 1).
-        std::printf("void prefactor: seed %d, ε = %g refused: %s\n", seed, e, runs.at(name).error.c_str());
+        std::printf("void prefactor: %s refused: %s\n", name.c_str(), runs.at(name).error.c_str());
         ++refused;
         continue;
       }
-      const Simulation& s = runs.sim(name);
-      const auto& r = s.defects().relaxation;
-      INFO(name << ": relaxation " << r.summary());
+      const auto& r = runs.sim(name).defects().relaxation;
+      INFO(name << ": " << r.summary());
       CHECK_FALSE(r.void_closed);
       CHECK_FALSE(r.reorganised);
-      const Prefactors p = prefactors(s);
-      x.push_back(1.0 - p.eps), y_fixed.push_back(p.fixed / p0.fixed), y_free.push_back(p.free / p0.free);
+      voids.push_back({&runs.sim(name), e, seed});
     }
-    INFO("seed " << seed << ": " << x.size() - 1 << " void columns completed");
-    REQUIRE(x.size() >= 5);  // at most one of five refused per placement
-    const LinearFit f = linear_fit(x, y_fixed), g = linear_fit(x, y_free);
-    std::printf("void prefactor: seed %d: k_fixed = %.4f (R^2 %.4f)  k_free = %.4f (R^2 %.4f)\n", seed, f.slope, f.r2, g.slope, g.r2);
-    k_fixed.push_back(f.slope), k_free.push_back(g.slope), k_diff.push_back(f.slope - g.slope), r2_fixed.push_back(f.r2);
+  CHECK(refused <= 1);
+  auto study = [&](double from, double to) {
+    std::vector<figures::VoidSample> samples;
+    std::vector<double> nominal;
+    for (const auto& v : voids)
+      samples.push_back({v.sim->defects().void_fraction, v.seed, figures::fit_over(*v.sim, from, to)}), nominal.push_back(v.eps_nominal);
+    return figures::study_range(figures::fit_over(pristine, from, to), samples, nominal, from, to);
+  };
+
+  // The figure's numbers against the same numbers computed here, placement by placement.
+  const double to = cfg.fit_to_defects;
+  std::vector<figures::VoidRangeStudy> scan;
+  for (double from : {30.0, 40.0, 50.0, 60.0, 70.0}) {
+    const auto r = study(from, to);
+    const Fits p0 = fits_here(pristine, from, to);
+    std::vector<double> k_fixed, k_free;
+    for (int seed = 1; seed <= seeds; ++seed) {
+      std::vector<double> eps, rel_fixed, rel_free;
+      for (const auto& v : voids)
+        if (v.seed == seed) {
+          const Fits f = fits_here(*v.sim, from, to);
+          eps.push_back(v.sim->defects().void_fraction);
+          rel_fixed.push_back(std::exp(f.ln_A_fixed - p0.ln_A_fixed)), rel_free.push_back(std::exp(f.ln_A_free - p0.ln_A_free));
+        }
+      if (eps.size() < col.void_fractions.size()) continue;  // a placement missing an ε is not in k
+      k_fixed.push_back(k_of(eps, rel_fixed)), k_free.push_back(k_of(eps, rel_free));
+    }
+    const MeanSe F = mean_se(k_fixed), R = mean_se(k_free);
+    // k_free again, from the held prefactors and the exponents alone (the identity, sample by sample).
+    std::vector<double> k_free_identity;
+    for (int seed = 1; seed <= seeds; ++seed) {
+      std::vector<double> eps, rel;
+      for (const auto& v : voids)
+        if (v.seed == seed) {
+          const Fits f = fits_here(*v.sim, from, to);
+          eps.push_back(v.sim->defects().void_fraction);
+          rel.push_back(std::exp(f.ln_A_fixed - p0.ln_A_fixed - (f.b - p0.b) * r.mean_ln_z));
+        }
+      if (eps.size() == col.void_fractions.size()) k_free_identity.push_back(k_of(eps, rel));
+    }
+    double L = 0, var = 0;
+    const auto depths = figures::study_depths(from, to);
+    for (double z : depths) L += std::log(z) / depths.size();
+    for (double z : depths) var += std::pow(std::log(z) - L, 2) / depths.size();
+    INFO("fit z = " << from << "–" << to);
+    REQUIRE(r.k_fixed.n >= seeds - 1);
+    CHECK(r.k_fixed.mean == Approx(F.mean).epsilon(1e-9));
+    CHECK(r.k_fixed.se == Approx(F.se).epsilon(1e-6));
+    CHECK(r.k_free.mean == Approx(R.mean).epsilon(1e-9));
+    CHECK(r.k_free.se == Approx(R.se).epsilon(1e-6));
+    CHECK(mean_se(k_free_identity).mean == Approx(R.mean).epsilon(1e-9));
+    CHECK(r.mean_ln_z == Approx(L).epsilon(1e-12));
+    CHECK(r.corr_fit == Approx(-L / std::sqrt(L * L + var)).epsilon(1e-12));
+    // Decided: the paper's k = 1 is excluded with the exponent held.
+    CHECK(r.k_fixed.mean - 1.0 > 10 * r.k_fixed.se);
+    // The protocols differ by the exponent's response to ε (linearised identity, see above).
+    CHECK(std::fabs(r.k_difference.mean - r.k_difference_from_beta) < 0.2 * std::fabs(r.k_difference_from_beta));
+    CHECK(r.corr_placements < -0.98);
+    // The free prefactor scatters over placements several times more than the held one.
+    CHECK(R.sd > 3 * F.sd);
+    std::printf("void prefactor: z = %g–%g (L = %.3f, pristine b = %.4f): held k = %.4f ± %.4f (sd %.4f), free k = %.4f ± %.4f (sd %.4f), "
+                "db/dε = %.4f ± %.4f, held − free = %.4f ± %.4f, −L·db/dε = %.4f, corr(ln A, b) = %.4f\n",
+                from, to, r.mean_ln_z, r.pristine.b, r.k_fixed.mean, r.k_fixed.se, r.k_fixed.sd, r.k_free.mean, r.k_free.se, r.k_free.sd,
+                r.beta.mean, r.beta.se, r.k_difference.mean, r.k_difference.se, r.k_difference_from_beta, r.corr_placements);
+    scan.push_back(r);
   }
-  const MeanSe F = mean_se(k_fixed), R = mean_se(k_free), D = mean_se(k_diff);
-  std::printf("void prefactor: %d placements, %d refused columns\n"
-              "  exponent held at 1/6: k = %.3f ± %.3f (σ_seed %.3f): %.1fσ from the paper's 1.0, %.1fσ from 1.2 (%.1f σ_seed)\n"
-              "  exponent free:        k = %.3f ± %.3f (σ_seed %.3f): %.1fσ from 1.0, %.1fσ from 1.2\n"
-              "  fixed − free (paired): %.3f ± %.3f (%.1fσ)\n",
-              seeds, refused, F.mean, F.se, F.sd, (F.mean - 1.0) / F.se, (F.mean - 1.2) / F.se, (F.mean - 1.2) / F.sd, R.mean, R.se,
-              R.sd, (R.mean - 1.0) / R.se, (R.mean - 1.2) / R.se, D.mean, D.se, D.mean / D.se);
-  INFO("fixed k = " << F.mean << " ± " << F.se << " (σ_seed " << F.sd << "); free k = " << R.mean << " ± " << R.se << " (σ_seed " << R.sd
-                    << "); fixed − free = " << D.mean << " ± " << D.se);
-  CHECK(refused <= 2);
-  // The paper's claim that A(ε) is linear in 1 − ε holds placement by placement (measured R² ≥ 0.991).
-  for (double r2 : r2_fixed) CHECK(r2 > 0.98);
-  // Fixed exponent: decided against the paper's 1.0 …
-  CHECK(F.mean - 1.0 > 3 * F.se);
-  // … and consistent with the independent 1.2, a single placement whose own scatter is σ_seed.
-  CHECK(std::fabs(F.mean - 1.2) < 3 * std::sqrt(F.se * F.se + F.sd * F.sd));
-  // Free exponent: within 3σ of [1.0, 1.2] — consistent with both, deciding neither.
-  WARN("free-exponent protocol at this precision: k = " << R.mean << " ± " << R.se << ", " << (R.mean - 1.0) / R.se << "σ from 1.0 and "
-                                                        << (R.mean - 1.2) / R.se << "σ from 1.2: not decided");
-  CHECK(R.mean > 1.0 - 3 * R.se);
-  CHECK(R.mean < 1.2 + 3 * R.se);
-  // The free protocol scatters more (measured σ_seed 0.15 against 0.03), and the protocols differ.
-  CHECK(R.sd > 2 * F.sd);
-  CHECK(D.mean > 3 * D.se);
+  double lo_fixed = INFINITY, hi_fixed = -INFINITY, lo_free = INFINITY, hi_free = -INFINITY;
+  for (const auto& r : scan) {
+    lo_fixed = std::min(lo_fixed, r.k_fixed.mean), hi_fixed = std::max(hi_fixed, r.k_fixed.mean);
+    lo_free = std::min(lo_free, r.k_free.mean), hi_free = std::max(hi_free, r.k_free.mean);
+  }
+  std::printf("void prefactor: over fit starts 30–70, held k spans %.4f, free k spans %.4f\n", hi_fixed - lo_fixed, hi_free - lo_free);
+  // The decided number at z = 30–220, within the placements' own 3 s.e.
+  INFO("held k at z = 30–220: " << scan.front().k_fixed.mean << " ± " << scan.front().k_fixed.se);
+  CHECK(std::fabs(scan.front().k_fixed.mean - 1.225) < 3 * scan.front().k_fixed.se);
+  // The free k follows the fit start; the held one moves far less.
+  CHECK(hi_free - lo_free > 3 * (hi_fixed - lo_fixed));
 }

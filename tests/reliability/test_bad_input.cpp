@@ -113,9 +113,10 @@ TEST_CASE("Impossible combinations are refused naming the key and the reason") {
     CHECK_THAT(r.err, Contains("column.width") && Contains("≥ 3"));
   }
   SECTION("a void fraction above what the column holds") {
-    auto r = refuse(d, with_sets({}, {"column.dimension=2", "column.width=16", "column.grains=300", "run.until_depth=250",
+    // A 12-wide column holds one void per row (one per 8 grains of a row): ε ≤ 1/12.
+    auto r = refuse(d, with_sets({}, {"column.dimension=2", "column.width=12", "column.grains=300", "run.until_depth=250",
                                      "analysis.fit_from=20", "analysis.fit_to=200", "defects.void_fraction=0.1"}));
-    CHECK_THAT(r.err, Contains("defects.void_fraction") && Contains("16-wide column") && Contains("1/W = 0.0625"));
+    CHECK_THAT(r.err, Contains("defects.void_fraction") && Contains("12-wide column") && Contains("ε ≤ 0.08333"));
   }
   SECTION("voids placed more sparsely than the column is tall") {
     auto r = refuse(d, with_sets({}, {"column.dimension=2", "column.width=8", "column.grains=300", "run.until_depth=250",
