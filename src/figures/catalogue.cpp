@@ -110,11 +110,12 @@ std::vector<RunSpec> all_runs(const FigureConfig& c) {
     });
     for (std::size_t k : order) {
       const auto& col = c.void_columns[k];
-      const auto& range = col.fit_ranges.front();
       // The fastest-row search 64 rows ahead: with 16, one placement in eight (W = 8, ε = 12.5 %)
       // kept the front at the surface's rattlers while the pulse left; where 16 works, 64 gives
       // the same c(z) to the last digit (measured): ahead of the pulse the column is at rest.
-      const auto cols = plus(plus(column_2d(col.rows, range.first, range.second, c.tolerance_2d), law(2.5, 1e4, kWeakV)),
+      // The scene's own fit range is the defect columns' (Fig. 11 reads the first column's pristine
+      // run through it); the study fits its ranges itself.
+      const auto cols = plus(plus(column_2d(col.rows, c.fit_from_defects, c.fit_to_defects, c.tolerance_2d), law(2.5, 1e4, kWeakV)),
                              plus(plus({fmt::format("column.width={}", col.width)}, kDisorderedAnalysis),
                                   {"analysis.track_window=64"}));
       r.push_back({void_study_run(c, k, 0, 1), cols});

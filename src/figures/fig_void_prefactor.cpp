@@ -138,6 +138,7 @@ json sideways_json(const ColumnRuns& cr) {
 }
 
 std::string column_label(const VoidColumn& col) { return fmt::format("W = {}, H = {}", col.width, col.rows); }
+std::string short_label(const VoidColumn& col) { return fmt::format("W {}, H {}", col.width, col.rows); }
 
 // Distance of a measured k from a claimed one, in standard errors.
 double sigmas(const MeanSe& k, double claim) { return (k.mean - claim) / k.se; }
@@ -377,7 +378,7 @@ FigureResult figure_void_prefactor(const FigureConfig& cfg, const RunSet& runs, 
   a.ylabel = "c (rows per time unit)";
   a.title = fmt::format("(a) c(z), {}: mean of {} placements ± s.e.", column_label(col0), col0.seeds);
   a.legend_at = plot::Panel::Corner::BottomRight;
-  a.notes_at = plot::Panel::Corner::BottomLeft;
+  a.notes_at = plot::Panel::Corner::TopLeft;  // c rises to the right: the top left is free
   {
     plot::Series c0;
     c0.label = "c#d0#u(z): long-wave, pristine";
@@ -465,7 +466,7 @@ FigureResult figure_void_prefactor(const FigureConfig& cfg, const RunSet& runs, 
       const Profile p = speeds_over_placements(cr, e, profile_depths(cr)).ratio;
       const auto colour = plot::nth_colour(i);
       plot::Series pts;
-      pts.label = fmt::format("voids ε = {:g} %, {}", 100 * e, column_label(*cr.col));
+      pts.label = fmt::format("voids {:g} %, {}", 100 * e, short_label(*cr.col));
       pts.style = plot::Style::LineMarkers, pts.colour = colour, pts.marker = marker(i), pts.line_width = 1.0, pts.marker_scale = 0.5;
       pts.x = p.z, pts.y = p.mean;
       c.series.push_back(pts);
@@ -477,7 +478,7 @@ FigureResult figure_void_prefactor(const FigureConfig& cfg, const RunSet& runs, 
     for (std::size_t k = 1; k < columns.size(); ++k) add(columns[k], columns[k].col->void_fractions.back());
     for (const auto& [e, ratio] : zero_ratio) {
       plot::Series pts;
-      pts.label = fmt::format("zero-mass defects: {:g} % of mass {:g}, {}", 100 * e, cfg.zero_mass_ratio, column_label(col0));
+      pts.label = fmt::format("zero-mass {:g} % (m = {:g}), {}", 100 * e, cfg.zero_mass_ratio, short_label(col0));
       pts.style = plot::Style::LineMarkers, pts.colour = plot::Black, pts.marker = "◆", pts.line_width = 1.0, pts.marker_scale = 0.5;
       pts.x = z_base, pts.y = ratio;
       c.series.push_back(pts);
@@ -504,7 +505,7 @@ FigureResult figure_void_prefactor(const FigureConfig& cfg, const RunSet& runs, 
     double zlo = INFINITY, zhi = 0;
     for (int fixed = 1; fixed >= 0; --fixed) {
       plot::Series line;
-      line.label = fmt::format("{}, {}, fit from z = {:g} … {:g}", fixed ? "held" : "free", column_label(col0), scan.front().from,
+      line.label = fmt::format("{}, {}, fits from z = {:g} … {:g}", fixed ? "held" : "free", short_label(col0), scan.front().from,
                                scan.back().from);
       line.style = plot::Style::LineMarkers, line.colour = fixed ? plot::Blue : plot::Vermilion, line.marker = "●", line.marker_scale = 0.5;
       std::vector<double> err;
@@ -519,7 +520,7 @@ FigureResult figure_void_prefactor(const FigureConfig& cfg, const RunSet& runs, 
     for (std::size_t k = 1; k < columns.size(); ++k)
       for (int fixed = 1; fixed >= 0; --fixed) {
         plot::Series pts;
-        pts.label = fmt::format("{}, {}", fixed ? "held" : "free", column_label(*columns[k].col));
+        pts.label = fmt::format("{}, {}", fixed ? "held" : "free", short_label(*columns[k].col));
         pts.style = plot::Style::Markers, pts.colour = fixed ? plot::Blue : plot::Vermilion, pts.marker = marker(int(k) + 4);
         std::vector<double> err;
         for (const auto& v : studies[k]) {
@@ -534,7 +535,7 @@ FigureResult figure_void_prefactor(const FigureConfig& cfg, const RunSet& runs, 
     for (auto [k, style] : {std::pair{kPaperK, 2}, std::pair{kIndependentK, 3}}) {
       plot::Series line;
       line.line_style = style, line.colour = style == 2 ? plot::Black : plot::Grey, line.line_width = 1.2;
-      line.x = {0.8 * zlo, 1.25 * zhi}, line.y = {k, k};
+      line.x = {0.85 * zlo, 1.18 * zhi}, line.y = {k, k};  // short of the frame: it is no box edge
       d.series.push_back(line);
     }
     d.xmin = 0.8 * zlo, d.xmax = 1.25 * zhi;

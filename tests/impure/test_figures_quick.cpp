@@ -18,6 +18,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -274,12 +275,20 @@ std::vector<PanelExpect> expected_plot(int fig) {
         p.push_back({n, c, 150, 0.15, 0});
       return {p, p};
     }
-    case 9: {  // measured (a): 1045–3598 px per ε, spans 0.79–0.83; (b): Blue 1054 span 0.86, Vermilion (1 − 1.2ε) 340
+    case 9: {  // panels in the checker's order, left column first: (a), (c), (b), (d)
+      // measured (a): 880–2648 px per ε (fit lines, markers, error bars), spans 0.76–0.81, rising;
+      // (c): 934–2031 px, spans 0.44–0.48 (the legend's box is left out); (b): Blue 1375 (rising),
+      // Vermilion 1766, spans ≥ 0.9; (d): Blue 574, Vermilion 798, spans 0.51.
       PanelExpect a;
-      for (auto [n, c] : {std::pair{"ε = 0 (Blue)", C::Blue}, {"ε = 2.5 % (Vermilion)", C::Vermilion}, {"ε = 5 % (Green)", C::Green},
-                          {"ε = 7.5 % (Orange)", C::Orange}, {"ε = 10 % (Purple)", C::Purple}, {"ε = 12.5 % (SkyBlue)", C::SkyBlue}})
-        a.push_back({n, c, 300, 0.5, +1});
-      return {a, {{"A/A0 points and fit (Blue)", C::Blue, 350, 0.5, +1}, {"1 − 1.2ε (Vermilion)", C::Vermilion, 100, 0.3, 0}}};
+      for (auto [n, c, px] : {std::tuple{"ε = 0 (Blue)", C::Blue, 450}, {"ε = 2.5 % (Vermilion)", C::Vermilion, 800},
+                              {"ε = 5 % (Green)", C::Green, 500}, {"ε = 7.5 % (Orange)", C::Orange, 450},
+                              {"ε = 10 % (Purple)", C::Purple, 500}, {"ε = 12.5 % (SkyBlue)", C::SkyBlue, 280}})
+        a.push_back({n, c, px, 0.5, +1});
+      const PanelExpect c = {{"voids 2.5 % (Blue)", C::Blue, 500, 0.3, 0}, {"voids 12.5 % (Vermilion)", C::Vermilion, 600, 0.3, 0},
+                             {"voids W = 16 (Green)", C::Green, 300, 0.3, 0}};
+      const PanelExpect b = {{"held (Blue)", C::Blue, 450, 0.6, +1}, {"free (Vermilion)", C::Vermilion, 550, 0.6, 0}};
+      const PanelExpect d = {{"held (Blue)", C::Blue, 180, 0.33, 0}, {"free (Vermilion)", C::Vermilion, 250, 0.33, 0}};
+      return {a, c, b, d};
     }
     case 11: {  // measured: 1139–3769 px per fraction, spans 0.39–0.78
       PanelExpect p = {{"f = 0 (Blue)", C::Blue, 350, 0.25, +1}, {"f = 0.25 (Vermilion)", C::Vermilion, 350, 0.25, +1},
@@ -402,36 +411,74 @@ TEST_CASE("figures --quick: 1D weak-pulse c(z) at z = 100, 300, 1000 is the long
   }
 }
 
-// One placement per ε (seed 1), exponent held at 1/6, fit z = 20–220 of 300 rows. Measured: A/A0 =
-// −0.259 + 1.265 (1 − ε), R² = 0.9933, i.e. k = 1.265. Over eight placements (test_void_prefactor,
-// same columns, seeds 1–8) k = 1.234 with a scatter σ_seed = 0.030 per placement and R² ≥ 0.991, so
-// a single placement decides between the paper's 1.0 and the independent 1.2: both bands are
-// 3 σ_seed = 0.09 wide, and 1.0 lies 6.7 σ_seed below 1.2. The free-exponent protocol (the paper's,
-// written as free_exponent_linear_fit) scatters by σ_seed = 0.15 per placement: one placement cannot
-// decide it, and it is not asserted here (test_void_prefactor does, over eight placements).
-// Relaxation: residual kinetic energy 1e-18 … 3e-17 over 40 relaxed columns, against a pulse energy
-// of 5e-5: the band 1e-15 keeps a factor 30 for the worst column.
-TEST_CASE("figures --quick, Fig. 9 (one placement per ε): A/A0 is linear in 1 − ε (R² > 0.98) and A/A0 = 1 − kε with the exponent held at 1/6 has k within 3σ_seed of 1.2 and more than 3σ_seed above the paper's 1.0") {
+// Fig. 9 on the quick set: W = 8, 300 rows, ε = 2.5 … 12.5 %, two placements (seeds 1, 2), fits over
+// z = 30–220 and 60–220; one 16-wide placement at 10 %; the zero-mass-defect model (12.5 % of the
+// grains at mass 0.01). Bands from test_void_prefactor's eight placements of the same column
+// (σ_seed of the held k 0.032 at z = 30–220, mean 1.225): two placements give 1.225 ± 3·0.032/√2
+// = ±0.068 (measured 1.254), and the paper's k = 1 lies below that by more than 3·0.032/√2. The
+// free k scatters by σ_seed 0.19–0.36 per placement: two cannot place it, only its range-dependence
+// is asserted (over 8 placements, in test_void_prefactor). The zero-mass model: Eq. (18) gives
+// c/c_pristine = m̄^(−1/3) = 1.045 (m̄ = 0.87625, computed here); measured A/A0 1.037 (z = 30–220),
+// 1.042 (60–220), full set 1.043: band 2 %, and above 1 by more than 3 % — voids at the same ε give
+// 0.85. Sideways kinetic energy behind the pulse at the end: 21–25 % of the kick with voids (every ε,
+// quick and full), exactly 0 in the pristine column (its rows move as a whole): band > 10 %, == 0.
+// Relaxation: residual kinetic energy ≤ 2e-17 over the quick set's void columns against a pulse
+// energy of 4e-4: band 1e-15.
+TEST_CASE("figures --quick, Fig. 9: with the exponent held k = 1.225 ± 0.068 over two placements and above the paper's 1, zero-mass defects speed the pulse up by m̄^(−1/3) ± 2 % where voids slow it, voids send more than 10 % of the kick sideways, and figures.json names the supported protocol") {
   const json& j = figures_json();
   const auto& vp = j["void_prefactor"];
-  REQUIRE(vp["eps"].size() == 6);
-  const double k = get(vp["linear_fit"], "slope"), r2 = get(vp["linear_fit"], "r2");
-  const double sigma_seed = 0.030;
-  INFO("A/A0 = " << vp["linear_fit"]["intercept"] << " + " << k << " (1 − ε), R² = " << r2 << "; free exponent: k = "
-                 << vp["free_exponent_linear_fit"]["slope"] << " (not decided by one placement)");
-  CHECK(r2 > 0.98);
-  CHECK(std::fabs(k - 1.2) < 3 * sigma_seed);
-  CHECK(k - 1.0 > 3 * sigma_seed);
-  CHECK(std::isfinite(get(vp["free_exponent_linear_fit"], "slope")));
-  // The actual void fractions (measured 0.0247 … 0.1237: whole voids per block of rows) meet the nominal ones to 0.002.
-  const std::vector<double> nominal{0.0, 0.025, 0.05, 0.075, 0.10, 0.125};
-  for (std::size_t i = 0; i < nominal.size(); ++i) CHECK(std::fabs(vp["eps"][i].get<double>() - nominal[i]) < 0.002);
-  REQUIRE(vp["relaxation"].size() == 5);
-  for (const auto& r : vp["relaxation"]) {
-    INFO("ε = " << r["void_fraction"] << ": residual KE " << r["residual_ke_watch"]);
-    CHECK_FALSE(r["void_closed"].get<bool>());
-    CHECK_FALSE(r["reorganised"].get<bool>());
-    CHECK(r["residual_ke_watch"].get<double>() < 1e-15);
+  REQUIRE(vp["columns"].size() == 2);
+  const auto& col = vp["columns"][0];
+  CHECK(col["width"] == 8);
+  REQUIRE(col["ranges"].size() == 2);
+  const auto& r = col["ranges"][0];
+  CHECK(r["fit_range"][0] == 30.0);
+  REQUIRE(r["by_eps"].size() == 5);
+  const double k = get(r["k_fixed"], "mean");
+  const double sigma_seed = 0.032, band = 3 * sigma_seed / std::sqrt(2.0);
+  INFO("held k = " << k << " ± " << r["k_fixed"]["se"] << ", free k = " << r["k_free"]["mean"] << " ± " << r["k_free"]["se"]);
+  CHECK(r["k_fixed"]["n"] == 2);
+  CHECK(std::fabs(k - 1.225) < band);
+  CHECK(k - 1.0 > band);
+  // Every ε's prefactor below the pristine one, falling with ε, in both protocols' tables.
+  double last = 1.0;
+  for (const auto& b : r["by_eps"]) {
+    const double rel = get(b["A_rel_fixed"], "mean");
+    CHECK(rel < last);
+    last = rel;
+    CHECK(std::isfinite(get(b["A_rel_free"], "mean")));
+    CHECK(std::fabs(get(b, "eps") - b["eps_nominal"].get<double>()) < 0.002);  // whole voids per block of rows
+  }
+  // The verdict is computed and says which protocol and why.
+  const auto& v = vp["verdict"];
+  CHECK(v["supported_protocol"].is_string());
+  CHECK(v["why_the_protocols_differ"].get<std::string>().find("L") != std::string::npos);
+  CHECK(get(v, "range_scan_spread_free") > get(v, "range_scan_spread_fixed"));
+  // Zero-mass defects: faster than the pristine column, as Eq. (18) says.
+  REQUIRE(vp["zero_mass_defect"].size() == 1);
+  const auto& zm = vp["zero_mass_defect"][0];
+  REQUIRE(zm.contains("fits"));
+  CHECK(zm["status"] == "completed");
+  const double mbar = 1.0 - 0.125 * (1.0 - 0.01);
+  CHECK(get(zm, "mean_mass") == Approx(mbar).epsilon(1e-6));
+  for (const auto& f : zm["fits"]) {
+    const double rel = get(f, "A_rel_fixed");
+    INFO("zero-mass A/A0 over z = " << f["fit_range"] << ": " << rel << ", Eq. (18): " << std::pow(mbar, -1.0 / 3.0));
+    CHECK(std::fabs(rel / std::pow(mbar, -1.0 / 3.0) - 1) < 0.02);
+    CHECK(rel > 1.03);
+  }
+  // Sideways kinetic energy: none in the pristine column, a fifth of the kick with voids.
+  for (const auto& c : vp["columns"])
+    for (const auto& e : c["sideways_kinetic_energy"]) {
+      INFO("W = " << c["width"] << ", ε = " << e["eps_nominal"] << ": sideways KE behind the pulse " << e["behind_sideways_rel"]["mean"]);
+      if (e["eps_nominal"].get<double>() == 0) CHECK(get(e["max_rel"], "mean") == 0.0);
+      else CHECK(get(e["behind_sideways_rel"], "mean") > 0.10);
+    }
+  CHECK(vp["refused"].empty());
+  CHECK(get(vp["relaxation"], "worst_residual_ke_watch") < 1e-15);
+  for (const auto& rx : vp["relaxation"]["paper_column_seed1"]) {
+    CHECK_FALSE(rx["void_closed"].get<bool>());
+    CHECK_FALSE(rx["reorganised"].get<bool>());
   }
 }
 
