@@ -8,9 +8,11 @@ namespace gp::figures {
 
 namespace {
 
-// Fig. 9's void study. Full set, ~5 minutes on two threads (run times in the figures log): every
-// void fraction on the paper's column (W = 8, 1000 rows); the width (16) at 5 % and 10 % and the
-// depth (4000 rows) at 10 %, 8 placements everywhere. Not 12.5 % there: 1 of 8 placements (W = 16)
+// Fig. 9's void study. Full set: every void fraction on the paper's column (W = 8, 1000 rows); the
+// width (16) at 5 % and 10 % and the depth (4000 rows) at 10 %, 8 placements everywhere: ~420
+// CPU-seconds, ~3.5 minutes on two idle threads (measured at load 6: its 75 runs took 1170 of the
+// set's 1315 run-seconds, the whole set 471 CPU-s; a 4000-row run ~30 CPU-s, the zero-mass run ~17,
+// a 1000-row run 3–7). Not 12.5 % there: 1 of 8 placements (W = 16)
 // and 3 of 8 (4000 rows) do not hold their voids through the relaxation (a void closes at
 // t ≈ 3–5), while every 10 % placement does (measured). Fit ranges, read from the same runs: the
 // paper's z = 30–740 (the pristine slope there is 0.163, not yet 1/6) and one from z = 100, past

@@ -143,9 +143,10 @@ std::string short_label(const VoidColumn& col) { return fmt::format("W {}, H {}"
 // Distance of a measured k from a claimed one, in standard errors.
 double sigmas(const MeanSe& k, double claim) { return (k.mean - claim) / k.se; }
 
-// Inverse-variance weighted mean of several k, with its standard error and χ² per degree of freedom.
+// Inverse-variance weighted mean of several k, with its standard error and χ² per degree of freedom;
+// se_scaled = se·√(χ²/dof) where the k disagree by more than their errors (χ²/dof > 1).
 struct Pooled {
-  double mean = NAN, se = NAN, chi2_dof = NAN;
+  double mean = NAN, se = NAN, chi2_dof = NAN, se_scaled = NAN;
   int n = 0;
 };
 Pooled pooled(const std::vector<MeanSe>& ks) {
@@ -161,9 +162,12 @@ Pooled pooled(const std::vector<MeanSe>& ks) {
       if (std::isfinite(k.se) && k.se > 0) chi2 += std::pow((k.mean - p.mean) / k.se, 2);
     p.chi2_dof = chi2 / (p.n - 1);
   }
+  p.se_scaled = p.se * (p.chi2_dof > 1 ? std::sqrt(p.chi2_dof) : 1.0);
   return p;
 }
-json to_json(const Pooled& p) { return {{"mean", num(p.mean)}, {"se", num(p.se)}, {"chi2_per_dof", num(p.chi2_dof)}, {"n", p.n}}; }
+json to_json(const Pooled& p) {
+  return {{"mean", num(p.mean)}, {"se", num(p.se)}, {"chi2_per_dof", num(p.chi2_dof)}, {"se_scaled", num(p.se_scaled)}, {"n", p.n}};
+}
 
 }  // namespace
 
@@ -332,10 +336,10 @@ FigureResult figure_void_prefactor(const FigureConfig& cfg, const RunSet& runs, 
   const std::string verdict_text =
       fixed_supported
           ? fmt::format("exponent held at 1/6: k = {:.3f} ± {:.3f} over the fits from z = {:g} ({:.3f} ± {:.3f} over "
-                        "z = {:g}–{:g}), {:.0f}σ from the paper's 1 and {:+.1f}σ from 1.2; the free-exponent k ({:.2f} … {:.2f} "
-                        "over columns and ranges) follows the fit range, not the voids",
-                        k_deep.mean, k_deep.se, deep_from, k_paper_range.mean, k_paper_range.se, main.from, main.to,
-                        (k_deep.mean - kPaperK) / k_deep.se, (k_deep.mean - kIndependentK) / k_deep.se, free_lo, free_hi)
+                        "z = {:g}–{:g}; errors scaled by √(χ²/dof) across columns), {:.0f}σ from the paper's 1 and {:+.1f}σ "
+                        "from 1.2; the free-exponent k ({:.2f} … {:.2f} over columns and ranges) follows the fit range, not the voids",
+                        k_deep.mean, k_deep.se_scaled, deep_from, k_paper_range.mean, k_paper_range.se_scaled, main.from, main.to,
+                        (k_deep.mean - kPaperK) / k_deep.se_scaled, (k_deep.mean - kIndependentK) / k_deep.se_scaled, free_lo, free_hi)
           : "undecided: the held and the free k move comparably with the fit range";
   json verdict = {{"supported_protocol", fixed_supported ? "exponent held at 1/6" : "undecided"},
                   {"statement", verdict_text},
@@ -347,8 +351,8 @@ FigureResult figure_void_prefactor(const FigureConfig& cfg, const RunSet& runs, 
                   {"k_free_paper_range", to_json(k_paper_free)},
                   {"k_free_lowest", free_lo},
                   {"k_free_highest", free_hi},
-                  {"k_fixed_later_ranges_sigmas_from_paper", num((k_deep.mean - kPaperK) / k_deep.se)},
-                  {"k_fixed_later_ranges_sigmas_from_independent", num((k_deep.mean - kIndependentK) / k_deep.se)},
+                  {"k_fixed_later_ranges_sigmas_from_paper", num((k_deep.mean - kPaperK) / k_deep.se_scaled)},
+                  {"k_fixed_later_ranges_sigmas_from_independent", num((k_deep.mean - kIndependentK) / k_deep.se_scaled)},
                   {"paper_column", {{"fit_range", {main.from, main.to}},
                                     {"k_fixed", to_json(main.k_fixed)},
                                     {"k_free", to_json(main.k_free)},
@@ -397,7 +401,7 @@ FigureResult figure_void_prefactor(const FigureConfig& cfg, const RunSet& runs, 
         eps = be.eps.mean, A *= be.rel_free.mean, exponent += be.db.mean;
       }
       plot::Series pts;
-      pts.label = fmt::format("ε = {:.1f} %", 100 * eps);
+      pts.label = i == 0 ? std::string("ε = 0 (pristine)") : fmt::format("ε = {:.1f} %", 100 * eps);
       pts.style = plot::Style::Markers, pts.colour = colour, pts.marker = marker(int(i)), pts.marker_scale = 0.6;
       pts.x = p.z, pts.y = p.mean;
       a.series.push_back(pts);
@@ -550,7 +554,7 @@ FigureResult figure_void_prefactor(const FigureConfig& cfg, const RunSet& runs, 
       "voids semirandom, none touching, none in the top 3 rows; damped relaxation; placements defects.seed = 1 … {}\n"
       "verdict: {}",
       col0.seeds, fixed_supported ? fmt::format("exponent held at 1/6, k = {:.3f} ± {:.3f} (fits from z = {:g}, all columns)", k_deep.mean,
-                                                k_deep.se, deep_from)
+                                                k_deep.se_scaled, deep_from)
                                   : "undecided");
   write_png(f, dir, out.file);
 

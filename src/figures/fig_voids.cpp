@@ -111,14 +111,12 @@ FigureResult figure_ke_profile(const FigureConfig& cfg, const RunSet& runs, cons
     const auto& pr = times.back()["pristine"];
     p.notes.push_back(fmt::format("pristine: {:.0f} % in the pulse, {:.0f} % behind", 100 * pr["pulse_fraction"].get<double>(),
                                   100 * pr["behind_fraction"].get<double>()));
-    p.notes.push_back(fmt::format("pristine rows at rest behind the pulse: {} (dots: every 10th row)",
-                                  pr["rows_at_rest_behind_pulse"].get<int>()));
+    p.notes.push_back(fmt::format("pristine rows at rest behind the pulse: {}", pr["rows_at_rest_behind_pulse"].get<int>()));
   }
   p.notes_at = plot::Panel::Corner::TopLeft;  // above the curves, beside the legend
   plot::Figure f;
   f.panels = {p};
-  f.caption = "pulse = rows from 40 behind to 10 ahead of the tracked front; mean over the grains of each row;\n"
-              "rows at rest (ahead of the pulse) are left out, not joined; dots mark every 10th row of the pristine column";
+  f.caption = "pulse = 40 rows behind to 10 ahead of the tracked front; row means per grain; rows at rest not drawn";
   write_png(f, dir, out.file);
   out.numbers = {{"file", out.file}, {"times", times}, {"void_fraction", sv.defects().void_fraction},
                  {"paper", "a large fraction of the pulse energy is converted into random motion near the surface"}};
