@@ -231,7 +231,7 @@ FigureResult figure_void_prefactor(const FigureConfig& cfg, const RunSet& runs, 
                             {"void_fractions", cr.col->void_fractions}, {"ranges", ranges},
                             {"c_over_pristine", ratio}, {"sideways_kinetic_energy", sideways_json(cr)}});
   }
-  const VoidRangeStudy& main = studies.front().front();  // the paper's column and range
+  const VoidRangeStudy& headline = studies.front().front();  // the paper's column and range
   const double scan_to = col0.fit_ranges.front().second;
   std::vector<VoidRangeStudy> scan;
   for (double from : {30.0, 50.0, 70.0, 100.0, 150.0, 200.0})
@@ -325,7 +325,7 @@ FigureResult figure_void_prefactor(const FigureConfig& cfg, const RunSet& runs, 
       "{:.2f} … {:.2f}. On the same runs, moving the fit start from z = {:g} to {:g} moves k by {:.3f} with the exponent "
       "held and by {:.3f} with it free.",
       std::exp(scan.front().mean_ln_z), std::exp(scan.back().mean_ln_z), scan.front().mean_ln_z, scan.back().mean_ln_z,
-      main.corr_placements, main.corr_fit, beta_lo, beta_hi, main.pristine.b, main.from, main.to, shift_lo, shift_hi,
+      headline.corr_placements, headline.corr_fit, beta_lo, beta_hi, headline.pristine.b, headline.from, headline.to, shift_lo, shift_hi,
       scan.front().from, scan.back().from, spread_fixed, spread_free);
   double free_lo = INFINITY, free_hi = -INFINITY, deep_from = INFINITY;
   for (const auto& cs : studies)
@@ -338,7 +338,7 @@ FigureResult figure_void_prefactor(const FigureConfig& cfg, const RunSet& runs, 
           ? fmt::format("exponent held at 1/6: k = {:.3f} ± {:.3f} over the fits from z = {:g} ({:.3f} ± {:.3f} over "
                         "z = {:g}–{:g}; errors scaled by √(χ²/dof) across columns), {:.0f}σ from the paper's 1 and {:+.1f}σ "
                         "from 1.2; the free-exponent k ({:.2f} … {:.2f} over columns and ranges) follows the fit range, not the voids",
-                        k_deep.mean, k_deep.se_scaled, deep_from, k_paper_range.mean, k_paper_range.se_scaled, main.from, main.to,
+                        k_deep.mean, k_deep.se_scaled, deep_from, k_paper_range.mean, k_paper_range.se_scaled, headline.from, headline.to,
                         (k_deep.mean - kPaperK) / k_deep.se_scaled, (k_deep.mean - kIndependentK) / k_deep.se_scaled, free_lo, free_hi)
           : "undecided: the held and the free k move comparably with the fit range";
   json verdict = {{"supported_protocol", fixed_supported ? "exponent held at 1/6" : "undecided"},
@@ -353,16 +353,16 @@ FigureResult figure_void_prefactor(const FigureConfig& cfg, const RunSet& runs, 
                   {"k_free_highest", free_hi},
                   {"k_fixed_later_ranges_sigmas_from_paper", num((k_deep.mean - kPaperK) / k_deep.se_scaled)},
                   {"k_fixed_later_ranges_sigmas_from_independent", num((k_deep.mean - kIndependentK) / k_deep.se_scaled)},
-                  {"paper_column", {{"fit_range", {main.from, main.to}},
-                                    {"k_fixed", to_json(main.k_fixed)},
-                                    {"k_free", to_json(main.k_free)},
-                                    {"k_fixed_sigmas_from_paper", num(sigmas(main.k_fixed, kPaperK))},
-                                    {"k_free_sigmas_from_paper", num(sigmas(main.k_free, kPaperK))},
-                                    {"k_free_sigmas_from_independent", num(sigmas(main.k_free, kIndependentK))},
-                                    {"k_fixed_minus_free", to_json(main.k_difference)},
-                                    {"k_fixed_minus_free_from_db_deps", num(main.k_difference_from_beta)},
-                                    {"corr_lnA_b_over_placements", num(main.corr_placements)},
-                                    {"corr_lnA_b_one_fit", num(main.corr_fit)}}},
+                  {"paper_column", {{"fit_range", {headline.from, headline.to}},
+                                    {"k_fixed", to_json(headline.k_fixed)},
+                                    {"k_free", to_json(headline.k_free)},
+                                    {"k_fixed_sigmas_from_paper", num(sigmas(headline.k_fixed, kPaperK))},
+                                    {"k_free_sigmas_from_paper", num(sigmas(headline.k_free, kPaperK))},
+                                    {"k_free_sigmas_from_independent", num(sigmas(headline.k_free, kIndependentK))},
+                                    {"k_fixed_minus_free", to_json(headline.k_difference)},
+                                    {"k_fixed_minus_free_from_db_deps", num(headline.k_difference_from_beta)},
+                                    {"corr_lnA_b_over_placements", num(headline.corr_placements)},
+                                    {"corr_lnA_b_one_fit", num(headline.corr_fit)}}},
                   {"range_scan_spread_fixed", spread_fixed},
                   {"range_scan_spread_free", spread_free},
                   {"range_scan", scan_json},
@@ -392,12 +392,12 @@ FigureResult figure_void_prefactor(const FigureConfig& cfg, const RunSet& runs, 
     for (std::size_t i = 0; i <= col0.void_fractions.size(); ++i) {
       const auto colour = plot::nth_colour(int(i));
       Profile p;
-      double eps = 0, A = main.pristine.A_free, exponent = main.pristine.b;
+      double eps = 0, A = headline.pristine.A_free, exponent = headline.pristine.b;
       if (i == 0) {
         p.z = z_base, p.mean = c_base, p.se.assign(z_base.size(), NAN);
       } else {
         p = speeds_over_placements(base, col0.void_fractions[i - 1], z_base).c;
-        const auto& be = main.by_eps[i - 1];
+        const auto& be = headline.by_eps[i - 1];
         eps = be.eps.mean, A *= be.rel_free.mean, exponent += be.db.mean;
       }
       plot::Series pts;
@@ -406,10 +406,10 @@ FigureResult figure_void_prefactor(const FigureConfig& cfg, const RunSet& runs, 
       pts.x = p.z, pts.y = p.mean;
       a.series.push_back(pts);
       for (auto& bar : error_bars(p.z, p.mean, p.se, colour)) a.series.push_back(bar);
-      a.series.push_back(power_line(A, exponent, main.from, main.to, "", colour));
+      a.series.push_back(power_line(A, exponent, headline.from, headline.to, "", colour));
     }
-    a.notes = {fmt::format("lines: c = A z#ub#d, b free (paper), z = {:g}–{:g}", main.from, main.to),
-               fmt::format("pristine b = {:.4f} (Hertz: 1/6)", main.pristine.b)};
+    a.notes = {fmt::format("lines: c = A z#ub#d, b free (paper), z = {:g}–{:g}", headline.from, headline.to),
+               fmt::format("pristine b = {:.4f} (Hertz: 1/6)", headline.pristine.b)};
     // The data in the upper half, the legend in the lower (log axis: a ratio of ranges).
     double lo = INFINITY, hi = 0;
     for (const auto& s : a.series)
@@ -421,16 +421,16 @@ FigureResult figure_void_prefactor(const FigureConfig& cfg, const RunSet& runs, 
   // (b) A/A0 against 1 − ε, both protocols, mean ± s.e. over placements, and the fitted k.
   b.xlabel = "1 − ε";
   b.ylabel = "A / A#d0#u";
-  b.title = fmt::format("(b) prefactor A/A#d0#u, fit z = {:g}–{:g}", main.from, main.to);
+  b.title = fmt::format("(b) prefactor A/A#d0#u, fit z = {:g}–{:g}", headline.from, headline.to);
   b.legend_at = plot::Panel::Corner::BottomRight;
   b.notes_at = plot::Panel::Corner::TopLeft;
   {
     const std::tuple<const char*, plot::Colour, const char*, bool, const MeanSe*> protocols[] = {
-        {"exponent held at 1/6", plot::Blue, "●", true, &main.k_fixed},
-        {"exponent free (paper's)", plot::Vermilion, "■", false, &main.k_free}};
+        {"exponent held at 1/6", plot::Blue, "●", true, &headline.k_fixed},
+        {"exponent free (paper's)", plot::Vermilion, "■", false, &headline.k_free}};
     for (const auto& [name, colour, glyph, fixed, k] : protocols) {
       std::vector<double> x{1.0}, y{1.0}, err{NAN};
-      for (const auto& be : main.by_eps) {
+      for (const auto& be : headline.by_eps) {
         const MeanSe& m = fixed ? be.rel_fixed : be.rel_free;
         // The free points a little to the right, so that both sets of bars show.
         x.push_back(1.0 - be.eps.mean + (fixed ? 0.0 : 0.0015)), y.push_back(m.mean), err.push_back(m.se);
@@ -453,8 +453,8 @@ FigureResult figure_void_prefactor(const FigureConfig& cfg, const RunSet& runs, 
     b.series.push_back(paper);
     b.xmin = 0.86, b.xmax = 1.005, b.ymin = 0.70, b.ymax = 1.10;
     b.notes = {"lines: 1 − kε; k: mean ± s.e. over placements",
-               fmt::format("held − free = {:.3f} ± {:.3f}; −L·db/dε = {:.3f}", main.k_difference.mean, main.k_difference.se,
-                           main.k_difference_from_beta)};
+               fmt::format("held − free = {:.3f} ± {:.3f}; −L·db/dε = {:.3f}", headline.k_difference.mean, headline.k_difference.se,
+                           headline.k_difference_from_beta)};
   }
 
   // (c) c(z)/c_pristine(z): voids against the zero-mass-defect model.
