@@ -61,7 +61,9 @@ DefectiveColumn build_defective_column(const Scene& s, const RelaxationSchedule&
 int void_count(const Scene& s);
 
 // Removed sites: one per block of rows, none touching another (lattice
-// neighbours given by the pristine contacts). Throws SceneError if impossible.
+// neighbours given by the pristine contacts); where there are more voids than
+// rows (W ≥ 16 allows one per 8 grains of a row) consecutive blocks share a
+// row. Throws SceneError if impossible.
 std::vector<int> choose_void_sites(const ColumnModel& pristine, int count, std::uint64_t seed);
 
 // Per-grain masses: exactly round(fraction · free grains) free grains, chosen
