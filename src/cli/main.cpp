@@ -42,7 +42,7 @@ int main(int argc, char** argv) {
   auto* figures_cmd = app.add_subcommand("figures", "regenerate the paper's Figs. 1–11 from fresh runs: DIR/fig*.png + DIR/figures.json");
   figures_cmd->add_option("--out", figs.out, "output folder")->capture_default_str();
   figures_cmd->add_flag("--quick", figs.quick, "small columns (about a minute; for tests)");
-  figures_cmd->add_option("--jobs", figs.jobs, "runs in parallel")->capture_default_str();
+  figures_cmd->add_option("--jobs", figs.jobs, "runs at a time (per rank under mpirun -n P: the runs are spread over the ranks, rank 0 draws)")->capture_default_str();
   figures_cmd->add_flag("--quiet", figs.quiet, "print nothing on success");
   gp::RenderOptions render;
   auto* render_cmd = app.add_subcommand("render", "re-render the snapshots stored in a run.h5 (scene had render.snapshots = true)");

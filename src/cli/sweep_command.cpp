@@ -426,11 +426,8 @@ int merge_sweep(const SweepOptions& opt, const Ranks& ranks) {
 }  // namespace
 
 int sweep_command(const SweepOptions& opt) {
-  if (!built_with_mpi() && launcher_world_size() > 1) {
-    std::fprintf(stderr, "grainpulse: this grainpulse was built without MPI (GRAINPULSE_MPI=OFF), so under an MPI launcher "
-                         "each of the %d processes would run the whole sweep; rebuild with OpenMPI installed "
-                         "(libopenmpi-dev), or run without mpirun (--jobs J)\n",
-                 launcher_world_size());
+  if (const std::string why = mpi_launch_refusal("sweep"); !why.empty()) {
+    std::fprintf(stderr, "grainpulse: %s\n", why.c_str());
     return 2;
   }
   const Ranks ranks = start_ranks();

@@ -15,6 +15,7 @@ add_library(grainpulse_figures STATIC
   figures_command.cpp
 )
 target_include_directories(grainpulse_figures PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(grainpulse_figures PUBLIC grainpulse_core PkgConfig::PLPLOT)
+# Its runs go through the sweep engine (local threads, or MPI ranks under mpirun).
+target_link_libraries(grainpulse_figures PUBLIC grainpulse_core grainpulse_sweep PkgConfig::PLPLOT)
 find_package(Threads REQUIRED)
 target_link_libraries(grainpulse_figures PUBLIC Threads::Threads)

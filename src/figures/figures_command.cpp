@@ -7,20 +7,27 @@
 #include "run/wall_clock.hpp"
 #include "figures/figures.hpp"
 #include "sinks/atomic_file.hpp"
+#include "sweep/ranks.hpp"
 
 namespace gp::figures {
 
-int figures_command(const FiguresOptions& opt) {
+namespace {
+
+// Runs the figures' runs on every rank; draws and writes on rank 0.
+int make_figures(const FiguresOptions& opt, const sweep::Ranks& ranks) {
   const auto t0 = WallClock::now();
   FigureConfig cfg = make_config(opt.quick);
   cfg.jobs = std::max(1, opt.jobs);
-  ensure_writable_dir(opt.out);
+  const bool coordinator = ranks.rank == 0;
+  if (coordinator) ensure_writable_dir(opt.out);
   auto say = [&](const std::string& s) {
-    if (!opt.quiet) std::fprintf(stderr, "%s\n", s.c_str());
+    if (!opt.quiet && coordinator) std::fprintf(stderr, "%s\n", s.c_str());
   };
   const auto specs = all_runs(cfg);
-  say(fmt::format("grainpulse figures{}: {} runs on {} threads", opt.quick ? " --quick" : "", specs.size(), cfg.jobs));
-  const RunSet runs(specs, cfg.jobs, say);
+  say(fmt::format("grainpulse figures{}: {} runs on {}{} thread{}, dearest first", opt.quick ? " --quick" : "", specs.size(),
+                  ranks.size > 1 ? fmt::format("{} ranks × ", ranks.size) : "", cfg.jobs, cfg.jobs > 1 ? "s" : ""));
+  const RunSet runs(specs, RunEngine{ranks, cfg.jobs, opt.out / ".runs"}, say);
+  if (!coordinator) return 0;
 
   json j;
   j["quick"] = opt.quick;
@@ -76,16 +83,38 @@ int figures_command(const FiguresOptions& opt) {
   json run_list = json::array();
   for (const auto& s : specs) {
     const auto& r = runs.at(s.name);
-    run_list.push_back({{"name", s.name}, {"overrides", s.overrides}, {"wall_s", r.wall_s},
+    run_list.push_back({{"name", s.name}, {"overrides", s.overrides}, {"wall_s", r.wall_s}, {"worker", r.worker},
                         {"status", r.sim ? "completed" : "refused"}, {"error", r.error}});
   }
   j["runs"] = run_list;
   j["wall_s"] = seconds_since(t0);
   j["runs_wall_s"] = runs.total_wall_s();
   j["threads"] = cfg.jobs;
+  j["ranks"] = ranks.size;
+  j["handback_s"] = runs.handback_s();
   write_file_atomically(opt.out / "figures.json", j.dump(2) + "\n");
   say(fmt::format("  wrote {} ({:.1f} s)", (opt.out / "figures.json").string(), j["wall_s"].get<double>()));
   return errors.empty() ? 0 : 4;
+}
+
+}  // namespace
+
+int figures_command(const FiguresOptions& opt) {
+  if (const std::string why = sweep::mpi_launch_refusal("figures"); !why.empty()) {
+    std::fprintf(stderr, "grainpulse: %s\n", why.c_str());
+    return 2;
+  }
+  const sweep::Ranks ranks = sweep::start_ranks();
+  int code = 0;
+  try {
+    code = make_figures(opt, ranks);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "grainpulse: %s%s\n", ranks.size > 1 ? fmt::format("rank {}: ", ranks.rank).c_str() : "", e.what());
+    if (ranks.size > 1) sweep::abort_ranks(ranks, 1);
+    code = 1;
+  }
+  sweep::finish_ranks(ranks);
+  return code;
 }
 
 }  // namespace gp::figures

@@ -19,6 +19,8 @@ class VelocityRecorder {
   VelocityRecorder(const ColumnModel& m, const std::vector<double>& depths, double dt, int every);
   void sample(const ColumnState& s);
   const std::vector<VelocityTrace>& traces() const { return traces_; }
+  // Continues from a checkpoint's samples; throws std::runtime_error when they are not this recorder's grains.
+  void restore(const std::vector<VelocityTrace>& traces);
 
  private:
   int every_;
@@ -31,6 +33,9 @@ class KineticProfileRecorder {
   // Records a profile when the state's time first reaches the next requested time.
   void sample(const ColumnState& s);
   const std::vector<KineticProfile>& profiles() const { return profiles_; }
+  // Continues from the profiles a checkpoint of state s holds; throws std::runtime_error when they are
+  // not those this recorder would have taken by then.
+  void restore(const std::vector<KineticProfile>& profiles, const ColumnState& s);
 
  private:
   const ColumnModel& m_;

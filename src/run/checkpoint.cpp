@@ -32,7 +32,8 @@ std::uint64_t model_hash(const ColumnModel& m, double dt) {
   return f.h;
 }
 
-std::uint64_t observer_hash(const std::vector<FrontSample>& track, const std::vector<EnergySample>& energies) {
+std::uint64_t observer_hash(const std::vector<FrontSample>& track, const std::vector<EnergySample>& energies,
+                            const std::vector<VelocityTrace>& traces, const std::vector<KineticProfile>& profiles) {
   Fnv f;
   f.value(std::uint64_t(track.size()));
   for (const auto& s : track) f.value(s.step), f.value(s.time), f.value(s.depth), f.value(s.row), f.value(s.speed), f.value(s.edge);
@@ -40,7 +41,19 @@ std::uint64_t observer_hash(const std::vector<FrontSample>& track, const std::ve
   for (const auto& e : energies)
     f.value(e.step), f.value(e.time), f.value(e.kinetic), f.value(e.contact), f.value(e.gravitational), f.value(e.total),
         f.value(e.sideways_kinetic);
+  if (!traces.empty()) {
+    f.value(std::uint64_t(traces.size()));
+    for (const auto& t : traces) f.value(t.depth), f.value(t.grain), f.value(t.interval), f.vec(t.vz);
+  }
+  if (!profiles.empty()) {
+    f.value(std::uint64_t(profiles.size()));
+    for (const auto& p : profiles) f.value(p.requested_time), f.value(p.time), f.vec(p.ke_by_depth);
+  }
   return f.h;
+}
+
+std::uint64_t observer_hash(const Checkpoint& c) {
+  return observer_hash(c.front_track, c.energies, c.velocity_traces, c.kinetic_profiles);
 }
 
 void check_checkpoint_fits(const Checkpoint& c, const ColumnModel& m, double dt, Method method) {
@@ -59,8 +72,8 @@ void check_checkpoint_fits(const Checkpoint& c, const ColumnModel& m, double dt,
     throw std::runtime_error("checkpoint rows lie outside the column");
   if (state_hash(s) != c.state_hash)
     throw std::runtime_error("checkpoint state does not match its stored hash (torn or corrupt write)");
-  if (observer_hash(c.front_track, c.energies) != c.observer_hash)
-    throw std::runtime_error("checkpoint front track / energies do not match their stored hash (torn or corrupt write)");
+  if (observer_hash(c) != c.observer_hash)
+    throw std::runtime_error("checkpoint front track / energies / recorder samples do not match their stored hash (torn or corrupt write)");
 }
 
 }  // namespace gp

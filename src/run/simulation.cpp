@@ -482,21 +482,21 @@ Checkpoint Simulation::checkpoint() const {
   c.edge_noise = I.tracker->noise_floor();
   c.energies = I.energies;
   c.stats = I.stats;
+  if (I.velocities) c.velocity_traces = I.velocities->traces();
+  if (I.ke_profiles) c.kinetic_profiles = I.ke_profiles->profiles();
   c.model_hash = model_hash(I.model, I.dt_choice.dt);
   c.state_hash = state_hash(c.state);
-  c.observer_hash = observer_hash(c.front_track, c.energies);
+  c.observer_hash = observer_hash(c);
   return c;
 }
 
 void Simulation::restore(const Checkpoint& c) {
   Impl& I = *impl_;
   check_checkpoint_fits(c, I.model, I.dt_choice.dt, I.scene.integrator.method);
-  // The grain recorders' samples are not part of a checkpoint: a resumed run would
-  // silently lose the spectra's or profiles' first part.
-  if (c.state.step > 0 && (I.velocities || I.ke_profiles))
-    throw std::runtime_error(
-        "cannot resume this run: analysis.spectra_depths / analysis.ke_profile_times record from t = 0 and their "
-        "samples are not kept in checkpoints; run the scene again from the start");
+  // The recorders check that the checkpoint holds their samples so far: a checkpoint without them
+  // (an older grainpulse) would silently lose the spectra's or profiles' start.
+  if (I.velocities) I.velocities->restore(c.velocity_traces);
+  if (I.ke_profiles) I.ke_profiles->restore(c.kinetic_profiles, c.state);
   I.state = c.state;
   I.tracker->restore(c.front_track, c.front_row, c.deepest, c.edge_noise);
   I.energies = c.energies;

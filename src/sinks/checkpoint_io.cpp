@@ -85,6 +85,60 @@ SimulationStats read_stats(hid_t obj) {
   return st;
 }
 
+// /checkpoint/recorders/velocity/vz_K (attrs depth, grain, interval) and
+// /checkpoint/recorders/kinetic_profiles/ke_K (attrs requested_time, time): only when the scene recorded.
+void write_recorders(hid_t root, const Checkpoint& c) {
+  if (c.velocity_traces.empty() && c.kinetic_profiles.empty()) return;
+  Id g(h5::checked(H5Gcreate2(root, "recorders", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "create checkpoint/recorders"));
+  Id gv(h5::checked(H5Gcreate2(g, "velocity", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "create checkpoint/recorders/velocity"));
+  h5::write_attr(gv, "count", std::int64_t(c.velocity_traces.size()));
+  for (std::size_t k = 0; k < c.velocity_traces.size(); ++k) {
+    const auto& t = c.velocity_traces[k];
+    const std::string name = fmt::format("vz_{}", k);
+    write_vector(gv, name.c_str(), t.vz);
+    Id ds(h5::checked(H5Dopen2(gv, name.c_str(), H5P_DEFAULT), "open " + name));
+    h5::write_attr(ds, "depth", t.depth);
+    h5::write_attr(ds, "grain", t.grain);
+    h5::write_attr(ds, "interval", t.interval);
+  }
+  Id gk(h5::checked(H5Gcreate2(g, "kinetic_profiles", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                    "create checkpoint/recorders/kinetic_profiles"));
+  h5::write_attr(gk, "count", std::int64_t(c.kinetic_profiles.size()));
+  for (std::size_t k = 0; k < c.kinetic_profiles.size(); ++k) {
+    const auto& p = c.kinetic_profiles[k];
+    const std::string name = fmt::format("ke_{}", k);
+    write_vector(gk, name.c_str(), p.ke_by_depth);
+    Id ds(h5::checked(H5Dopen2(gk, name.c_str(), H5P_DEFAULT), "open " + name));
+    h5::write_attr(ds, "requested_time", p.requested_time);
+    h5::write_attr(ds, "time", p.time);
+  }
+}
+
+void read_recorders(hid_t root, Checkpoint& c) {
+  if (H5Lexists(root, "recorders", H5P_DEFAULT) <= 0) return;
+  Id gv(h5::checked(H5Gopen2(root, "recorders/velocity", H5P_DEFAULT), "open checkpoint/recorders/velocity"));
+  c.velocity_traces.resize(std::size_t(h5::read_attr<std::int64_t>(gv, "count")));
+  for (std::size_t k = 0; k < c.velocity_traces.size(); ++k) {
+    auto& t = c.velocity_traces[k];
+    const std::string name = fmt::format("vz_{}", k);
+    t.vz = h5::read_vector<double>(gv, name.c_str());
+    Id ds(h5::checked(H5Dopen2(gv, name.c_str(), H5P_DEFAULT), "open " + name));
+    t.depth = h5::read_attr<double>(ds, "depth");
+    t.grain = h5::read_attr<int>(ds, "grain");
+    t.interval = h5::read_attr<double>(ds, "interval");
+  }
+  Id gk(h5::checked(H5Gopen2(root, "recorders/kinetic_profiles", H5P_DEFAULT), "open checkpoint/recorders/kinetic_profiles"));
+  c.kinetic_profiles.resize(std::size_t(h5::read_attr<std::int64_t>(gk, "count")));
+  for (std::size_t k = 0; k < c.kinetic_profiles.size(); ++k) {
+    auto& p = c.kinetic_profiles[k];
+    const std::string name = fmt::format("ke_{}", k);
+    p.ke_by_depth = h5::read_vector<double>(gk, name.c_str());
+    Id ds(h5::checked(H5Dopen2(gk, name.c_str(), H5P_DEFAULT), "open " + name));
+    p.requested_time = h5::read_attr<double>(ds, "requested_time");
+    p.time = h5::read_attr<double>(ds, "time");
+  }
+}
+
 StoredCheckpoint read_group(hid_t root) {
   StoredCheckpoint out;
   Checkpoint& c = out.checkpoint;
@@ -128,8 +182,9 @@ StoredCheckpoint read_group(hid_t root) {
     for (std::size_t i = 0; i < ne; ++i) c.energies[i] = {step[i], time[i], ke[i], ct[i], gr[i], tot[i], side[i]};
   }
   if (state_hash(c.state) != c.state_hash) throw std::runtime_error("the state does not match its stored hash (corrupt)");
-  if (observer_hash(c.front_track, c.energies) != c.observer_hash)
-    throw std::runtime_error("the front track / energies do not match their stored hash (corrupt)");
+  read_recorders(root, c);
+  if (observer_hash(c) != c.observer_hash)
+    throw std::runtime_error("the front track / energies / recorder samples do not match their stored hash (corrupt)");
   return out;
 }
 
@@ -179,6 +234,7 @@ void write_checkpoint_group(hid_t file, const Checkpoint& c, std::int64_t snapsh
     write_vector(g, "total", column<double>(e, [](const EnergySample& s) { return s.total; }));
     write_vector(g, "sideways_kinetic", column<double>(e, [](const EnergySample& s) { return s.sideways_kinetic; }));
   }
+  write_recorders(root, c);
   h5::write_attr(root, "step", std::int64_t(c.state.step));
   h5::write_attr(root, "time", c.state.time);
   h5::write_attr(root, "active_from", c.state.active_from);

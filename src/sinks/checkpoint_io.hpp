@@ -7,6 +7,8 @@
 //   /checkpoint/{ux,uz,vx,vz,ax,az,bx,bz}     the state arrays present for this column/integrator
 //   /checkpoint/front/{step,time,depth,row,speed}
 //   /checkpoint/energy/{step,time,kinetic,contact,gravitational,total,sideways_kinetic}
+//   /checkpoint/recorders/velocity/vz_K, /checkpoint/recorders/kinetic_profiles/ke_K
+//                                   the grain recorders' samples, when the scene records
 //
 // Periodic checkpoints (run.checkpoint_every) go to DIR/.checkpoint.h5, a
 // small self-contained file (creator, scene, /checkpoint) written under a

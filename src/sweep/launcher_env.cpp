@@ -2,6 +2,8 @@
 #include <cstdlib>
 #include <string>
 
+#include <fmt/format.h>
+
 #include "sweep/ranks.hpp"
 
 namespace gp::sweep {
@@ -19,6 +21,14 @@ int launcher_world_size() {
       if (n > 0 && launched_by_mpi_launcher()) return n;
     }
   return 1;
+}
+
+std::string mpi_launch_refusal(const std::string& command) {
+  if (built_with_mpi() || launcher_world_size() <= 1) return "";
+  return fmt::format("this grainpulse was built without MPI (GRAINPULSE_MPI=OFF), so under an MPI launcher each of the {} "
+                     "processes would run the whole {}; rebuild with OpenMPI installed (libopenmpi-dev), or run without "
+                     "mpirun (--jobs J)",
+                     launcher_world_size(), command);
 }
 
 }  // namespace gp::sweep

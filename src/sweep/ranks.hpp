@@ -26,6 +26,9 @@ struct Ranks {
 bool built_with_mpi();
 bool launched_by_mpi_launcher();  // the environment an MPI launcher sets (mpirun, srun with PMI/PMIx)
 int launcher_world_size();        // the process count that environment gives (1 when none)
+// Why `command` ("sweep", "figures") must not go on in a build without MPI that an MPI launcher started
+// with several processes (each would do all the work), or "" when it may.
+std::string mpi_launch_refusal(const std::string& command);
 
 Ranks start_ranks();
 void finish_ranks(const Ranks& r);

@@ -175,16 +175,56 @@ TEST_CASE("A dopri5 checkpoint read back from its file restores the same traject
   CHECK(state_hash(second.state()) == state_hash(whole.state()));
 }
 
-TEST_CASE("Restoring a run that records spectra is refused, saying why") {
+TEST_CASE("A run recording spectra and kinetic-energy profiles continues from its checkpoint file with every trace and profile bit-identical") {
   const Scene s = scene_with({"column.grains=1500", "run.until_depth=1400", "analysis.fit_to=1000",
-                              "analysis.spectra_depths=[100, 200]"});
+                              "analysis.spectra_depths=[100, 200]", "analysis.ke_profile_times=[3, 10, 25]"});
+  Simulation whole(s);
+  while (!whole.finished()) whole.advance(1000000);
+  REQUIRE(whole.velocity_traces().size() == 2);
+  REQUIRE(whole.kinetic_profiles().size() == 3);
+  const fs::path file = fresh_dir("ckpt_recorders") / ".checkpoint.h5";
   Simulation first(s);
-  first.advance(500);
-  Simulation second(s);
-  try {
-    second.restore(first.checkpoint());
-    FAIL("a run with grain recorders was restored");
-  } catch (const std::runtime_error& e) {
-    CHECK(std::string(e.what()).find("analysis.spectra_depths") != std::string::npos);
+  while (first.state().time < 15) first.advance(100);  // two profiles taken, one to come
+  REQUIRE(first.kinetic_profiles().size() == 2);
+  write_checkpoint_file(file, s, first.checkpoint(), 0);
+  Simulation second(parse_scene(read_checkpoint_file(file).scene_toml, "<stored>"));
+  second.restore(read_checkpoint_file(file).checkpoint.checkpoint);
+  while (!second.finished()) second.advance(1000000);
+  CHECK(state_hash(second.state()) == state_hash(whole.state()));
+  const auto& a = second.velocity_traces();
+  const auto& b = whole.velocity_traces();
+  REQUIRE(a.size() == b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    CHECK(a[k].depth == b[k].depth);
+    CHECK(a[k].vz.size() == b[k].vz.size());
+    CHECK(a[k].vz == b[k].vz);  // the exact doubles: nothing lost or added at the checkpoint
+  }
+  const auto& p = second.kinetic_profiles();
+  const auto& q = whole.kinetic_profiles();
+  REQUIRE(p.size() == q.size());
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    CHECK(p[k].time == q[k].time);
+    CHECK(p[k].ke_by_depth == q[k].ke_by_depth);
+  }
+}
+
+TEST_CASE("A checkpoint without the recorders' samples (an older grainpulse's) is refused, naming the recorder") {
+  const Scene s = scene_with({"column.grains=1500", "run.until_depth=1400", "analysis.fit_to=1000",
+                              "analysis.spectra_depths=[100, 200]", "analysis.ke_profile_times=[5]"});
+  Simulation first(s);
+  while (first.state().time < 10) first.advance(100);
+  {
+    Checkpoint c = first.checkpoint();
+    c.velocity_traces.clear();
+    c.observer_hash = observer_hash(c);
+    Simulation second(s);
+    CHECK_THROWS_WITH(second.restore(c), Catch::Matchers::Contains("analysis.spectra_depths"));
+  }
+  {
+    Checkpoint c = first.checkpoint();
+    c.kinetic_profiles.clear();
+    c.observer_hash = observer_hash(c);
+    Simulation second(s);
+    CHECK_THROWS_WITH(second.restore(c), Catch::Matchers::Contains("analysis.ke_profile_times"));
   }
 }
