@@ -277,7 +277,7 @@ void write_checkpoint_file(const std::filesystem::path& path, const Scene& scene
   const std::filesystem::path tmp = temp_path_for(path);
   try {
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-    const hid_t f = h5::checked(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), "create");
+    const hid_t f = h5::checked(h5::create_file(tmp), "create");
     try {
       Id h5md(h5::checked(H5Gcreate2(f, "h5md", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "create /h5md"));
       Id creator(h5::checked(H5Gcreate2(h5md, "creator", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "create /h5md/creator"));

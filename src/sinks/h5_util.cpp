@@ -42,6 +42,14 @@ void Id::reset() {
   id_ = -1;
 }
 
+hid_t create_file(const std::filesystem::path& path) {
+  const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+  H5Pset_libver_bounds(fapl, H5F_LIBVER_V18, H5F_LIBVER_LATEST);
+  const hid_t f = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+  H5Pclose(fapl);
+  return f;
+}
+
 bool exists(hid_t loc, const std::string& path) {
   // H5Lexists needs every intermediate link to exist: walk the path.
   std::size_t pos = path.front() == '/' ? 1 : 0;

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <stdexcept>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,11 @@ template <> inline hid_t type_of<int>() { return H5T_NATIVE_INT; }
 template <> inline hid_t type_of<std::int64_t>() { return H5T_NATIVE_INT64; }
 template <> inline hid_t type_of<std::uint64_t>() { return H5T_NATIVE_UINT64; }
 template <> inline hid_t type_of<std::uint8_t>() { return H5T_NATIVE_UINT8; }
+
+// Creates (truncates) a file in the HDF5 1.8 format or later, whose dense attribute storage holds
+// attributes beyond the original format's 64 KiB (a run's summary with its recorded profiles, a long
+// scene text). Returns a negative id on failure, like H5Fcreate.
+hid_t create_file(const std::filesystem::path& path);
 
 bool exists(hid_t loc, const std::string& path);  // every component of the path exists
 Id open_or_create_group(hid_t parent, const std::string& name);

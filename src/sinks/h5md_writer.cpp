@@ -189,7 +189,7 @@ H5mdWriter::H5mdWriter(const std::filesystem::path& final_path) : impl_(std::mak
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported by our exceptions
   impl_->final_path = final_path;
   impl_->tmp_path = temp_path_for(final_path);
-  impl_->file = H5Fcreate(impl_->tmp_path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  impl_->file = h5::create_file(impl_->tmp_path);
   if (impl_->file < 0)
     throw std::runtime_error(fmt::format("{}: cannot create HDF5 file: {}", impl_->tmp_path.string(), h5::error_detail()));
 }

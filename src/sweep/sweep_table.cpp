@@ -192,7 +192,7 @@ void write_table_h5(const fs::path& path, const SweepFile& sweep, const std::vec
   const fs::path tmp = temp_path_for(path);
   hid_t file = -1;
   try {
-    file = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    file = h5::create_file(tmp);
     if (file < 0) h5::fail("cannot create HDF5 file");
     std::size_t completed = 0;
     for (const auto& r : rows) completed += r.status == "completed";
