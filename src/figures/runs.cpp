@@ -1,11 +1,13 @@
 #include "figures/runs.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <fstream>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -199,19 +201,35 @@ RunSet::RunSet(const std::vector<RunSpec>& specs, const RunEngine& engine, const
   sweep::run_ranks(engine.ranks, coordinator ? dearest_first(specs) : std::vector<std::size_t>{}, engine.jobs, hooks);
   if (!coordinator) return;
 
-  for (std::size_t i = 0; i < specs.size(); ++i) {
-    if (results[i].name.empty()) {  // run on another rank: back through its record
-      const auto t_read = WallClock::now();
+  // The other ranks' runs, read back on `jobs` threads: each rebuilds its column (a void column's
+  // relaxation is most of that), which would otherwise be serial work on rank 0 alone.
+  const auto t_back = WallClock::now();
+  std::vector<std::size_t> remote;
+  for (std::size_t i = 0; i < specs.size(); ++i)
+    if (results[i].name.empty()) remote.push_back(i);
+  std::atomic<std::size_t> next{0};
+  auto read_back = [&] {
+    for (std::size_t k = next++; k < remote.size(); k = next++) {
+      const std::size_t i = remote[k];
       try {
         results[i] = read_outcome_record(engine.transfer_dir, specs[i]);
-        handback_s_ += seconds_since(t_read);
       } catch (const std::exception& e) {
         results[i] = RunOutcome{};
         results[i].name = specs[i].name;
         results[i].error = fmt::format("ran on {} but could not be read back: {}", worker[i], e.what());
       }
-      if (log && !results[i].sim) log(fmt::format("  {:<34} refused: {}", specs[i].name, results[i].error));
     }
+  };
+  {
+    std::vector<std::thread> pool;
+    for (int j = 1; j < std::min<int>(engine.jobs, int(remote.size())); ++j) pool.emplace_back(read_back);
+    read_back();
+    for (auto& t : pool) t.join();
+  }
+  if (!remote.empty()) handback_s_ = seconds_since(t_back);
+  for (std::size_t i : remote)
+    if (log && !results[i].sim) log(fmt::format("  {:<34} refused: {}", specs[i].name, results[i].error));
+  for (std::size_t i = 0; i < specs.size(); ++i) {
     results[i].worker = worker[i];
     runs_.emplace(specs[i].name, std::move(results[i]));
   }
