@@ -7,6 +7,7 @@ add_executable(reliability_tests
   test_interrupt_resume.cpp
   test_determinism.cpp
   test_run_file.cpp
+  test_pinned_hashes.cpp
 )
 target_link_libraries(reliability_tests PRIVATE grainpulse_core gp_catch_main)
 target_compile_definitions(reliability_tests PRIVATE GP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GP_BINARY="$<TARGET_FILE:grainpulse>")
