@@ -171,7 +171,7 @@ ColumnModel build_lattice_rowwise(const Scene& s, const std::vector<double>& mas
     if (m.present[i]) row_mass[i / W] += m.mass[i];
   for (std::size_t c = 0; c < m.contact_count(); ++c)
     if (m.cb[c] / W == m.ca[c] / W + 1) bonds_up[m.ca[c] / W]++;
-  const ContactLaw law{m.law.n, m.law.a};
+  const ContactLaw& law = m.law;
   std::vector<double> delta(H, 0.0), h(H, 0.0);
   double above = 0.0;
   for (int r = H - 2; r >= 0; --r) {

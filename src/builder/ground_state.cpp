@@ -50,7 +50,7 @@ ColumnModel build_chain_1d(const Scene& s, const std::vector<double>& masses) {
   m.width = 1;
   m.rows = s.column.grains;
   m.g = s.physics.g;
-  m.law = {s.physics.n, s.physics.a};
+  m.law = s.physics.law();
   const int N = m.rows;
   m.mass = masses.empty() ? std::vector<double>(N, s.physics.mass) : masses;
   if (int(m.mass.size()) != N) throw std::invalid_argument("build_chain_1d: mass list size != grains");
@@ -60,7 +60,7 @@ ColumnModel build_chain_1d(const Scene& s, const std::vector<double>& masses) {
   m.x0.assign(N, 0.0);
   m.z0.assign(N, 0.0);
 
-  const ContactLaw law{s.physics.n, s.physics.a};
+  const ContactLaw& law = m.law;
   // Weight above each contact, accumulated from the top so sums are exact for equal masses.
   std::vector<double> carried(N - 1);
   double above = 0.0;
@@ -115,7 +115,7 @@ ColumnModel build_lattice_2d(const Scene& s) {
   m.width = s.column.width;
   m.rows = s.column.grains;
   m.g = s.physics.g;
-  m.law = {s.physics.n, s.physics.a};
+  m.law = s.physics.law();
   m.box_width = m.width * m.r_c;
   const int W = m.width, H = m.rows, N = W * H;
   m.mass.assign(N, s.physics.mass);
@@ -125,7 +125,7 @@ ColumnModel build_lattice_2d(const Scene& s) {
   m.x0.resize(N);
   m.z0.resize(N);
 
-  const ContactLaw law{s.physics.n, s.physics.a};
+  const ContactLaw& law = m.law;
   // Per row pair (r, r+1): overlap δ_r, bond vertical extent h_r.
   std::vector<double> delta(H - 1), h(H - 1);
   double rows_above = 0.0;

@@ -90,7 +90,7 @@ void damped_step(const ColumnModel& m, ColumnState& s, Stepper& st, double dt, d
 
 double static_stability_dt(const ColumnModel& m) {
   // Gershgorin bound on ω_max from the static stiffnesses (as run/time_step.cpp, without the impact).
-  const ContactLaw law{m.law.n, m.law.a};
+  const ContactLaw& law = m.law;
   std::vector<double> load(m.grain_count(), 0.0);
   for (std::size_t c = 0; c < m.contact_count(); ++c) {
     const double d = std::max(m.delta0[c], 0.0);
@@ -121,7 +121,7 @@ void row_rigid_correction(const ColumnModel& m, ColumnState& s, Stepper& st) {
     if (dim == 2) F[2 * (r - 1)] += m.mass[i] * s.ax[i];
     F[dim * (r - 1) + dim - 1] += m.mass[i] * s.az[i];
   }
-  const ContactLaw law{m.law.n, m.law.a};
+  const ContactLaw& law = m.law;
   std::vector<Eigen::Triplet<double>> t;
   for (std::size_t c = 0; c < m.contact_count(); ++c) {
     const int a = m.ca[c], b = m.cb[c], ra = a / W, rb = b / W;

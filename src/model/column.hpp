@@ -42,7 +42,7 @@ struct ColumnModel {
   int rows = 0;    // grains (1D) or rows (2D), including the fixed bottom
   double r_c = 1.0;
   double g = 0.01;
-  ForceLawParams law;
+  ContactLaw law;
 
   // Per grain (size rows·width).
   std::vector<double> mass;

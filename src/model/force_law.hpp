@@ -1,4 +1,5 @@
 // Contact law V(δ) = a δ^n for overlap δ = r_c − r > 0, zero otherwise.
+// (Declared here once: ContactLaw; scene keys physics.n, physics.a give it, PhysicsDef::law().)
 //
 // The hot loops are templated on a law *kind* so that the common exponents
 // never reach pow(): n = 2 (linear force), n = 5/2 (Hertz, δ^(3/2) = δ·√δ),
@@ -14,9 +15,18 @@ namespace gp {
 
 enum class LawKind { Quadratic, Hertz, Cubic, Integer, Generic };
 
-struct ForceLawParams {
+// The contact law, the one type every part of grainpulse passes around: its two
+// parameters and, for setup code where speed does not matter, its closed forms.
+// The step kernels specialise it to a ForceLaw<K> below.
+struct ContactLaw {
   double n = 2.5;  // exponent of V(δ) = a δ^n (n ≥ 2)
-  double a = 1e4;  // prefactor of V
+  double a = 1e4;  // prefactor of V (energy / length^n)
+
+  double force(double d) const { return d > 0.0 ? a * n * std::pow(d, n - 1.0) : 0.0; }                    // f = −dV/dr
+  double stiffness(double d) const { return d > 0.0 ? a * n * (n - 1.0) * std::pow(d, n - 2.0) : 0.0; }   // k = df/dδ
+  double potential(double d) const { return d > 0.0 ? a * std::pow(d, n) : 0.0; }                          // V
+  // Inverse of force(): the overlap that carries force f ≥ 0.
+  double overlap_for_force(double f) const { return f > 0.0 ? std::pow(f / (a * n), 1.0 / (n - 1.0)) : 0.0; }
 };
 
 // Integer power by repeated squaring: exact for the small exponents we use.
@@ -37,7 +47,7 @@ struct ForceLaw {
   double ann1;  // a n (n − 1)
   int ni;       // integer n (Integer kind)
 
-  explicit ForceLaw(const ForceLawParams& p)
+  explicit ForceLaw(const ContactLaw& p)
       : n(p.n), a(p.a), an(p.a * p.n), ann1(p.a * p.n * (p.n - 1.0)), ni(int(std::lround(p.n))) {}
 
   // δ^(n−1): the shape of the contact force.
@@ -63,16 +73,6 @@ struct ForceLaw {
   inline double potential(double d) const { return d > 0.0 ? a * d * pow_nm1(d) : 0.0; }
 };
 
-// Scalar (non-templated) law for setup code, where speed does not matter.
-struct ContactLaw {
-  double n = 2.5, a = 1e4;
-  double force(double d) const { return d > 0.0 ? a * n * std::pow(d, n - 1.0) : 0.0; }
-  double stiffness(double d) const { return d > 0.0 ? a * n * (n - 1.0) * std::pow(d, n - 2.0) : 0.0; }
-  double potential(double d) const { return d > 0.0 ? a * std::pow(d, n) : 0.0; }
-  // Inverse of force(): the overlap that carries force f ≥ 0.
-  double overlap_for_force(double f) const { return f > 0.0 ? std::pow(f / (a * n), 1.0 / (n - 1.0)) : 0.0; }
-};
-
 inline LawKind law_kind_for(double n) {
   if (n == 2.0) return LawKind::Quadratic;
   if (n == 2.5) return LawKind::Hertz;
@@ -94,7 +94,7 @@ inline const char* law_kind_name(LawKind k) {
 
 // Calls fn(ForceLaw<K>{p}) with the specialised law for p.n.
 template <class Fn>
-decltype(auto) dispatch_force_law(const ForceLawParams& p, Fn&& fn) {
+decltype(auto) dispatch_force_law(const ContactLaw& p, Fn&& fn) {
   switch (law_kind_for(p.n)) {
     case LawKind::Quadratic: return fn(ForceLaw<LawKind::Quadratic>(p));
     case LawKind::Hertz: return fn(ForceLaw<LawKind::Hertz>(p));

@@ -65,7 +65,6 @@ struct Simulation::Impl {
   std::unique_ptr<Stepper> stepper;
   std::unique_ptr<PulseTracker> tracker;
   std::vector<EnergySample> energies;
-  ContactLaw law;
   double injected = 0.0;
   double e0 = 0.0;
   int sample_every = 1;
@@ -119,7 +118,7 @@ struct Simulation::Impl {
   // Within two rows of the deepest free row (rows − 2): there the guards below name a reflection.
   bool edge_at_bottom(double edge) const { return edge >= model.rows - 4; }
   // c0(z) in rows per unit time (m̄ with mass defects), kept off zero for the patience divisions.
-  double c0(double z) const { return std::max(c0_pristine(model.dimension, law, model.g, c0_mass, z), 1e-12); }
+  double c0(double z) const { return std::max(c0_pristine(model.dimension, model.law, model.g, c0_mass, z), 1e-12); }
   void check_edge_progress() {
     const double e = std::floor(tracker->deepest_edge());
     if (e > edge_seen || edge_patience == 0.0) {
@@ -261,7 +260,6 @@ Simulation::Simulation(const Scene& scene) : impl_(std::make_unique<Impl>()) {
   auto t0 = WallClock::now();
   Impl& I = *impl_;
   I.scene = scene;
-  I.law = {scene.physics.n, scene.physics.a};
   {
     DefectiveColumn built = build_model(scene);
     I.model = std::move(built.model);
@@ -324,7 +322,7 @@ Simulation::Simulation(const Scene& scene) : impl_(std::make_unique<Impl>()) {
   I.stepper->prepare(I.state);
   I.tracker = std::make_unique<PulseTracker>(I.model, scene.analysis.track_window);
 
-  const double c_max = c0_pristine(I.model.dimension, I.law, I.model.g, I.c0_mass, I.model.rows - 1);
+  const double c_max = c0_pristine(I.model.dimension, I.model.law, I.model.g, I.c0_mass, I.model.rows - 1);
   I.sample_every = scene.run.sample_every > 0 ? scene.run.sample_every
                                               : std::max(1, int(std::floor(0.2 / (c_max * I.dt_choice.dt))));
   const double t_est = std::min(scene.run.max_time, I.travel_time_estimate(scene.run.until_depth));
@@ -336,7 +334,7 @@ Simulation::Simulation(const Scene& scene) : impl_(std::make_unique<Impl>()) {
     // Sample often enough that the Nyquist frequency is ≥ 4 × 2ω0 of the deepest recorded grain
     // (in 1D ω0 = sqrt(k/m) equals c0 in grains per unit time).
     double zmax = *std::max_element(scene.analysis.spectra_depths.begin(), scene.analysis.spectra_depths.end());
-    const double w0 = std::max(1e-12, c0_pristine(1, I.law, I.model.g, I.c0_mass, std::max(1.0, zmax)));
+    const double w0 = std::max(1e-12, c0_pristine(1, I.model.law, I.model.g, I.c0_mass, std::max(1.0, zmax)));
     const int every = std::max(1, int(std::floor(M_PI / (8.0 * w0 * I.dt_choice.dt))));
     I.velocities = std::make_unique<VelocityRecorder>(I.model, scene.analysis.spectra_depths, I.dt_choice.dt, every);
     I.velocities->sample(I.state);
@@ -402,7 +400,7 @@ double Simulation::front_depth() const {
 double Simulation::leading_edge_depth() const { return impl_->tracker->deepest_edge(); }
 double Simulation::predicted_slope() const { return (1.0 - 1.0 / (impl_->scene.physics.n - 1.0)) / 2.0; }
 double Simulation::c0_at_depth(double depth) const {
-  return c0_pristine(impl_->model.dimension, impl_->law, impl_->model.g, impl_->c0_mass, depth);
+  return c0_pristine(impl_->model.dimension, impl_->model.law, impl_->model.g, impl_->c0_mass, depth);
 }
 const DefectReport& Simulation::defects() const { return impl_->defects; }
 const std::vector<VelocityTrace>& Simulation::velocity_traces() const {

@@ -12,7 +12,7 @@ namespace gp {
 
 TimeStepChoice choose_time_step(const ColumnModel& m, const Scene& s) {
   TimeStepChoice t;
-  const ContactLaw law{m.law.n, m.law.a};
+  const ContactLaw& law = m.law;
   const double v = s.impulse.velocity;
   // Head-on impact of the top grain on the (free) grain below: the collision's relative kinetic energy
   // E = ½ μ v², μ = m/2, all stored in one contact pre-compressed to δ0, whose energy above the ground

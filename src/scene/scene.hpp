@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "model/force_law.hpp"
+
 namespace gp {
 
 enum class Method { Verlet, Gear3, Yoshida4, DormandPrince };
@@ -33,6 +35,7 @@ struct PhysicsDef {
   double a = 1e4;     // prefactor of V (energy / length^n), > 0
   double g = 0.01;    // gravity (length / time²), ≥ 0
   double mass = 1.0;  // mass of a pristine grain, > 0
+  ContactLaw law() const { return {n, a}; }
 };
 
 struct ImpulseDef {

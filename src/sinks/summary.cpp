@@ -86,7 +86,7 @@ nlohmann::json make_summary(const Simulation& sim, const std::string& status, do
   // Recorders the scene asked for (analysis.spectra_depths, analysis.ke_profile_times).
   if (!sim.velocity_traces().empty()) {
     nlohmann::json sp = nlohmann::json::array();
-    const ContactLaw law{sc.physics.n, sc.physics.a};
+    const ContactLaw law = sc.physics.law();
     for (const auto& tr : sim.velocity_traces()) {
       const std::size_t from = first_significant_sample(tr.vz, 1e-3);  // from the pulse's arrival
       PowerSpectrum ps = velocity_power_spectrum(tr.vz, tr.interval, from);

@@ -62,7 +62,7 @@ GP_SIMD_CLONES
 void chain_drift(const ChainView& c, double h, double dt, int begin, int end) { drift(c, h, dt, begin, end); }
 
 GP_SIMD_CLONES
-void chain_accelerations(const ChainView& c, const ForceLawParams& p, int begin, int end, bool kick, double h) {
+void chain_accelerations(const ChainView& c, const ContactLaw& p, int begin, int end, bool kick, double h) {
   if (begin >= end) return;
   dispatch_kernel_law(p, [&](const auto& law) GP_INLINE_LAMBDA {
     accelerations(c, law, begin, end, kick, h);
@@ -70,12 +70,12 @@ void chain_accelerations(const ChainView& c, const ForceLawParams& p, int begin,
 }
 
 GP_SIMD_CLONES
-void chain_verlet_fused(const ChainView& c, const ForceLawParams& p, double h, double dt, int lo) {
+void chain_verlet_fused(const ChainView& c, const ContactLaw& p, double h, double dt, int lo) {
   chain_verlet_fused_part(c, p, h, dt, lo, c.n, nullptr, nullptr);
 }
 
 GP_SIMD_CLONES
-void chain_verlet_fused_part(const ChainView& c, const ForceLawParams& p, double h, double dt, int begin, int end,
+void chain_verlet_fused_part(const ChainView& c, const ContactLaw& p, double h, double dt, int begin, int end,
                              const double* below, const double* above) {
   if (begin >= end) return;
   dispatch_kernel_law(p, [&](const auto& law) GP_INLINE_LAMBDA {

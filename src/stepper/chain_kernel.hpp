@@ -30,17 +30,17 @@ void chain_drift(const ChainView& c, double h, double dt, int begin, int end);
 
 // Accelerations of grains [begin, end), begin ≥ 1 (needs u of grains begin−1 … end).
 // With kick, also v += h·a (Verlet's second half) for those grains.
-void chain_accelerations(const ChainView& c, const ForceLawParams& law, int begin, int end, bool kick, double h);
+void chain_accelerations(const ChainView& c, const ContactLaw& law, int begin, int end, bool kick, double h);
 
 // A whole Verlet step for grains [lo, n) in one pass: drift block k+1, then
 // forces and kick for block k. Same result as drift + chain_accelerations(kick).
-void chain_verlet_fused(const ChainView& c, const ForceLawParams& law, double h, double dt, int lo);
+void chain_verlet_fused(const ChainView& c, const ContactLaw& law, double h, double dt, int lo);
 
 // The same step for one thread's part [begin, end) of the grains [lo, n): below and
 // above, when not null, hold the drifted u of grains begin−1 and end (which the
 // parts next to it drift meanwhile; chain_drifted_u gives them), so the parts
 // never wait for one another.
-void chain_verlet_fused_part(const ChainView& c, const ForceLawParams& law, double h, double dt, int begin, int end,
+void chain_verlet_fused_part(const ChainView& c, const ContactLaw& law, double h, double dt, int begin, int end,
                              const double* below, const double* above);
 
 // u of grain i after drift (v += h·a, u += dt·v), with drift's arithmetic, not stored.

@@ -37,7 +37,7 @@ namespace gp::kernel {
 template <int N>
 struct IntegerLaw {
   double an;
-  explicit IntegerLaw(const ForceLawParams& p) : an(p.a * p.n) {}
+  explicit IntegerLaw(const ContactLaw& p) : an(p.a * p.n) {}
   GP_INLINE double pow_nm1(double d) const { return ipow(d, N - 1); }
 };
 
@@ -51,7 +51,7 @@ GP_INLINE double force_of_overlap(const Law& law, double d) {
 // Calls fn(law) with the most specialised law object for p.n. Pass a lambda
 // marked GP_INLINE_LAMBDA so its body is compiled inside the caller's SIMD clone.
 template <class Fn>
-GP_INLINE void dispatch_kernel_law(const ForceLawParams& p, Fn&& fn) {
+GP_INLINE void dispatch_kernel_law(const ContactLaw& p, Fn&& fn) {
   if (law_kind_for(p.n) == LawKind::Integer) {
     switch (int(std::lround(p.n))) {
       case 6: return fn(IntegerLaw<6>(p));

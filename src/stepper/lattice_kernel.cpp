@@ -429,7 +429,7 @@ void lattice_drift(const LatticeView& L, double h, double dt, std::size_t begin,
 }
 
 GP_SIMD_CLONES
-void lattice_accelerations(const LatticeView& L, const ForceLawParams& p, LatticeScratch& s, int r_begin, int r_end, bool kick,
+void lattice_accelerations(const LatticeView& L, const ContactLaw& p, LatticeScratch& s, int r_begin, int r_end, bool kick,
                            int kick_from, double h) {
   if (r_begin >= r_end) return;
   dispatch_kernel_law(p, [&](const auto& law) GP_INLINE_LAMBDA {
@@ -440,13 +440,13 @@ void lattice_accelerations(const LatticeView& L, const ForceLawParams& p, Lattic
 }
 
 GP_SIMD_CLONES
-void lattice_verlet_fused(const LatticeView& L, const ForceLawParams& p, LatticeScratch& s, int r_begin, int lo, double h,
+void lattice_verlet_fused(const LatticeView& L, const ContactLaw& p, LatticeScratch& s, int r_begin, int lo, double h,
                           double dt) {
   lattice_verlet_fused_part(L, p, s, r_begin, L.rows, lo, h, dt, RowGhosts{});
 }
 
 GP_SIMD_CLONES
-void lattice_verlet_fused_part(const LatticeView& L, const ForceLawParams& p, LatticeScratch& s, int r_begin, int r_end, int lo,
+void lattice_verlet_fused_part(const LatticeView& L, const ContactLaw& p, LatticeScratch& s, int r_begin, int r_end, int lo,
                                double h, double dt, const RowGhosts& ghosts) {
   if (r_begin >= r_end) return;
   dispatch_kernel_law(p, [&](const auto& law) GP_INLINE_LAMBDA {

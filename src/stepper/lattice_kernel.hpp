@@ -44,12 +44,12 @@ void lattice_drift(const LatticeView& L, double h, double dt, std::size_t begin,
 
 // Accelerations of rows [r_begin, r_end), r_begin ≥ 1 (reads u of rows r_begin−1 … r_end).
 // With kick, also v += h·a for the rows ≥ kick_from among them.
-void lattice_accelerations(const LatticeView& L, const ForceLawParams& law, LatticeScratch& s, int r_begin, int r_end,
+void lattice_accelerations(const LatticeView& L, const ContactLaw& law, LatticeScratch& s, int r_begin, int r_end,
                            bool kick, int kick_from, double h);
 
 // A whole Verlet step in one pass over rows [r_begin, rows): rows ≥ lo are
 // drifted just before their bonds are needed, then summed and kicked.
-void lattice_verlet_fused(const LatticeView& L, const ForceLawParams& law, LatticeScratch& s, int r_begin, int lo, double h,
+void lattice_verlet_fused(const LatticeView& L, const ContactLaw& law, LatticeScratch& s, int r_begin, int lo, double h,
                           double dt);
 
 // Displacements of the rows just outside a part of the column (x then z, W each).
@@ -64,7 +64,7 @@ struct RowGhosts {
 // so their displacements after the drift come from ghosts, filled before the team
 // starts by lattice_ghost_row. No thread waits for another within the step, and
 // every row gets the arithmetic it gets on one thread.
-void lattice_verlet_fused_part(const LatticeView& L, const ForceLawParams& law, LatticeScratch& s, int r_begin, int r_end, int lo,
+void lattice_verlet_fused_part(const LatticeView& L, const ContactLaw& law, LatticeScratch& s, int r_begin, int r_end, int lo,
                                double h, double dt, const RowGhosts& ghosts);
 
 // Row r's displacements as this step's drift leaves them (unchanged if r < lo), into out[0, 2W).

@@ -24,7 +24,7 @@ double force_evaluations_per_step(Method m) {
 }  // namespace
 
 double expected_grain_steps(const Scene& s) {
-  const ContactLaw law{s.physics.n, s.physics.a};
+  const ContactLaw law = s.physics.law();
   const double width = s.column.dimension == 2 ? s.column.width : 1;
   const double grains = s.column.grains;
   const double mean_mass = s.physics.mass * (1.0 + s.defects.mass_fraction * (s.defects.mass_ratio - 1.0));

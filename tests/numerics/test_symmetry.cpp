@@ -39,7 +39,7 @@ struct UnstableMode {
 };
 
 UnstableMode unstable_mode(const ColumnModel& m) {
-  const ContactLaw law{m.law.n, m.law.a};
+  const ContactLaw& law = m.law;
   const int free0 = m.width;  // grains of row 0 are fixed
   const int n = 2 * int(m.grain_count() - free0);
   Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n, n);
