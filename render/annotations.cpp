@@ -18,15 +18,13 @@ struct ActiveMap {
 };
 
 ActiveMap active_map(const ViewOptions& opt, const FrameScales& sc) {
+  const ColouringInfo& c = colouring_info(opt.colouring);
   switch (opt.colouring) {
-    case Colouring::ForceTotal:
-      return {ColourMapId::Inferno, kForceMapFloor, &sc.force, "contact force (width too)", "force"};
-    case Colouring::ForceDynamic:
-      return {ColourMapId::Diverging, 0.0, &sc.dynamic, "dynamic force: + compression, - unloading", "dynamic force"};
-    case Colouring::Kinetic:
-    default:
-      return {ColourMapId::Viridis, 0.0, &sc.ke, "grain kinetic energy (log scale)", "grain KE"};
+    case Colouring::ForceTotal: return {c.map, kForceMapFloor, &sc.force, c.bar_title, c.bar_brief};
+    case Colouring::ForceDynamic: return {c.map, 0.0, &sc.dynamic, c.bar_title, c.bar_brief};
+    case Colouring::Kinetic: break;
   }
+  return {c.map, 0.0, &sc.ke, c.bar_title, c.bar_brief};
 }
 
 std::string fixed(double v, int decimals) {
@@ -81,9 +79,7 @@ void draw_header(const ColumnSnapshot& s, const ViewOptions& opt, const Layout& 
                          : "  " + std::to_string(s.rows) + " grains";
   }
   out.overlay.texts.push_back({{H.x0, H.y0}, title, kText, u, Align::Left});
-  const char* mode = opt.colouring == Colouring::Kinetic      ? "colour: kinetic energy"
-                     : opt.colouring == Colouring::ForceTotal ? "colour: total contact force"
-                                                              : "colour: dynamic contact force";
+  const char* mode = colouring_info(opt.colouring).legend;
   if (text_width(title, u) + text_width(mode, u) + 8 * u <= H.width())
     out.overlay.texts.push_back({{H.x1, H.y0}, mode, kTextDim, u, Align::Right});
 

@@ -7,15 +7,11 @@
 #pragma once
 
 #include "draw_list.hpp"
+#include "scene/colouring.hpp"  // ColourMapId: which colouring uses which map is declared there
 
 namespace gp::render {
 
-enum class ColourMapId {
-  Viridis,  // sequential; grain kinetic energy (its dark end stays visible on black)
-  Inferno,  // sequential; total contact force
-  Diverging // dark-centred diverging for signed dynamic force: t = 0.5 is zero,
-            // t > 0.5 compression beyond static (warm), t < 0.5 unloading (cool)
-};
+using gp::ColourMapId;
 
 // Clamps t to [0, 1]; NaN maps to 0.
 Rgba sample(ColourMapId map, double t, std::uint8_t alpha = 255);

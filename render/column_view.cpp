@@ -36,8 +36,8 @@ Disk grain_disk(const ColumnSnapshot& s, const ViewOptions& opt, const FrameScal
     d.outline_width = std::max(1.0f, 0.14f * radius);
     return d;
   }
-  if (opt.colouring == Colouring::Kinetic) {
-    d.fill = sample(ColourMapId::Viridis, sc.ke.to_t(kinetic_energy(s, i)));
+  if (!colouring_info(opt.colouring).needs_forces) {  // grains carry the colour; else the contacts do
+    d.fill = sample(colouring_info(opt.colouring).map, sc.ke.to_t(kinetic_energy(s, i)));
     d.outline = {0, 0, 0, 120};
     d.outline_width = std::max(0.6f, 0.08f * radius);
   } else {
@@ -162,7 +162,7 @@ void draw_column(const ColumnSnapshot& s, const ViewOptions& opt, const ColumnFr
   layer.clip = f.panel;
   layer.rects.push_back({f.panel, kPanel, {}, 0});
   draw_grains(s, opt, f, sc, layer);
-  if (opt.colouring != Colouring::Kinetic) draw_contacts(s, opt, f, sc, layer);
+  if (colouring_info(opt.colouring).needs_forces) draw_contacts(s, opt, f, sc, layer);
 
   const float u = L.unit;
   const Rect frame{f.panel.x0 - 0.5f * u, f.panel.y0 - 0.5f * u, f.panel.x1 + 0.5f * u, f.panel.y1 + 0.5f * u};

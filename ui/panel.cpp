@@ -1,6 +1,7 @@
 #include "panel.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cfloat>
 #include <cmath>
 
@@ -21,6 +22,13 @@ constexpr float kLabelWidth = 112.0f;  // the label column: widgets line up to i
 const ImVec4 kRed{1.0f, 0.36f, 0.33f, 1.0f};
 const ImVec4 kAmber{1.0f, 0.78f, 0.35f, 1.0f};
 const ImVec4 kDim{0.62f, 0.65f, 0.72f, 1.0f};
+
+// The "colouring" choice's labels, in the order of the one table (scene/colouring.hpp).
+const std::array<const char*, kColouringCount> kColouringLabels = [] {
+  std::array<const char*, kColouringCount> labels{};
+  for (std::size_t i = 0; i < kColouringCount; ++i) labels[i] = kColourings[i].panel_label;
+  return labels;
+}();
 
 bool is_2d(int column_type) { return column_type != 0; }
 
@@ -73,7 +81,7 @@ Scene scene_from_settings(const PanelSettings& p) {
   s.run.until_depth_auto = true;
   s.analysis.fit_from = std::clamp(0.02 * p.height, 2.0, 100.0);
   s.analysis.fit_to = std::max(std::floor(kAutoUntilDepthFraction * p.height), 2 * s.analysis.fit_from);
-  s.render.colour = p.colouring == 1 ? Colouring::ForceTotal : p.colouring == 2 ? Colouring::ForceDynamic : Colouring::Kinetic;
+  s.render.colour = kColourings[p.colouring].mode;
   if (p.column_type == 2) s.defects.void_fraction = p.void_percent / 100.0;
   if (p.column_type == 3) {
     s.defects.mass_fraction = p.defect_percent / 100.0;
@@ -298,7 +306,7 @@ void Panel::draw_controls() {
     ImGui::InputDouble("##dt", &s.dt, 0, 0, s.dt == 0 ? "auto" : "%.4g");
     reg.record("dt", WidgetKind::Input);
   }
-  combo("colouring", s.colouring, kColourings, IM_ARRAYSIZE(kColourings), true);
+  combo("colouring", s.colouring, kColouringLabels.data(), int(kColouringLabels.size()), true);
   {
     row_label("steps/frame", true);
     ImGui::SliderInt("##steps/frame", &s.steps_per_frame, 1, 2000, "%d", ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
@@ -560,7 +568,7 @@ std::optional<double> Panel::widget_number(const std::string& label) const {
 std::optional<std::string> Panel::widget_choice(const std::string& label) const {
   if (label == "Column type") return kColumnTypes[settings_.column_type];
   if (label == "integrator") return kMethods[settings_.method];
-  if (label == "colouring") return kColourings[settings_.colouring];
+  if (label == "colouring") return kColourings[settings_.colouring].panel_label;
   return std::nullopt;
 }
 
@@ -595,9 +603,7 @@ void Panel::draw_column(render::GlRasteriser& raster, int fb_w, int fb_h, int x,
     render::ViewOptions opt;
     opt.width = w;
     opt.height = h;
-    opt.colouring = settings_.colouring == 1 ? Colouring::ForceTotal
-                    : settings_.colouring == 2 ? Colouring::ForceDynamic
-                                               : Colouring::Kinetic;
+    opt.colouring = kColourings[settings_.colouring].mode;
     opt.window_rows = sim_->model().dimension == 1 ? 120 : 48;
     opt.title = "grainpulse explorer: " + column_type_of(*sim_);
     render::build_draw_list(cc.snap, opt, list);

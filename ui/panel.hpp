@@ -28,7 +28,6 @@ namespace gp::ui {
 
 inline constexpr const char* kColumnTypes[] = {"1D pristine", "2D pristine", "2D with voids", "2D with mass defects"};
 inline constexpr const char* kMethods[] = {"verlet", "gear3"};
-inline constexpr const char* kColourings[] = {"kinetic", "total force", "dynamic force"};
 
 // What the widgets edit (units as shown: percentages for the fractions).
 struct PanelSettings {
@@ -43,7 +42,7 @@ struct PanelSettings {
   double defect_percent = 10.0;  // % of grains that are defects
   int method = 0;           // index into kMethods
   double dt = 0.0;          // 0 = auto
-  int colouring = 0;        // index into kColourings (view only: no rebuild)
+  int colouring = 0;        // index into gp::kColourings (scene/colouring.hpp; view only: no rebuild)
   int steps_per_frame = 60; // simulation steps per drawn frame (view only)
 
   bool operator==(const PanelSettings&) const = default;

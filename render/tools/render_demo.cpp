@@ -40,15 +40,12 @@ int main(int argc, char** argv) {
   for (int k = 0; k < 40; ++k) spec.masses.push_back({(2000 - 1 - 610 - k * 2) * 8 + (k * 3) % 8, k % 2 ? 3.0 : 0.3});
   const gp::ColumnSnapshot s2 = synthetic_snapshot(spec);
 
-  const struct { gp::Colouring c; const char* name; } modes[] = {
-      {gp::Colouring::Kinetic, "kinetic"}, {gp::Colouring::ForceTotal, "force_total"},
-      {gp::Colouring::ForceDynamic, "force_dynamic"}};
-  for (auto m : modes) {
+  for (const auto& m : gp::kColourings) {
     ViewOptions o = v;
-    o.colouring = m.c;
+    o.colouring = m.mode;
     FrameRenderer r(o, false);
-    write_png(out / ("2d_" + std::string(m.name) + ".png"), r.render(s2));
-    std::printf("%s: %s, %.1f ms\n", m.name, r.describe().c_str(), 1e3 * r.last_seconds());
+    write_png(out / ("2d_" + std::string(m.key) + ".png"), r.render(s2));
+    std::printf("%s: %s, %.1f ms\n", m.key, r.describe().c_str(), 1e3 * r.last_seconds());
   }
   SyntheticColumn one = spec;
   one.dimension = 1;

@@ -234,7 +234,7 @@ int run_command(const RunOptions& opt) {
     auto emit_frame = [&] {
       if (scene.render.snapshots) h5.append_snapshot(sim);
 #ifdef GRAINPULSE_HAVE_RENDER
-      if (pictures) pictures->submit(sim.snapshot(scene.render.colour != Colouring::Kinetic));
+      if (pictures) pictures->submit(sim.snapshot(colouring_info(scene.render.colour).needs_forces));
 #endif
     };
     auto steps_to_next = [&](std::int64_t every) { return every > 0 ? every - sim.state().step % every : INT64_MAX; };

@@ -36,14 +36,6 @@ const char* method_name(Method m) {
   return "?";
 }
 
-const char* colouring_name(Colouring c) {
-  switch (c) {
-    case Colouring::Kinetic: return "kinetic";
-    case Colouring::ForceTotal: return "force_total";
-    case Colouring::ForceDynamic: return "force_dynamic";
-  }
-  return "?";
-}
 
 namespace {
 
@@ -312,11 +304,12 @@ const std::vector<KeyDef>& registry() {
       };
       k.push_back(d);
     }
-    k.push_back(choice<Colouring>("render.colour", "kinetic", "what colours the picture",
-                                  {{"kinetic", Colouring::Kinetic},
-                                   {"force_total", Colouring::ForceTotal},
-                                   {"force_dynamic", Colouring::ForceDynamic}},
-                                  [](Scene& s) -> Colouring& { return s.render.colour; }));
+    {
+      std::vector<std::pair<std::string, Colouring>> colourings;
+      for (const auto& c : kColourings) colourings.emplace_back(c.key, c.mode);
+      k.push_back(choice<Colouring>("render.colour", colouring_name(Scene{}.render.colour), "what colours the picture",
+                                    colourings, [](Scene& s) -> Colouring& { return s.render.colour; }));
+    }
     k.push_back(num("render.every", "0", "simulation time between frames (0 = auto, 300 frames per run)", non_negative(),
                     [](Scene& s) -> double& { return s.render.every; }));
     k.push_back(integer("render.window_rows", "120", "rows shown by the camera that follows the front", 4, 100000,

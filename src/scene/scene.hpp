@@ -15,14 +15,13 @@
 #include <vector>
 
 #include "model/force_law.hpp"
+#include "scene/colouring.hpp"
 
 namespace gp {
 
 enum class Method { Verlet, Gear3, Yoshida4, DormandPrince };
-enum class Colouring { Kinetic, ForceTotal, ForceDynamic };
 
 const char* method_name(Method m);
-const char* colouring_name(Colouring c);
 
 struct ColumnDef {
   int dimension = 1;  // 1: vertical chain; 2: triangular lattice, periodic in x

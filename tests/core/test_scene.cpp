@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <fstream>
+#include <set>
 
 #include "helpers.hpp"
 #include "scene/scene.hpp"
@@ -94,4 +95,24 @@ TEST_CASE("scene_to_toml round-trips a scene") {
   CHECK(t.impulse.velocity == 0.25);
   CHECK(*t.integrator.dt == 7e-4);
   CHECK(scene_to_toml(t) == scene_to_toml(s));
+}
+
+TEST_CASE("Every colouring of the one table is a render.colour value that survives the scene TOML, and nothing else is") {
+  std::set<std::string> keys, labels;
+  for (const auto& c : kColourings) {
+    INFO(c.key);
+    keys.insert(c.key), labels.insert(c.panel_label);
+    const Scene s = parse_scene(default_scene_text(), "<test>", {std::string("render.colour=\"") + c.key + "\""});
+    CHECK(s.render.colour == c.mode);
+    CHECK(parse_scene(scene_to_toml(s), "<round trip>").render.colour == c.mode);
+    CHECK(std::string(colouring_name(c.mode)) == c.key);
+  }
+  CHECK(keys.size() == kColouringCount);    // no two rows share a key
+  CHECK(labels.size() == kColouringCount);  // or a panel label
+  CHECK_THROWS_WITH(parse_scene(default_scene_text(), "<test>", {"render.colour=\"pressure\""}),
+                    Contains("render.colour"));
+  // The kinetic colouring needs no contact forces, the force colourings do: snapshots pay only for what is drawn.
+  CHECK_FALSE(colouring_info(Colouring::Kinetic).needs_forces);
+  CHECK(colouring_info(Colouring::ForceTotal).needs_forces);
+  CHECK(colouring_info(Colouring::ForceDynamic).needs_forces);
 }
