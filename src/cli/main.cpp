@@ -56,7 +56,7 @@ int main(int argc, char** argv) {
   auto* sweep_cmd = gp::add_sweep_command(app, sweep);
 
   auto* keys_cmd = app.add_subcommand("keys", "list every scene key with its type, default and meaning");
-  auto* scene_cmd = app.add_subcommand("scene", "print the embedded default scene (a starting point for your own)");
+  auto* scene_cmd = app.add_subcommand("scene", "print the embedded default scene with every key, its doc and default (a starting point for your own)");
 #ifdef GRAINPULSE_HAVE_UI
   gp::ui::UiOptions ui;
   auto* ui_cmd = gp::ui::add_ui_command(app, ui);
@@ -74,7 +74,9 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*scene_cmd) {
-      std::cout << gp::default_scene_text();
+      // Every key (the registry's order), each with its doc, type and default: a complete starting point.
+      std::cout << "# grainpulse default scene: the paper's 1D Hertzian column, weak impulse (every key; `grainpulse keys`)\n"
+                << gp::scene_to_toml(gp::parse_scene(gp::default_scene_text(), "<default scene>"), true);
       return 0;
     }
     if (*figures_cmd) {

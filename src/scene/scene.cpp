@@ -16,6 +16,8 @@
 #include <functional>
 #include <map>
 #include <sstream>
+#include <type_traits>
+#include <utility>
 #include <cstring>
 #include <cerrno>
 
@@ -93,10 +95,27 @@ void require(bool ok, const Origin& o, const std::string& key, const std::string
   if (!ok) fail(o, key, why);
 }
 
+// One scene key, declared once: its name, type and doc, how a value is checked and stored (set),
+// and how the stored value is written back as a TOML literal (get). The registry's defaults, the
+// TOML of a scene (run.h5, checkpoints, sweeps) and `grainpulse keys` / `grainpulse scene` are
+// all produced from these.
 struct KeyDef {
   SceneKeyInfo info;
   std::function<void(Scene&, const toml::value&, const Origin&)> set;
+  std::function<std::string(const Scene&)> get;
 };
+
+// The field accessors below return a reference into the scene for set(); get() only reads
+// through them, hence the const_cast in one place.
+template <class F>
+decltype(auto) field_of(const F& field, const Scene& s) { return field(const_cast<Scene&>(s)); }
+
+std::string number_literal(double x) { return fmt::format("{}", x); }
+std::string list_literal(const std::vector<double>& xs) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < xs.size(); ++i) out += (i ? ", " : "") + number_literal(xs[i]);
+  return out + "]";
+}
 
 // Typed setter builders: each validates its range and names the rule broken.
 using NumRule = std::function<std::string(double)>;  // "" = fine, else the reason
@@ -113,8 +132,9 @@ NumRule in_range(double lo, double hi) {
   };
 }
 
-KeyDef num(std::string key, std::string def, std::string doc, NumRule rule, std::function<double&(Scene&)> field) {
-  KeyDef k{{key, "number", def, doc}, nullptr};
+template <class F>
+KeyDef num(std::string key, std::string doc, NumRule rule, F field) {
+  KeyDef k{{key, "number", "", doc}, nullptr, nullptr};
   k.set = [key, rule, field](Scene& s, const toml::value& v, const Origin& o) {
     double x = as_number(v, o, key);
     if (rule) {
@@ -123,57 +143,70 @@ KeyDef num(std::string key, std::string def, std::string doc, NumRule rule, std:
     }
     field(s) = x;
   };
+  k.get = [field](const Scene& s) { return number_literal(field_of(field, s)); };
   return k;
 }
 
-KeyDef integer(std::string key, std::string def, std::string doc, long long lo, long long hi,
-               std::function<void(Scene&, long long)> f) {
-  KeyDef k{{key, "integer", def, doc}, nullptr};
-  k.set = [key, lo, hi, f](Scene& s, const toml::value& v, const Origin& o) {
+template <class F>
+KeyDef integer(std::string key, std::string doc, long long lo, long long hi, F field) {
+  using Int = std::remove_reference_t<decltype(field(std::declval<Scene&>()))>;
+  KeyDef k{{key, "integer", "", doc}, nullptr, nullptr};
+  k.set = [key, lo, hi, field](Scene& s, const toml::value& v, const Origin& o) {
     long long x = as_int(v, o, key);
     if (x < lo || x > hi) fail(o, key, fmt::format("must be in [{}, {}] (got {})", lo, hi, x));
-    f(s, x);
+    field(s) = Int(x);
   };
+  k.get = [field](const Scene& s) { return fmt::format("{}", field_of(field, s)); };
   return k;
 }
 
-KeyDef boolean(std::string key, std::string def, std::string doc, std::function<bool&(Scene&)> f) {
-  KeyDef k{{key, "boolean", def, doc}, nullptr};
-  k.set = [key, f](Scene& s, const toml::value& v, const Origin& o) { f(s) = as_bool(v, o, key); };
+template <class F>
+KeyDef boolean(std::string key, std::string doc, F field) {
+  KeyDef k{{key, "boolean", "", doc}, nullptr, nullptr};
+  k.set = [key, field](Scene& s, const toml::value& v, const Origin& o) { field(s) = as_bool(v, o, key); };
+  k.get = [field](const Scene& s) { return std::string(field_of(field, s) ? "true" : "false"); };
   return k;
 }
 
-KeyDef string_key(std::string key, std::string def, std::string doc, std::function<std::string&(Scene&)> f) {
-  KeyDef k{{key, "string", def, doc}, nullptr};
-  k.set = [key, f](Scene& s, const toml::value& v, const Origin& o) { f(s) = as_string(v, o, key); };
+template <class F>
+KeyDef string_key(std::string key, std::string doc, F field) {
+  KeyDef k{{key, "string", "", doc}, nullptr, nullptr};
+  k.set = [key, field](Scene& s, const toml::value& v, const Origin& o) { field(s) = as_string(v, o, key); };
+  k.get = [field](const Scene& s) { return toml_string(field_of(field, s)); };
   return k;
 }
 
-template <class E>
-KeyDef choice(std::string key, std::string def, std::string doc, std::vector<std::pair<std::string, E>> options,
-              std::function<E&(Scene&)> f) {
+template <class E, class F>
+KeyDef choice(std::string key, std::string doc, std::vector<std::pair<std::string, E>> options, F field) {
   std::string names;
   for (auto& [n, e] : options) names += (names.empty() ? "" : "|") + n;
-  KeyDef k{{key, "string (" + names + ")", def, doc}, nullptr};
-  k.set = [key, options, names, f](Scene& s, const toml::value& v, const Origin& o) {
+  KeyDef k{{key, "string (" + names + ")", "", doc}, nullptr, nullptr};
+  k.set = [key, options, names, field](Scene& s, const toml::value& v, const Origin& o) {
     std::string x = as_string(v, o, key);
     for (auto& [n, e] : options)
       if (n == x) {
-        f(s) = e;
+        field(s) = e;
         return;
       }
     fail(o, key, fmt::format("must be one of {} (got '{}')", names, x));
   };
+  k.get = [key, options, field](const Scene& s) {
+    for (auto& [n, e] : options)
+      if (e == field_of(field, s)) return toml_string(n);
+    throw std::logic_error(key + ": the scene holds a value no option names");
+  };
   return k;
 }
 
-KeyDef number_list(std::string key, std::string doc, std::function<std::vector<double>&(Scene&)> f) {
-  KeyDef k{{key, "array of numbers", "[]", doc}, nullptr};
-  k.set = [key, f](Scene& s, const toml::value& v, const Origin& o) {
+template <class F>
+KeyDef number_list(std::string key, std::string doc, F field) {
+  KeyDef k{{key, "array of numbers", "", doc}, nullptr, nullptr};
+  k.set = [key, field](Scene& s, const toml::value& v, const Origin& o) {
     auto xs = as_number_array(v, o, key);
     for (double x : xs) require(x >= 0, o, key, fmt::format("entries must be ≥ 0 (got {})", x));
-    f(s) = xs;
+    field(s) = xs;
   };
+  k.get = [field](const Scene& s) { return list_literal(field_of(field, s)); };
   return k;
 }
 
@@ -181,40 +214,40 @@ const std::vector<KeyDef>& registry() {
   static const std::vector<KeyDef> keys = [] {
     std::vector<KeyDef> k;
     // column
-    k.push_back(integer("column.dimension", "1", "1: vertical chain; 2: triangular lattice, periodic in x", 1, 2,
-                        [](Scene& s, long long x) { s.column.dimension = int(x); }));
-    k.push_back(integer("column.grains", "10000", "1D: grains in the chain; 2D: rows H (both include the fixed bottom)",
-                        3, 2000000, [](Scene& s, long long x) { s.column.grains = int(x); }));
-    k.push_back(integer("column.width", "8", "2D: grains per row W (≥ 3, periodic in x)", 1, 4096,
-                        [](Scene& s, long long x) { s.column.width = int(x); }));
+    k.push_back(integer("column.dimension", "1: vertical chain; 2: triangular lattice, periodic in x", 1, 2,
+                        [](Scene& s) -> int& { return s.column.dimension; }));
+    k.push_back(integer("column.grains", "1D: grains in the chain; 2D: rows H (both include the fixed bottom)",
+                        3, 2000000, [](Scene& s) -> int& { return s.column.grains; }));
+    k.push_back(integer("column.width", "2D: grains per row W (≥ 3, periodic in x)", 1, 4096,
+                        [](Scene& s) -> int& { return s.column.width; }));
     // physics
-    k.push_back(num("physics.n", "2.5", "exponent of V(δ) = a δ^n; n ≥ 2 (2.5 Hertz spheres, 3 cones)",
+    k.push_back(num("physics.n", "exponent of V(δ) = a δ^n; n ≥ 2 (2.5 Hertz spheres, 3 cones)",
                     [](double x) { return (x >= 2 && x <= 64) ? "" : std::string("must be in [2, 64]"); },
                     [](Scene& s) -> double& { return s.physics.n; }));
-    k.push_back(num("physics.a", "1e4", "prefactor a of V(δ) = a δ^n (> 0)", positive(),
+    k.push_back(num("physics.a", "prefactor a of V(δ) = a δ^n (> 0)", positive(),
                     [](Scene& s) -> double& { return s.physics.a; }));
-    k.push_back(num("physics.g", "0.01", "gravity (≥ 0)", non_negative(), [](Scene& s) -> double& { return s.physics.g; }));
-    k.push_back(num("physics.mass", "1", "mass of a pristine grain (> 0)", positive(),
+    k.push_back(num("physics.g", "gravity (≥ 0)", non_negative(), [](Scene& s) -> double& { return s.physics.g; }));
+    k.push_back(num("physics.mass", "mass of a pristine grain (> 0)", positive(),
                     [](Scene& s) -> double& { return s.physics.mass; }));
     // impulse
-    k.push_back(num("impulse.velocity", "0.01", "downward speed of the top grain/row at t = 0 (weak ≪ 0.1, strong ≥ 0.1)",
+    k.push_back(num("impulse.velocity", "downward speed of the top grain/row at t = 0 (weak ≪ 0.1, strong ≥ 0.1)",
                     [](double x) { return (x > 0 && x <= 1e3) ? "" : std::string("must be in (0, 1000]"); },
                     [](Scene& s) -> double& { return s.impulse.velocity; }));
-    k.push_back(num("impulse.sideways_noise", "0",
-                    "2D: random sideways displacement in [−x, x] given to every free grain at t = 0 (probes the lattice's "
+    k.push_back(num("impulse.sideways_noise", "2D: random sideways displacement in [−x, x] given to every free grain at t = 0 (probes the lattice's "
                     "marginal stability; seed defects.seed)",
                     in_range(0, 1e-3), [](Scene& s) -> double& { return s.impulse.sideways_noise; }));
     // integrator
-    k.push_back(choice<Method>("integrator.method", "verlet", "time integrator",
+    k.push_back(choice<Method>("integrator.method", "time integrator",
                                {{"verlet", Method::Verlet},
                                 {"gear3", Method::Gear3},
                                 {"yoshida4", Method::Yoshida4},
                                 {"dopri5", Method::DormandPrince}},
                                [](Scene& s) -> Method& { return s.integrator.method; }));
     {
-      KeyDef d{{"integrator.dt", "number or \"auto\"", "\"auto\"",
+      KeyDef d{{"integrator.dt", "number or \"auto\"", "",
                 "time step; \"auto\" picks it from the stiffest contact (static and inside the impulse)"},
-               nullptr};
+               nullptr, nullptr};
+      d.get = [](const Scene& s) { return s.integrator.dt ? number_literal(*s.integrator.dt) : toml_string("auto"); };
       d.set = [](Scene& s, const toml::value& v, const Origin& o) {
         const std::string key = "integrator.dt";
         if (v.is_string()) {
@@ -228,23 +261,22 @@ const std::vector<KeyDef>& registry() {
       };
       k.push_back(d);
     }
-    k.push_back(num("integrator.tolerance", "1e-3",
-                    "auto dt: bound on the fastest mode's error per radian, |λ − e^(iωdt)|/(ωdt) (Verlet: (ω_max dt)²/24); "
+    k.push_back(num("integrator.tolerance", "auto dt: bound on the fastest mode's error per radian, |λ − e^(iωdt)|/(ωdt) (Verlet: (ω_max dt)²/24); "
                     "dopri5: local error per substep / v_impact",
                     in_range(1e-12, 0.1),
                     [](Scene& s) -> double& { return s.integrator.tolerance; }));
-    k.push_back(choice<bool>("integrator.gear_start", "jerk",
-                             "gear3 start: \"jerk\" computes b = da/dt at t = 0; \"zero\" starts from b = 0 (textbook, "
+    k.push_back(choice<bool>("integrator.gear_start", "gear3 start: \"jerk\" computes b = da/dt at t = 0; \"zero\" starts from b = 0 (textbook, "
                              "which leaves an O(dt²) error after the kick)",
                              {{"jerk", false}, {"zero", true}},
                              [](Scene& s) -> bool& { return s.integrator.gear_zero_start; }));
     // run
     {
-      KeyDef d{{"run.until_depth", "number or \"auto\"", "\"auto\"",
+      KeyDef d{{"run.until_depth", "number or \"auto\"", "",
                 fmt::format("stop when the pulse front reaches this depth (grains/rows); \"auto\" = {:g} × column.grains "
                             "(rounded down)",
                             kAutoUntilDepthFraction)},
-               nullptr};
+               nullptr, nullptr};
+      d.get = [](const Scene& s) { return s.run.until_depth_auto ? toml_string("auto") : number_literal(s.run.until_depth); };
       d.set = [](Scene& s, const toml::value& v, const Origin& o) {
         const std::string key = "run.until_depth";
         if (v.is_string()) {
@@ -259,39 +291,40 @@ const std::vector<KeyDef>& registry() {
       };
       k.push_back(d);
     }
-    k.push_back(num("run.max_time", "1e9", "stop at this simulation time", positive(),
+    k.push_back(num("run.max_time", "stop at this simulation time", positive(),
                     [](Scene& s) -> double& { return s.run.max_time; }));
-    k.push_back(integer("run.sample_every", "0", "front sampling interval in steps (0 = auto)", 0, 1000000,
-                        [](Scene& s, long long x) { s.run.sample_every = int(x); }));
-    k.push_back(boolean("run.active_region", "true", "integrate only the region the disturbance has reached (bitwise identical result)",
+    k.push_back(integer("run.sample_every", "front sampling interval in steps (0 = auto)", 0, 1000000,
+                        [](Scene& s) -> int& { return s.run.sample_every; }));
+    k.push_back(boolean("run.active_region", "integrate only the region the disturbance has reached (bitwise identical result)",
                         [](Scene& s) -> bool& { return s.run.active_region; }));
-    k.push_back(num("run.energy_every", "0", "time between energy samples (0 = auto, ~400 per run)", non_negative(),
+    k.push_back(num("run.energy_every", "time between energy samples (0 = auto, ~400 per run)", non_negative(),
                     [](Scene& s) -> double& { return s.run.energy_every; }));
-    k.push_back(num("run.checkpoint_every", "0", "time between checkpoints in run.h5 (0 = none)", non_negative(),
+    k.push_back(num("run.checkpoint_every", "time between checkpoints in run.h5 (0 = none)", non_negative(),
                     [](Scene& s) -> double& { return s.run.checkpoint_every; }));
-    k.push_back(integer("run.threads", "1", "threads per step (bit-identical results for any count; small columns stay on one)",
-                        1, 256, [](Scene& s, long long x) { s.run.threads = int(x); }));
+    k.push_back(integer("run.threads", "threads per step (bit-identical results for any count; small columns stay on one)",
+                        1, 256, [](Scene& s) -> int& { return s.run.threads; }));
     // analysis
-    k.push_back(num("analysis.fit_from", "100", "lower depth of the log–log fit of c(z)", positive(),
+    k.push_back(num("analysis.fit_from", "lower depth of the log–log fit of c(z)", positive(),
                     [](Scene& s) -> double& { return s.analysis.fit_from; }));
-    k.push_back(num("analysis.fit_to", "8000", "upper depth of the log–log fit of c(z)", positive(),
+    k.push_back(num("analysis.fit_to", "upper depth of the log–log fit of c(z)", positive(),
                     [](Scene& s) -> double& { return s.analysis.fit_to; }));
-    k.push_back(num("analysis.window", "0.05", "c(z) = median secant slope of front depth vs time inside z·(1 ± window)",
+    k.push_back(num("analysis.window", "c(z) = median secant slope of front depth vs time inside z·(1 ± window)",
                     in_range(0.005, 0.5), [](Scene& s) -> double& { return s.analysis.window; }));
-    k.push_back(integer("analysis.track_window", "256", "front search: rows ahead of the last front (and at most 16 behind it); 0 = whole column",
-                        0, 1000000, [](Scene& s, long long x) { s.analysis.track_window = int(x); }));
+    k.push_back(integer("analysis.track_window", "front search: rows ahead of the last front (and at most 16 behind it); 0 = whole column",
+                        0, 1000000, [](Scene& s) -> int& { return s.analysis.track_window; }));
     k.push_back(number_list("analysis.spectra_depths", "record these depths' velocities for power spectra",
                             [](Scene& s) -> std::vector<double>& { return s.analysis.spectra_depths; }));
     k.push_back(number_list("analysis.ke_profile_times", "kinetic-energy-vs-depth profiles at these times",
                             [](Scene& s) -> std::vector<double>& { return s.analysis.ke_profile_times; }));
     // render
-    k.push_back(string_key("render.movie", "\"\"", "MP4 file to write (\"\" = none)",
+    k.push_back(string_key("render.movie", "MP4 file to write (\"\" = none)",
                            [](Scene& s) -> std::string& { return s.render.movie; }));
-    k.push_back(string_key("render.frames", "\"\"", "folder for PNG frames (\"\" = none)",
+    k.push_back(string_key("render.frames", "folder for PNG frames (\"\" = none)",
                            [](Scene& s) -> std::string& { return s.render.frames; }));
-    k.push_back(num("render.fps", "30", "movie frame rate", in_range(1, 240), [](Scene& s) -> double& { return s.render.fps; }));
+    k.push_back(num("render.fps", "movie frame rate", in_range(1, 240), [](Scene& s) -> double& { return s.render.fps; }));
     {
-      KeyDef d{{"render.size", "[width, height]", "[1280, 720]", "frame size in pixels"}, nullptr};
+      KeyDef d{{"render.size", "[width, height]", "", "frame size in pixels"}, nullptr, nullptr};
+      d.get = [](const Scene& s) { return fmt::format("[{}, {}]", s.render.width, s.render.height); };
       d.set = [](Scene& s, const toml::value& v, const Origin& o) {
         const std::string key = "render.size";
         auto xs = as_number_array(v, o, key);
@@ -307,36 +340,38 @@ const std::vector<KeyDef>& registry() {
     {
       std::vector<std::pair<std::string, Colouring>> colourings;
       for (const auto& c : kColourings) colourings.emplace_back(c.key, c.mode);
-      k.push_back(choice<Colouring>("render.colour", colouring_name(Scene{}.render.colour), "what colours the picture",
+      k.push_back(choice<Colouring>("render.colour", "what colours the picture",
                                     colourings, [](Scene& s) -> Colouring& { return s.render.colour; }));
     }
-    k.push_back(num("render.every", "0", "simulation time between frames (0 = auto, 300 frames per run)", non_negative(),
+    k.push_back(num("render.every", "simulation time between frames (0 = auto, 300 frames per run)", non_negative(),
                     [](Scene& s) -> double& { return s.render.every; }));
-    k.push_back(integer("render.window_rows", "120", "rows shown by the camera that follows the front", 4, 100000,
-                        [](Scene& s, long long x) { s.render.window_rows = int(x); }));
-    k.push_back(boolean("render.snapshots", "false", "store position/velocity snapshots in run.h5 at the frame interval",
+    k.push_back(integer("render.window_rows", "rows shown by the camera that follows the front", 4, 100000,
+                        [](Scene& s) -> int& { return s.render.window_rows; }));
+    k.push_back(boolean("render.snapshots", "store position/velocity snapshots in run.h5 at the frame interval",
                         [](Scene& s) -> bool& { return s.render.snapshots; }));
     {
       std::vector<std::pair<std::string, std::string>> presets;
       for (const char* p : {"ultrafast", "superfast", "veryfast", "faster", "fast", "medium", "slow", "slower", "veryslow"})
         presets.emplace_back(p, p);
-      k.push_back(choice<std::string>("render.x264_preset", "ultrafast",
-                                      "MP4 encoder speed: ultrafast draws level with the stepper; slower presets make smaller files",
+      k.push_back(choice<std::string>("render.x264_preset", "MP4 encoder speed: ultrafast draws level with the stepper; slower presets make smaller files",
                                       presets, [](Scene& s) -> std::string& { return s.render.x264_preset; }));
     }
-    k.push_back(integer("render.crf", "20", "MP4 quality (x264 constant rate factor): 0 lossless … 51 worst", 0, 51,
-                        [](Scene& s, long long x) { s.render.crf = int(x); }));
+    k.push_back(integer("render.crf", "MP4 quality (x264 constant rate factor): 0 lossless … 51 worst", 0, 51,
+                        [](Scene& s) -> int& { return s.render.crf; }));
     // defects
-    k.push_back(num("defects.void_fraction", "0", "2D: fraction ε of grains removed (semirandom), ≤ 0.125", in_range(0, 0.125),
+    k.push_back(num("defects.void_fraction", "2D: fraction ε of grains removed (semirandom), ≤ 0.125", in_range(0, 0.125),
                     [](Scene& s) -> double& { return s.defects.void_fraction; }));
-    k.push_back(integer("defects.void_every_rows", "0", "2D: one void every i rows (alternative to void_fraction; 0 = off)", 0,
-                        1000000, [](Scene& s, long long x) { s.defects.void_every_rows = int(x); }));
-    k.push_back(integer("defects.seed", "1", "random seed for void sites and mass defects", 0, (1LL << 62),
-                        [](Scene& s, long long x) { s.defects.seed = std::uint64_t(x); }));
-    k.push_back(num("defects.mass_fraction", "0", "fraction of grains replaced by grains of mass mass_ratio·m", in_range(0, 1),
+    k.push_back(integer("defects.void_every_rows", "2D: one void every i rows (alternative to void_fraction; 0 = off)", 0,
+                        1000000, [](Scene& s) -> int& { return s.defects.void_every_rows; }));
+    k.push_back(integer("defects.seed", "random seed for void sites and mass defects", 0, (1LL << 62),
+                        [](Scene& s) -> std::uint64_t& { return s.defects.seed; }));
+    k.push_back(num("defects.mass_fraction", "fraction of grains replaced by grains of mass mass_ratio·m", in_range(0, 1),
                     [](Scene& s) -> double& { return s.defects.mass_fraction; }));
-    k.push_back(num("defects.mass_ratio", "1", "mass of a defect grain / pristine mass", in_range(1e-6, 1e6),
+    k.push_back(num("defects.mass_ratio", "mass of a defect grain / pristine mass", in_range(1e-6, 1e6),
                     [](Scene& s) -> double& { return s.defects.mass_ratio; }));
+    // Every default is what Scene{} holds: scene.hpp's member initialisers are the one place defaults live.
+    const Scene defaults;
+    for (auto& key : k) key.info.default_value = key.get(defaults);
     return k;
   }();
   return keys;
@@ -593,34 +628,15 @@ const std::vector<SceneKeyInfo>& scene_keys() {
   return infos;
 }
 
-std::string scene_to_toml(const Scene& s) {
-  const auto q = toml_string;
-  auto list = [](const std::vector<double>& xs) {
-    std::string out = "[";
-    for (std::size_t i = 0; i < xs.size(); ++i) out += (i ? ", " : "") + fmt::format("{}", xs[i]);
-    return out + "]";
-  };
-  std::string t;
-  t += fmt::format("[column]\ndimension = {}\ngrains = {}\nwidth = {}\n\n", s.column.dimension, s.column.grains, s.column.width);
-  t += fmt::format("[physics]\nn = {}\na = {}\ng = {}\nmass = {}\n\n", s.physics.n, s.physics.a, s.physics.g, s.physics.mass);
-  t += fmt::format("[impulse]\nvelocity = {}\nsideways_noise = {}\n\n", s.impulse.velocity, s.impulse.sideways_noise);
-  t += fmt::format("[integrator]\nmethod = {}\ndt = {}\ntolerance = {}\ngear_start = {}\n\n", q(method_name(s.integrator.method)),
-                   s.integrator.dt ? fmt::format("{}", *s.integrator.dt) : q("auto"), s.integrator.tolerance,
-                   q(s.integrator.gear_zero_start ? "zero" : "jerk"));
-  t += fmt::format("[run]\nuntil_depth = {}\nmax_time = {}\nsample_every = {}\nactive_region = {}\nenergy_every = {}\ncheckpoint_every = {}\nthreads = {}\n\n",
-                   s.run.until_depth_auto ? q("auto") : fmt::format("{}", s.run.until_depth), s.run.max_time, s.run.sample_every, s.run.active_region ? "true" : "false",
-                   s.run.energy_every, s.run.checkpoint_every, s.run.threads);
-  t += fmt::format("[analysis]\nfit_from = {}\nfit_to = {}\nwindow = {}\ntrack_window = {}\nspectra_depths = {}\nke_profile_times = {}\n\n",
-                   s.analysis.fit_from, s.analysis.fit_to, s.analysis.window, s.analysis.track_window,
-                   list(s.analysis.spectra_depths), list(s.analysis.ke_profile_times));
-  t += fmt::format("[render]\nmovie = {}\nframes = {}\nfps = {}\nsize = [{}, {}]\ncolour = {}\nevery = {}\nwindow_rows = {}\nsnapshots = {}\n"
-                   "x264_preset = {}\ncrf = {}\n\n",
-                   q(s.render.movie), q(s.render.frames), s.render.fps, s.render.width, s.render.height,
-                   q(colouring_name(s.render.colour)), s.render.every, s.render.window_rows,
-                   s.render.snapshots ? "true" : "false", q(s.render.x264_preset), s.render.crf);
-  t += fmt::format("[defects]\nvoid_fraction = {}\nvoid_every_rows = {}\nseed = {}\nmass_fraction = {}\nmass_ratio = {}\n",
-                   s.defects.void_fraction, s.defects.void_every_rows, s.defects.seed, s.defects.mass_fraction,
-                   s.defects.mass_ratio);
+std::string scene_to_toml(const Scene& s, bool with_docs) {
+  std::string t, table;
+  for (const auto& k : registry()) {
+    const auto dot = k.info.key.find('.');
+    const std::string tbl = k.info.key.substr(0, dot), name = k.info.key.substr(dot + 1);
+    if (tbl != table) t += fmt::format("{}[{}]\n", table.empty() ? "" : "\n", tbl), table = tbl;
+    if (with_docs) t += fmt::format("# {} ({}; default {})\n", k.info.doc, k.info.type, k.info.default_value);
+    t += fmt::format("{} = {}\n", name, k.get(s));
+  }
   return t;
 }
 

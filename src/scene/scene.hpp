@@ -132,7 +132,8 @@ struct SceneKeyInfo {
 };
 const std::vector<SceneKeyInfo>& scene_keys();
 
-// Re-serialises a scene to TOML (canonical, every key), so stored scenes are complete.
-std::string scene_to_toml(const Scene& s);
+// Re-serialises a scene to TOML (canonical, every key of the registry in its order), so stored scenes are
+// complete; with_docs puts each key's doc, type and default above it (`grainpulse scene`).
+std::string scene_to_toml(const Scene& s, bool with_docs = false);
 
 }  // namespace gp

@@ -116,3 +116,38 @@ TEST_CASE("Every colouring of the one table is a render.colour value that surviv
   CHECK(colouring_info(Colouring::ForceTotal).needs_forces);
   CHECK(colouring_info(Colouring::ForceDynamic).needs_forces);
 }
+
+TEST_CASE("The scene key registry is the one source of defaults and of a scene's TOML: each default is Scene{}'s, every key is written once and reads back") {
+  const Scene defaults;
+  const std::string default_toml = scene_to_toml(defaults);
+  std::set<std::string> seen;
+  for (const auto& k : scene_keys()) {
+    INFO(k.key);
+    CHECK(seen.insert(k.key).second);  // declared once
+    // The listed default, given back as a --set, changes nothing.
+    CHECK(scene_to_toml(parse_scene("", "<empty>", {k.key + "=" + k.default_value})) == default_toml);
+    // It is written exactly once, under its table.
+    const auto dot = k.key.find('.');
+    const std::string line = "\n" + k.key.substr(dot + 1) + " = " + k.default_value + "\n";
+    CHECK(default_toml.find(line) != std::string::npos);
+    CHECK(default_toml.find("[" + k.key.substr(0, dot) + "]") != std::string::npos);
+  }
+  CHECK(scene_to_toml(parse_scene("", "<empty>")) == default_toml);
+  // The embedded default scene is Scene{} written out short.
+  CHECK(scene_to_toml(parse_scene(default_scene_text(), "<default>")) == default_toml);
+  // A scene far from the defaults survives the round trip through its TOML (with and without the docs).
+  const Scene far = parse_scene(default_scene_text(), "<far>",
+                                {"column.dimension=2", "column.width=12", "physics.n=3", "physics.a=3.5e5", "impulse.velocity=0.3",
+                                 "integrator.method=\"gear3\"", "integrator.dt=0.0125", "integrator.gear_start=\"zero\"",
+                                 "run.until_depth=777.5", "run.active_region=false", "run.threads=3",
+                                 "analysis.spectra_depths=[10, 20.5]", "render.movie=\"a \\\"quoted\\\" name.mp4\"",
+                                 "render.size=[640, 480]", "render.colour=\"force_dynamic\"", "render.x264_preset=\"slow\"",
+                                 "defects.seed=123456789012", "defects.mass_fraction=0.25", "defects.mass_ratio=0.1"});
+  const std::string far_toml = scene_to_toml(far);
+  CHECK(far_toml != default_toml);
+  CHECK(scene_to_toml(parse_scene(far_toml, "<round trip>")) == far_toml);
+  CHECK(scene_to_toml(parse_scene(scene_to_toml(far, true), "<documented>")) == far_toml);
+  CHECK_THAT(far_toml, Contains("seed = 123456789012\n"));
+  CHECK_THAT(far_toml, Contains("dt = 0.0125\n"));
+  CHECK_THAT(far_toml, Contains("until_depth = 777.5\n"));
+}
