@@ -2,6 +2,7 @@
 
 #ifdef GRAINPULSE_HAVE_RENDER
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 
 #include "draw_list.hpp"
@@ -57,6 +58,28 @@ void pull_in_colour_bar_and_title(render::DrawList& list) {
   list.overlay.texts.push_back(axis);
 }
 
+// Mass defects by fill, not by ring. The renderer marks a heavy grain with a thick dark ring drawn
+// inside its radius, which in a still reads as a smaller grain (Fig. 10's grains all have the same
+// size): here every grain keeps the pristine grain's thin rim, and the mass shows in the fill —
+// pale for heavier grains, mid-grey for lighter ones, the pristine dark grey otherwise. Periodic
+// images keep their halved alpha.
+constexpr render::Rgba kHeavyFill{186, 192, 210, 255}, kLightFill{112, 116, 132, 255};
+void mark_masses_by_fill(const ColumnSnapshot& s, render::DrawList& list) {
+  if (s.mass.empty()) return;
+  const render::Rgba rim{30, 32, 40, 255};
+  for (auto& d : list.column.disks) {
+    if (d.grain < 0 || (!s.present.empty() && !s.present[d.grain])) continue;
+    const double rel = s.mass[d.grain] / s.pristine_mass;
+    if (std::fabs(rel - 1) < 1e-9) continue;
+    const std::uint8_t alpha = d.fill.a;
+    d.fill = rel > 1 ? kHeavyFill : kLightFill;
+    d.fill.a = alpha;
+    d.outline = rim;
+    d.outline.a = alpha;
+    d.outline_width = std::max(0.6f, 0.08f * d.radius);  // the pristine grain's rim (render/column_view.cpp)
+  }
+}
+
 // Columns of pixels that differ from the background, plus a margin: the
 // renderer centres a narrow column in a wide frame.
 void crop_to_content(render::RgbaImage& im, int margin) {
@@ -97,6 +120,7 @@ void draw_columns(const std::vector<figures::ColumnPicture>& cols, const int row
     v.title = c.title;
     render::DrawList list = render::build_draw_list(c.snapshot, v);
     drop_run_status(list);
+    mark_masses_by_fill(c.snapshot, list);
     pull_in_colour_bar_and_title(list);
     render::RgbaImage im;
     im.width = v.width, im.height = v.height;

@@ -12,6 +12,7 @@ add_library(grainpulse_figures STATIC
   fig_spectra.cpp
   fig_voids.cpp
   fig_mass.cpp
+  fig_noise.cpp
   figures_command.cpp
 )
 target_include_directories(grainpulse_figures PUBLIC ${PROJECT_SOURCE_DIR}/src)

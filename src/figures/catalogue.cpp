@@ -43,24 +43,57 @@ std::string spectra_run() { return "spectra_1d_n2.5_v0.05"; }
 std::string void_run(double eps) { return eps > 0 ? fmt::format("2d_voids_eps{}", eps) : "2d_defect_size_pristine"; }
 std::string ke_profile_run() { return "2d_voids_ke_profile"; }
 std::string ke_profile_pristine_run() { return "2d_pristine_ke_profile"; }
-std::string mass_run(int dim, double f) {
+std::string mass_run(int dim, double f, double ratio) {
   if (f == 0 && dim == 2) return void_run(0);
-  return fmt::format("{}d_mass_f{}", dim, f);
+  if (f == 0 || ratio == 2.0) return fmt::format("{}d_mass_f{}", dim, f);
+  return fmt::format("{}d_mass_mu{}_f{}", dim, ratio, f);
 }
-double speed_a(double n) { return n == 6 ? 1e8 : 1e4; }
+std::string speed_noise_run(double n, double amplitude, int rows, const FigureConfig& c) {
+  const std::string base = amplitude > 0 ? fmt::format("{}_noise{:g}", speed_run(2, n, kWeakV), amplitude) : speed_run(2, n, kWeakV);
+  return rows == c.rows_2d ? base : fmt::format("{}_h{}", base, rows);
+}
+std::string void_noise_run(double eps, double amplitude) { return fmt::format("{}_noise{:g}", void_run(eps), amplitude); }
+double speed_a(double n) {
+  if (n == 6) return 1e8;
+  if (n == 10) return 1e13;
+  return 1e4;
+}
 
 std::vector<RunSpec> all_runs(const FigureConfig& c) {
   std::vector<RunSpec> r;
-  // Figs. 3–6: weak and strong pulses, n = 5/2 and 6, 1D and 2D.
+  // Figs. 3–6 and the slopes for other n: weak pulses (the 2D ones in the tall column first: they
+  // are the longest runs, and starting them first keeps both threads busy to the end).
+  std::vector<double> weak_n{2.5, 6.0};
+  weak_n.insert(weak_n.end(), c.extra_slope_n.begin(), c.extra_slope_n.end());
+  for (double n : weak_n)
+    r.push_back({speed_run(2, n, kWeakV), plus(column_2d(c.rows_2d, c.fit_from_2d, c.fit_to_2d, c.tolerance_2d),
+                                               law(n, speed_a(n), kWeakV))});
+  // Figs. 5, 6 with sideways noise: the tall column to noise_until_depth, and a shorter one to 90 %.
+  // analysis.energy_every = 0.05: the symmetry-break time to within 0.05 time units.
+  // The shorter column also runs without noise: the front is sampled every 0.2 rows at the deepest
+  // row's c0, so columns of different heights sample it differently, which moves c(z) by ~2e-4 and
+  // the sampled amplitude by ~1e-3 (measured): each noisy run is compared with the same column.
+  std::vector<double> amplitudes{0.0};
+  amplitudes.insert(amplitudes.end(), c.noise_amplitudes.begin(), c.noise_amplitudes.end());
+  for (double n : {2.5, 6.0})
+    for (double amp : amplitudes)
+      for (int rows : {c.rows_2d, c.noise_rows_short}) {
+        if (amp == 0 && rows == c.rows_2d) continue;  // the weak run above
+        auto o = plus(column_2d(rows, c.fit_from_2d, std::min(c.fit_to_2d, 0.8 * rows), c.tolerance_2d), law(n, speed_a(n), kWeakV));
+        if (rows == c.rows_2d) o[3] = fmt::format("run.until_depth={}", c.noise_until_depth);
+        if (amp > 0) o = plus(o, {fmt::format("impulse.sideways_noise={:g}", amp), "run.energy_every=0.05"});
+        r.push_back({speed_noise_run(n, amp, rows, c), o});
+      }
+  for (double n : weak_n)
+    r.push_back({speed_run(1, n, kWeakV), plus(column_1d(c.grains_1d, c.fit_from_1d, c.fit_to_1d), law(n, speed_a(n), kWeakV))});
+  // Figs. 3–6: strong pulses, n = 5/2 and 6 (2D: in the shorter column, see config.hpp).
   for (double n : {2.5, 6.0}) {
-    std::vector<double> v1{kWeakV}, v2{kWeakV};
-    v1.insert(v1.end(), c.strong_v_1d.begin(), c.strong_v_1d.end());
-    v2.insert(v2.end(), c.strong_v_2d.begin(), c.strong_v_2d.end());
-    for (double v : v1)
+    for (double v : c.strong_v_1d)
       r.push_back({speed_run(1, n, v), plus(column_1d(c.grains_1d, c.fit_from_1d, c.fit_to_1d), law(n, speed_a(n), v))});
-    for (double v : v2)
-      r.push_back({speed_run(2, n, v), plus(column_2d(c.rows_2d, c.fit_from_2d, c.fit_to_2d, c.tolerance_2d),
-                                            law(n, speed_a(n), v))});
+    for (double v : c.strong_v_2d)
+      r.push_back({speed_run(2, n, v),
+                   plus(column_2d(c.rows_2d_strong, c.fit_from_2d, std::min(c.fit_to_2d, 0.8 * c.rows_2d_strong), c.tolerance_2d),
+                        law(n, speed_a(n), v))});
   }
   // Fig. 7: shocks, n = 3, at the a that reproduces Eq. (14) and at the project's a = 1e4.
   // c over z(1 ± 0.2): a solitary wave's fastest grain jitters by ~2 % over z(1 ± 0.05) (measured at z ≈ 100–200).
@@ -89,6 +122,19 @@ std::vector<RunSpec> all_runs(const FigureConfig& c) {
     if (e > 0) o.push_back(fmt::format("defects.void_fraction={}", e));
     r.push_back({void_run(e), plus(o, kDisorderedAnalysis)});
   }
+  // Fig. 9 with sideways noise. analysis.track_window = 256 (the default), not 16: the leading edge
+  // searches only track_window rows ahead of itself, and its noise floor is measured 32–160 rows
+  // ahead, so with 16 it never measures one and 1e-6 noise (row speeds ~1e-5 at once) reads as the
+  // pulse's edge running away (the run stops at t = 0.03). The fastest row is still searched only
+  // 16 rows behind the last one and never ahead of the edge; without noise 16 and 256 give the same
+  // c(z) to every printed digit (measured at ε = 0.05).
+  for (double e : c.noise_void_fractions)
+    for (double amp : c.noise_amplitudes) {
+      auto o = defect_cols;
+      if (e > 0) o.push_back(fmt::format("defects.void_fraction={}", e));
+      r.push_back({void_noise_run(e, amp), plus(o, {"analysis.track_window=256", "analysis.window=0.2",
+                                                    fmt::format("impulse.sideways_noise={:g}", amp)})});
+    }
   // Fig. 2: kinetic energy vs depth, ε = 3.3 %, v = 0.1.
   {
     auto o = plus(column_2d(c.rows_defects, c.fit_from_defects, c.fit_to_defects, c.tolerance_2d), law(2.5, 1e4, c.fig2_v));
@@ -101,15 +147,18 @@ std::vector<RunSpec> all_runs(const FigureConfig& c) {
     o.erase(std::remove_if(o.begin(), o.end(), [](const std::string& x) { return x.rfind("defects.", 0) == 0; }), o.end());
     r.push_back({ke_profile_pristine_run(), plus(o, {t + "]"})});
   }
-  // Figs. 10, 11: bimodal mass defects in 2D (relaxed) and 1D (exact).
-  for (double f : c.mass_fractions) {
-    auto mass = std::vector<std::string>{fmt::format("defects.mass_fraction={}", f), fmt::format("defects.mass_ratio={}", c.mass_ratio)};
-    if (f == 0) mass.clear();
-    const double fit_to = std::min(c.fit_to_1d, 0.9 * c.grains_1d / 1.2 - 10);  // c(z) needs the front at 1.2 z
-    auto one_d = plus(plus(column_1d(c.grains_1d, c.fit_from_1d, fit_to), law(2.5, 1e4, kWeakV)), kDisorderedAnalysis);
-    r.push_back({mass_run(1, f), plus(one_d, mass)});
-    if (f > 0) r.push_back({mass_run(2, f), plus(plus(defect_cols, kDisorderedAnalysis), mass)});
-  }
+  // Figs. 10, 11 and the mass-ratio study: bimodal mass defects in 2D (relaxed) and 1D (exact), for
+  // every ratio μ (the pristine column, f = 0, is shared by all ratios).
+  const double mass_fit_to = std::min(c.fit_to_1d, 0.9 * c.grains_1d / 1.2 - 10);  // c(z) needs the front at 1.2 z
+  const auto one_d = plus(plus(column_1d(c.grains_1d, c.fit_from_1d, mass_fit_to), law(2.5, 1e4, kWeakV)), kDisorderedAnalysis);
+  r.push_back({mass_run(1, 0), one_d});
+  for (double mu : c.mass_ratios)
+    for (double f : c.mass_fractions) {
+      if (f == 0) continue;
+      const std::vector<std::string> mass{fmt::format("defects.mass_fraction={}", f), fmt::format("defects.mass_ratio={}", mu)};
+      r.push_back({mass_run(1, f, mu), plus(one_d, mass)});
+      r.push_back({mass_run(2, f, mu), plus(plus(defect_cols, kDisorderedAnalysis), mass)});
+    }
   return r;
 }
 

@@ -16,9 +16,21 @@ std::string spectra_run();                                 // Fig. 8
 std::string void_run(double eps);                          // Figs. 1, 9 (eps = 0: pristine)
 std::string ke_profile_run();                              // Fig. 2
 std::string ke_profile_pristine_run();                     // Fig. 2, the pristine column for comparison
-std::string mass_run(int dim, double fraction);            // Figs. 10, 11 (fraction 0: pristine)
+// Figs. 10, 11 and the mass-ratio study (fraction 0: pristine; ratio 2 keeps the names of Figs. 10, 11).
+std::string mass_run(int dim, double fraction, double ratio = 2.0);
+// Figs. 5, 6 with sideways noise (2D, weak kick): `rows` tells the short comparison column apart;
+// amplitude 0 names the symmetric run of that column (for rows_2d: speed_run(2, n, kWeakV)).
+std::string speed_noise_run(double n, double amplitude, int rows, const FigureConfig& c);
+// Fig. 9's void columns with sideways noise (eps = 0: the pristine defect-size column).
+std::string void_noise_run(double eps, double amplitude);
 
-// The a of Figs. 3–6 for each n (the project's scenes): 1e4 for n = 5/2, 1e8 for n = 6.
+// The a of the weak-pulse runs for each n: 1e4 for n = 5/2 and 3 (the project's scenes), 1e8 for
+// n = 6, 1e13 for n = 10. Larger n needs a larger a to keep the compaction δ_max = (m g N/(a n))^(1/(n−1))
+// of a 10^4-grain column ≪ r_c/2: n = 6 at 1e8 and n = 10 at 1e13 both compact by δ_max ≈ 0.045 r_c
+// (n = 5/2 at 1e4: 0.025). For n = 10 a smaller a is a stronger kick relative to the static load
+// (the surface contact's ½ m v² = a δ^n against δ_max), a larger one a weaker, i.e. less compacted,
+// column whose kick is relatively stronger: Π = v² a^(1/(n−1)) / g^(n/(n−1)) = 0.46 at 1e13. a = 1e11
+// draws the scene's warning (δ_max + δ_impact = 0.107 r_c ≥ 0.1 r_c); 1e12 is 0.083.
 double speed_a(double n);
 // Fig. 7: a = 3.6e5 reproduces Eq. (14) (physics.md: Π = v² a^(1/(n−1)) / g^(n/(n−1)) ≈ 6e5).
 constexpr double kShockN = 3.0, kShockA = 3.6e5, kShockAProject = 1e4, kWeakV = 0.01;

@@ -1,6 +1,9 @@
 #include "figures/common.hpp"
 
+#include <algorithm>
 #include <cmath>
+
+#include <fmt/format.h>
 
 namespace gp::figures {
 
@@ -43,6 +46,20 @@ void profile_in_range(const Simulation& sim, double from, double to, std::vector
   z.clear(), c.clear();
   for (const auto& p : sim.speed_profile())
     if (p.depth >= from * 0.999 && p.depth <= to * 1.001 && std::isfinite(p.c)) z.push_back(p.depth), c.push_back(p.c);
+}
+
+void scale_to_decade(plot::Panel& p, const std::string& quantity) {
+  double big = 0;
+  for (const auto& s : p.series)
+    for (double y : s.y)
+      if (std::isfinite(y)) big = std::max(big, std::fabs(y));
+  const int k = big > 0 ? int(std::floor(std::log10(big))) : 0;
+  const double f = std::pow(10.0, -k);
+  for (auto& s : p.series) {
+    for (auto& y : s.y) y *= f;
+    for (auto& e : s.y_err) e *= f;
+  }
+  p.ylabel = k == 0 ? quantity : fmt::format("({}) × 10#u{}#d", quantity, -k);
 }
 
 void write_png(const plot::Figure& f, const std::filesystem::path& dir, const std::string& file) {

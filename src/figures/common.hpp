@@ -33,6 +33,11 @@ plot::Series power_line(double A, double p, double z0, double z1, const std::str
 // Depths of sim's speed profile inside [from, to], and c there.
 void profile_in_range(const Simulation& sim, double from, double to, std::vector<double>& z, std::vector<double>& c);
 
+// Multiplies the y values (and error bars) of a panel's series by the power of ten that brings the
+// largest |y| into 1–10, and writes the factor into the y label, "(quantity) × 10^k" (PLplot would
+// otherwise print its own "×10^k" above the axis, over the panel's title).
+void scale_to_decade(plot::Panel& p, const std::string& quantity);
+
 // One figure's output: its PNG and the numbers that go into figures.json.
 struct FigureResult {
   std::string key;   // "fig3"

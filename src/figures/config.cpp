@@ -16,7 +16,10 @@ FigureConfig make_config(bool quick) {
   c.fit_from_1d = 100, c.fit_to_1d = 1500;
   c.rows_2d = 600;
   c.fit_from_2d = 100, c.fit_to_2d = 440;
+  c.rows_2d_strong = 600;
   c.strong_v_2d = {0.5};
+  c.noise_until_depth = 400;
+  c.noise_rows_short = 300;
   c.rows_defects = 300;
   c.fit_from_defects = 20, c.fit_to_defects = 220;
   c.mass_fractions = {0.0, 0.25, 0.5};

@@ -13,16 +13,36 @@ struct FigureConfig {
   int grains_1d = 10000;
   double fit_from_1d = 100, fit_to_1d = 8000;
   std::vector<double> strong_v_1d{0.1, 0.5};
-  // 2D pristine (Figs. 5, 6): W = 8, H rows.
-  int rows_2d = 2000;
-  double fit_from_2d = 100, fit_to_2d = 1500;
+  // 2D pristine (Figs. 5, 6): W = 8, H rows. The weak pulses run in an 8 × 8000 column (aspect ratio
+  // 1000); the strong ones in 8 × 2000 (rows_2d_strong): the column ahead of a pulse is exactly at rest,
+  // so the rows below change nothing until the pulse gets there, and a strong kick has relaxed to the
+  // weak speed (ξ < 1 %) long before z = 1800. 8000 rows cost ~20 s per run, 2000 rows ~2 s.
+  int rows_2d = 8000;
+  double fit_from_2d = 100, fit_to_2d = 6000;
+  int rows_2d_strong = 2000;
   std::vector<double> strong_v_2d{0.1, 0.5};
+  // Weak-pulse slopes beyond Figs. 3–6 (n = 5/2 and 6 are theirs): the same columns, 1D and 2D.
+  std::vector<double> extra_slope_n{3.0, 10.0};
+  // Sideways noise (issue 19, deliverable 3): every free grain of a 2D column displaced sideways by a
+  // uniform random amount in [−x, x] at t = 0 (impulse.sideways_noise), x in grain diameters.
+  std::vector<double> noise_amplitudes{1e-12, 1e-6};
+  // The noisy weak pulses of Figs. 5, 6 run in the rows_2d column to noise_until_depth: with noise the
+  // pristine lattice buckles, deepest rows first, and in 8000 rows (n = 5/2) the buckled column's own
+  // motion outweighs the pulse from z ≈ 2000 on (measured: the front stalls at 1964–1987 for both
+  // amplitudes). A second, shorter column (noise_rows_short) shows how that depends on the height.
+  double noise_until_depth = 1500;
+  int noise_rows_short = 2000;
+  // Fig. 9 with sideways noise: these void fractions (a subset of void_fractions, 0 included).
+  std::vector<double> noise_void_fractions{0.0, 0.05, 0.125};
   // 2D columns with voids / mass defects (Figs. 1, 2, 9, 10, 11).
   int rows_defects = 1000;
   double fit_from_defects = 30, fit_to_defects = 740;  // c(z) over z(1 ± 0.2) needs the front at 1.2 z ≤ 0.9 H
   std::vector<double> void_fractions{0.0, 0.025, 0.05, 0.075, 0.10, 0.125};
   std::vector<double> mass_fractions{0.0, 0.1, 0.3, 0.5};
-  double mass_ratio = 2.0;
+  double mass_ratio = 2.0;  // Figs. 10, 11 (the paper does not state its ratio)
+  // Light and heavy defects (issue 19, deliverable 5): the collapse of m̄^(1/3) c for each ratio μ,
+  // over the same fractions, 1D and 2D; mass_ratio is one of them.
+  std::vector<double> mass_ratios{0.1, 0.5, 2.0, 5.0};
   double fig2_void_fraction = 0.033, fig2_v = 0.1;
   std::vector<double> fig2_times{2, 5, 10, 15};
   // Shocks (Fig. 7): 1D, n = 3, a = 3.6e5 (Π ≈ 6e5, the value that reproduces Eq. 14).

@@ -35,6 +35,13 @@ FigureResult figure_voids(const FigureConfig&, const RunSet&, const std::filesys
 FigureResult figure_mass_picture(const FigureConfig&, const RunSet&, const std::filesystem::path& dir,
                                  const ColumnRenderer& renderer);                                       // Fig. 10
 FigureResult figure_mass_collapse(const FigureConfig&, const RunSet&, const std::filesystem::path& dir); // Fig. 11
+// Beyond the paper's figures (issue 19): Figs. 3–6 in one unit of distance; weak-pulse slopes for
+// n = 5/2, 3, 6, 10; Figs. 5, 6 and 9 with sideways noise; light and heavy mass defects.
+FigureResult figure_speed_same_units(const FigureConfig&, const RunSet&, const std::filesystem::path& dir);
+FigureResult figure_slopes(const FigureConfig&, const RunSet&, const std::filesystem::path& dir);
+FigureResult figure_noise_2d(const FigureConfig&, const RunSet&, const std::filesystem::path& dir);
+FigureResult figure_voids_noise(const FigureConfig&, const RunSet&, const std::filesystem::path& dir);
+FigureResult figure_mass_ratios(const FigureConfig&, const RunSet&, const std::filesystem::path& dir);
 
 struct FiguresOptions {
   std::filesystem::path out = "figures";

@@ -38,6 +38,11 @@ int figures_command(const FiguresOptions& opt) {
       {"fig9", [&] { return figure_voids(cfg, runs, opt.out); }},
       {"fig10", [&] { return figure_mass_picture(cfg, runs, opt.out, opt.render_columns); }},
       {"fig11", [&] { return figure_mass_collapse(cfg, runs, opt.out); }},
+      {"speed_1d_vs_2d", [&] { return figure_speed_same_units(cfg, runs, opt.out); }},
+      {"slopes", [&] { return figure_slopes(cfg, runs, opt.out); }},
+      {"noise_2d", [&] { return figure_noise_2d(cfg, runs, opt.out); }},
+      {"fig9_noise", [&] { return figure_voids_noise(cfg, runs, opt.out); }},
+      {"mass_ratios", [&] { return figure_mass_ratios(cfg, runs, opt.out); }},
   };
   for (const auto& [key, make] : makers) {
     try {
@@ -57,6 +62,12 @@ int figures_command(const FiguresOptions& opt) {
   j["slope_1d_n6"] = pick("fig4", "slope");
   j["slope_2d_n2.5"] = pick("fig5", "slope");
   j["slope_2d_n6"] = pick("fig6", "slope");
+  // The other n (figures.slopes): {measured, err, predicted} as for Figs. 3–6.
+  if (figs.contains("slopes"))
+    for (const auto& r : figs["slopes"]["runs"])
+      if (r.contains("measured") && r["n"].get<double>() != 2.5 && r["n"].get<double>() != 6.0)
+        j[fmt::format("slope_{}d_n{:g}", r["dim"].get<int>(), r["n"].get<double>())] = {
+            {"measured", r["measured"]}, {"err", r["err"]}, {"predicted", r["predicted"]}, {"a", r["a"]}};
   j["void_prefactor"] = pick("fig9", "void_prefactor");
   if (figs.contains("fig11")) {
     const auto& m = figs["fig11"];
@@ -66,6 +77,18 @@ int figures_command(const FiguresOptions& opt) {
                           {"spread_rel_1d", m["1d"]["spread_rel"]}, {"definition", "max over depths of (max − min)/mean of m̄^(1/3) c(z)"},
                           {"exponent", m["2d"]["collapse_exponent"]["q"]}, {"exponent_1d", m["1d"]["collapse_exponent"]["q"]},
                           {"exponent_predicted", 1.0 / 3.0}};
+    // Light and heavy defects (figures.mass_ratios): per ratio μ, the spread of m̄^(1/3) c and the best q.
+    if (figs.contains("mass_ratios")) {
+      json by = json::array();
+      for (const char* d : {"1d", "2d"})
+        for (const auto& r : figs["mass_ratios"][d]["by_ratio"])
+          by.push_back({{"dim", d}, {"mass_ratio", r["mass_ratio"]}, {"fractions", r["fractions"]}, {"spread_rel", r["spread_rel"]},
+                        {"spread_rel_unscaled", r["spread_rel_unscaled"]}, {"q", r["collapse_exponent"]["q"]},
+                        {"q_err", r["collapse_exponent"]["q_err"]}, {"stopped", r["stopped"].size()}});
+      j["mass_collapse"]["by_ratio"] = by;
+      j["mass_collapse"]["exponent_all_ratios"] = figs["mass_ratios"]["2d"]["all_ratios"]["q"];
+      j["mass_collapse"]["exponent_all_ratios_1d"] = figs["mass_ratios"]["1d"]["all_ratios"]["q"];
+    }
   } else {
     j["mass_collapse"] = nullptr;
   }

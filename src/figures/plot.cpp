@@ -66,6 +66,19 @@ void draw_series(const Panel& p, const Series& s) {
     pllsty(1);
     plwidth(1.0);
   }
+  if (s.y_err.size() == s.y.size()) {
+    std::vector<PLFLT> ex, lo, hi;
+    for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
+      const double a = s.y[i] - s.y_err[i], b = s.y[i] + s.y_err[i];
+      if (usable(s.x[i], p.logx) && usable(a, p.logy) && usable(b, p.logy))
+        ex.push_back(tx(s.x[i], p.logx)), lo.push_back(tx(a, p.logy)), hi.push_back(tx(b, p.logy));
+    }
+    if (!ex.empty()) {
+      plwidth(s.line_width);
+      plerry(PLINT(ex.size()), ex.data(), lo.data(), hi.data());
+      plwidth(1.0);
+    }
+  }
   if (s.style != Style::Line) {
     plschr(0.0, s.marker_scale * p.text_scale);
     plstring(PLINT(x.size()), x.data(), y.data(), s.marker.c_str());

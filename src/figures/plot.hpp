@@ -30,6 +30,7 @@ struct Series {
   double line_width = 2.0;
   std::string marker = "●";     // UTF-8 glyph drawn at each point for Markers styles
   double marker_scale = 0.7;
+  std::vector<double> y_err;    // optional: vertical error bars y ± y_err (same length as y; empty = none)
 };
 
 // Filled discs (grain pictures); x, y, radius in data units, colour per disc.
