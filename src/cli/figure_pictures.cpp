@@ -61,9 +61,10 @@ void pull_in_colour_bar_and_title(render::DrawList& list) {
 // Mass defects by fill, not by ring. The renderer marks a heavy grain with a thick dark ring drawn
 // inside its radius, which in a still reads as a smaller grain (Fig. 10's grains all have the same
 // size): here every grain keeps the pristine grain's thin rim, and the mass shows in the fill —
-// pale for heavier grains, mid-grey for lighter ones, the pristine dark grey otherwise. Periodic
-// images keep their halved alpha.
-constexpr render::Rgba kHeavyFill{186, 192, 210, 255}, kLightFill{112, 116, 132, 255};
+// pale sand for heavier grains, mid-grey for lighter ones, the pristine dark grey otherwise.
+// (The sand is warm so that its antialiased edge against the dark rim never passes through the
+// cool grey of the void rings, (150, 152, 168).) Periodic images keep their halved alpha.
+constexpr render::Rgba kHeavyFill{214, 204, 170, 255}, kLightFill{112, 116, 132, 255};
 void mark_masses_by_fill(const ColumnSnapshot& s, render::DrawList& list) {
   if (s.mass.empty()) return;
   const render::Rgba rim{30, 32, 40, 255};

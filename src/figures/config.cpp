@@ -19,6 +19,7 @@ FigureConfig make_config(bool quick) {
   c.rows_2d_strong = 600;
   c.strong_v_2d = {0.5};
   c.noise_until_depth = 400;
+  c.noise_void_fractions = {0.0, 0.125};
   c.noise_rows_short = 300;
   c.rows_defects = 300;
   c.fit_from_defects = 20, c.fit_to_defects = 220;

@@ -207,8 +207,8 @@ FigureResult figure_mass_ratios(const FigureConfig& cfg, const RunSet& runs, con
     p->ylabel = "c / c#dpristine#u  (mean over depths)";
     p->legend_at = plot::Panel::Corner::TopRight;
     p->notes_at = plot::Panel::Corner::BottomLeft;
-    p->room_top = 0.35;
-    p->room_bottom = 0.35;
+    p->room_top = 0.9;  // six legend lines above the data
+    p->room_bottom = 0.6;
     p->text_scale = 0.85;
   }
   a.title = fmt::format("(a) 2D, W = 8, {} rows", cfg.rows_defects);

@@ -49,14 +49,19 @@ double first_time_sideways_above(const Simulation& s, double level) {
   return NAN;
 }
 
-// Log–log slope of c(z) of a run over [from, to].
+// Log–log slope of c(z) of a run over [from, to], at depths spaced 16 per decade from `from` (the
+// same depths for any two runs: a run's own speed profile is spaced over the range it travelled,
+// and two short fits on different depths differ by ~1e-3 in slope).
 PowerLawFit slope_over(const Simulation& s, double from, double to) {
   std::vector<double> z, c;
-  profile_in_range(s, from, to, z, c);
+  for (double zz : log_spaced_depths(from, to, 16)) {
+    const double cz = s.speed_at(zz).c;
+    if (std::isfinite(cz)) z.push_back(zz), c.push_back(cz);
+  }
   return z.size() >= 3 ? fit_power_law(z, c) : PowerLawFit{NAN, NAN};
 }
 
-std::string short_error(const std::string& e) { return e.size() > 120 ? e.substr(0, 117) + "…" : e; }
+std::string short_error(const std::string& e) { return e.size() > 90 ? e.substr(0, 87) + "…" : e; }
 
 std::string amp_label(double a) { return fmt::format("{:g}", a); }
 
@@ -123,7 +128,7 @@ FigureResult figure_noise_2d(const FigureConfig& cfg, const RunSet& runs, const 
                           {"lead", num(shn.lead)}, {"lead_symmetric", num(shs.lead)}});
           }
         const double from = s.scene().analysis.fit_from, to = std::min(s.fit().to, reach);
-        const auto fn = slope_over(s, from, to), fs = slope_over(sym, from, to);
+        const auto fn = slope_over(s, from, to), fs = slope_over(sym, from, to);  // on the same depths
         j.update({{"status", "completed"},
                   {"symmetry_broken_time", st.symmetry_broken_time},
                   {"symmetry_broken_definition", "first energy sample (every 0.05 τ) with sideways kinetic energy > 1e-3 of the pulse's"},
@@ -179,14 +184,16 @@ FigureResult figure_noise_2d(const FigureConfig& cfg, const RunSet& runs, const 
   std::string cap = fmt::format("Figs. 5, 6 with sideways noise: every free grain displaced sideways by a uniform random x·[−1, 1] r#dc#u at t = 0, "
                                 "weak kick v = {:g}, W = 8;\ncompared with the exactly symmetric run of the same column (solid: {} rows, dashed: {} rows); τ: the model's time unit",
                                 kWeakV, cfg.rows_2d, cfg.noise_rows_short);
-  for (const auto& s : stopped) cap += "\nstopped: " + s;
+  for (const auto& s : stopped) cap += "\nstopped (figures.json: why): " + s;
   f.caption = cap;
   write_png(f, dir, out.file);
   out.numbers = {{"file", out.file},
                  {"runs", list},
                  {"noise", "impulse.sideways_noise = x: uniform random sideways displacement in [−x, x] r_c of every free grain at t = 0"},
                  {"pulse_shape", "amplitude = mean fastest-row speed, lead = mean (leading edge − fastest row) in rows, over samples "
-                                 "with the front in z(1 ± 0.05)"}};
+                                 "with the front in z(1 ± 0.05). With noise the leading edge's threshold rises with the column's own "
+                                 "motion (10 × the median row speed ahead of it), so a shorter lead says where the pulse rises above "
+                                 "that motion, not that the pulse changed: its amplitude and speed do not"}};
   return out;
 }
 
@@ -195,7 +202,7 @@ FigureResult figure_voids_noise(const FigureConfig& cfg, const RunSet& runs, con
   out.key = "fig9_noise";
   out.file = "voids_sideways_noise.png";
   plot::Panel a, b;
-  a.vx0 = 0.08, a.vx1 = 0.52, b.vx0 = 0.62, b.vx1 = 0.97;
+  a.vx0 = 0.11, a.vx1 = 0.53, b.vx0 = 0.63, b.vx1 = 0.97;
   a.vy0 = b.vy0 = 0.21, a.vy1 = b.vy1 = 0.88;
   a.logx = true;
   a.xlabel = "depth z (rows)";
@@ -288,7 +295,7 @@ FigureResult figure_voids_noise(const FigureConfig& cfg, const RunSet& runs, con
     pts.style = plot::Style::Markers;
     pts.colour = plot::nth_colour(k);
     pts.marker = marker(k + 4);
-    pts.marker_scale = 1.0;
+    pts.marker_scale = k == 1 ? 1.5 : 1.0;  // the open circle around the open square: the sets coincide
     pts.label = fmt::format("sideways noise x = {}", amp_label(amp));
     pts.x = x, pts.y = y;
     b.series.push_back(pts);

@@ -218,7 +218,7 @@ FigureResult figure_speed_same_units(const FigureConfig& cfg, const RunSet& runs
   a.legend_at = plot::Panel::Corner::TopLeft;
   a.room_top = 0.3;
   b.legend_at = plot::Panel::Corner::BottomRight;
-  b.room_bottom = 1.3;
+  b.room_bottom = 2.0;
   json per_n = json::array();
   int k = 0;
   for (double n : {2.5, 6.0}) {
@@ -325,7 +325,7 @@ FigureResult figure_slopes(const FigureConfig& cfg, const RunSet& runs, const st
   b.title = "(b) departure from the prediction";
   a.legend_at = plot::Panel::Corner::BottomRight;
   b.legend_at = plot::Panel::Corner::BottomLeft;
-  b.room_bottom = 0.8;
+  b.room_bottom = 1.1;
   plot::Series theory;
   theory.colour = plot::Black;
   theory.label = "(n − 2)/(2(n − 1))";
@@ -339,6 +339,11 @@ FigureResult figure_slopes(const FigureConfig& cfg, const RunSet& runs, const st
   zero.x = {2.0, 11.0}, zero.y = {0.0, 0.0};
   b.series.push_back(zero);
   json table = json::array();
+  plot::Series c0_dev;
+  c0_dev.style = plot::Style::Markers;
+  c0_dev.colour = plot::Black;
+  c0_dev.marker = "◆";
+  c0_dev.label = "2D: slope of c#d0#u(z) itself";
   for (int dim : {1, 2}) {
     plot::Series pts, dev, dev_deep;
     pts.style = dev.style = dev_deep.style = plot::Style::Markers;
@@ -361,22 +366,34 @@ FigureResult figure_slopes(const FigureConfig& cfg, const RunSet& runs, const st
       std::vector<double> z, c;
       profile_in_range(s, 300, fit.to, z, c);
       const PowerLawFit deep = z.size() >= 3 ? fit_power_law(z, c) : PowerLawFit{NAN, NAN};
-      pts.x.push_back(n), pts.y.push_back(fit.slope);
+      // The long-wave c0(z)'s own slope over the same depths: exactly p in 1D (k ∝ load^(2p)); in 2D
+      // the compaction tilts the bonds (sin θ = 1/(2 − 2δ)) and shortens the rows, so it is not a pure power.
+      std::vector<double> zc, cc;
+      for (const auto& sp : s.speed_profile())
+        if (sp.depth >= fit.from * 0.999 && sp.depth <= fit.to * 1.001) zc.push_back(sp.depth), cc.push_back(sp.c0);
+      const PowerLawFit c0fit = zc.size() >= 3 ? fit_power_law(zc, cc) : PowerLawFit{NAN, NAN};
+      if (dim == 2) c0_dev.x.push_back(n - 0.12), c0_dev.y.push_back(c0fit.slope - p);
+      pts.x.push_back(n + (dim == 1 ? -0.12 : 0.12)), pts.y.push_back(fit.slope);  // side by side: they nearly coincide
       dev.x.push_back(n), dev.y.push_back(fit.slope - p), dev.y_err.push_back(fit.slope_err);
       dev_deep.x.push_back(n + 0.12), dev_deep.y.push_back(deep.slope - p);
       json ratios = json::array();
       for (double zz : {100.0, 1000.0})
-        if (zz < 0.8 * s.front_depth()) ratios.push_back({{"z", zz}, {"c_over_c0", num(s.speed_at(zz).c / s.speed_at(zz).c0)}});
+        if (zz < 0.8 * s.front_depth()) {
+          const auto sp = s.speed_at(zz);
+          ratios.push_back({{"z", zz}, {"c", num(sp.c)}, {"c0", sp.c0}, {"c_over_c0", num(sp.c / sp.c0)}});
+        }
       const auto& warn = s.scene().warnings;
       table.push_back({{"dim", dim}, {"n", n}, {"a", speed_a(n)}, {"rows", s.model().rows},
                        {"measured", fit.slope}, {"err", fit.slope_err}, {"predicted", p}, {"fit_range", {fit.from, fit.to}},
                        {"measured_from_300", num(deep.slope)}, {"err_from_300", num(deep.slope_err)},
+                       {"c0_slope", num(c0fit.slope)},
                        {"bottom_overlap", *std::max_element(s.model().delta0.begin(), s.model().delta0.end())},
                        {"dt", s.time_step().dt}, {"energy_drift", s.stats().energy_drift_max}, {"c_over_c0", ratios},
                        {"warnings", warn}});
     }
     a.series.push_back(pts), b.series.push_back(dev), b.series.push_back(dev_deep);
   }
+  b.series.push_back(c0_dev);
   scale_to_decade(b, "measured − predicted slope");
   a.notes.push_back("a per n (weak kick v = 0.01):");
   for (double n : ns) a.notes.push_back(fmt::format("n = {}: a = {:g}", n_label(n), speed_a(n)));

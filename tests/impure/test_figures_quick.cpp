@@ -161,8 +161,9 @@ std::vector<std::string> check_plot(const P::Image& im, const std::vector<PanelE
 
 // The project's renderer (Figs. 1, 10 when built with render/): dark page, each column inside a
 // 1 px light-blue frame (120, 200, 255), grains filled (62, 66, 80), static force chains in the
-// inferno map, voids as rings (150, 152, 168), heavy grains with thick dark rings (~(6, 6, 10)),
-// and an inferno colour bar right of each column.
+// inferno map, voids as rings (150, 152, 168), heavy grains filled pale sand (214, 204, 170) with the
+// same thin rim and outer radius as the others (src/cli/figure_pictures.cpp: the renderer's thick
+// dark ring made them look smaller), and an inferno colour bar right of each column.
 struct ColumnExpect {
   bool voids = false, heavy = false;
 };
@@ -185,19 +186,22 @@ std::vector<std::string> check_columns(const P::Image& im, const std::vector<Col
     const std::string where = "column " + std::to_string(i) + ": ";
     const double area = double(f.width() - 4) * (f.height() - 4);
     if (f.height() < f.width()) missing.push_back(where + "frame wider than tall");
-    const long grains = P::census(im, f, P::near({62, 66, 80}, 6)).count;
+    const long heavy = P::census(im, f, P::near({214, 204, 170}, 6)).count;
+    const long grains = P::census(im, f, P::near({62, 66, 80}, 6)).count + heavy;
     const long chains = P::census(im, f, [](P::Rgb p) { return saturated(p) && !frame_blue(p); }).count;
     const long rings = P::census(im, f, P::near({150, 152, 168}, 6)).count;
-    const long heavy = P::census(im, f, P::near({6, 6, 10}, 6)).count;
+    const long dark_rings = P::census(im, f, P::near({6, 6, 10}, 6)).count;  // the renderer's heavy-grain ring
     // Measured (quick set): grain fill 25–51 % of the frame, force chains 12–31 %, void rings
-    // 1837 / 4550 px at ε = 5 / 12.5 % and none in the pristine column, heavy rings 42 000 px at
-    // mass fraction 0.5 and none without defects.
+    // 1837 / 4550 px at ε = 5 / 12.5 % and none in the pristine column; pale heavy-grain fill
+    // 117 000 px (of 297 000 grain-fill px) at mass fraction 0.5, none without defects, and no
+    // thick dark ring left anywhere (0 px).
     if (grains < 0.15 * area) missing.push_back(where + "grain fill covers " + std::to_string(grains / area) + " of the frame, expected ≥ 0.15");
+    if (dark_rings > 100) missing.push_back(where + std::to_string(dark_rings) + " thick dark ring pixels: heavy grains drawn smaller than the others");
     if (chains < 0.05 * area) missing.push_back(where + "force chains cover " + std::to_string(chains / area) + " of the frame, expected ≥ 0.05");
     if (expect[i].voids && rings < 400) missing.push_back(where + std::to_string(rings) + " void-ring pixels, expected ≥ 400");
     if (!expect[i].voids && rings > 50) missing.push_back(where + std::to_string(rings) + " void-ring pixels in a column without voids");
-    if (expect[i].heavy && heavy < 5000) missing.push_back(where + std::to_string(heavy) + " heavy-grain ring pixels, expected ≥ 5000");
-    if (!expect[i].heavy && heavy > 100) missing.push_back(where + std::to_string(heavy) + " heavy-grain ring pixels in a column without mass defects");
+    if (expect[i].heavy && heavy < 30000) missing.push_back(where + std::to_string(heavy) + " pale heavy-grain pixels, expected ≥ 30000");
+    if (!expect[i].heavy && heavy > 100) missing.push_back(where + std::to_string(heavy) + " pale heavy-grain pixels in a column without mass defects");
     // The colour bar: within 120 px right of the frame, bright yellow at the top, purple further down.
     long top_yellow = 0, low_purple = 0;
     for (int y = f.y0; y <= f.y1; ++y)
@@ -254,6 +258,9 @@ const PanelExpect kSpeed1d = {  // fig3 / fig4: measured Blue 2955 / 2524 px, sp
 const PanelExpect kSpeed2d = {  // fig5 / fig6: measured Blue 2951 / 2671 px, span 0.41; Vermilion 4901
     {"weak c(z) (Blue)", C::Blue, 800, 0.25, +1},
     {"v = 0.5 (Vermilion)", C::Vermilion, 1500, 0.25, 0}};
+// Figs. 3–6, lower panel: the weak pulse relative to c0 (Blue), the fit line and c0 itself (Black,
+// Grey); measured Blue 2105–3135 px, spans 0.24–0.36 (the points start at half the fit's start); Grey 1051–2041.
+const PanelExpect kSpeedRel = {{"weak c/c0 (Blue)", C::Blue, 700, 0.16, 0}, {"c0 line (Grey)", C::Grey, 350, 0.5, 0}};
 
 std::vector<PanelExpect> expected_plot(int fig) {
   switch (fig) {
@@ -261,10 +268,10 @@ std::vector<PanelExpect> expected_plot(int fig) {
       return {{{"t = 4 (Green)", C::Green, 500, 0.35, 0}, {"t = 2 (Vermilion)", C::Vermilion, 300, 0.15, 0}, {"t = 1 (Blue)", C::Blue, 200, 0.07, 0}}};
     case 3:
     case 4:
-      return {kSpeed1d};
+      return {kSpeed1d, kSpeedRel};
     case 5:
     case 6:
-      return {kSpeed2d};
+      return {kSpeed2d, kSpeedRel};
     case 7:  // measured: v = 1 points + fit Blue 6390 px span 0.73 (ξ falls); v = 0.3 Green 5286
       return {{{"v = 1 and its fit (Blue)", C::Blue, 2000, 0.45, -1}, {"v = 0.3 (Green)", C::Green, 1500, 0.45, -1}}};
     case 8: {  // measured per panel: 700–1200 px per depth's colour, spans 0.28–0.58
@@ -281,10 +288,10 @@ std::vector<PanelExpect> expected_plot(int fig) {
         a.push_back({n, c, 300, 0.5, +1});
       return {a, {{"A/A0 points and fit (Blue)", C::Blue, 350, 0.5, +1}, {"1 − 1.2ε (Vermilion)", C::Vermilion, 100, 0.3, 0}}};
     }
-    case 11: {  // measured: 1139–3769 px per fraction, spans 0.39–0.78
+    case 11: {  // 2D (left) and 1D (right), c above and m̄^(1/3) c below; measured 955–6634 px per fraction
       PanelExpect p = {{"f = 0 (Blue)", C::Blue, 350, 0.25, +1}, {"f = 0.25 (Vermilion)", C::Vermilion, 350, 0.25, +1},
                        {"f = 0.5 (Green)", C::Green, 350, 0.25, +1}};
-      return {p, p};
+      return {p, p, p, p};
     }
     default:
       return {};
@@ -352,24 +359,31 @@ TEST_CASE("figures --quick exits 0 with no figure errors and writes Figs. 1–11
 // Fits of log c against log z from z = 100 (quick columns: 1D 2000 grains, z = 100–1500; 2D W = 8,
 // 600 rows, z = 100–440), v = 0.01. The prediction is computed here, (n − 2)/(2(n − 1)).
 // Measured (quick): 1D n = 5/2: 0.16658 (−0.0001); 2D n = 5/2: 0.16516 (−0.0015); 1D n = 6: 0.39770
-// (−0.0023); 2D n = 6: 0.39558 (−0.0044). The nominal fit errors (1e-4–3e-4) are not the precision:
-// the slope moves with the fit start (z = 80 / 130: ±0.0003 in 1D, ±0.0005 in 2D) and with the kick
+// (−0.0023); 2D n = 6: 0.39558 (−0.0044); 1D n = 3: 0.24973 (−0.0003); 2D n = 3: 0.24805 (−0.0019);
+// 1D n = 10 (a = 1e13): 0.44120 (−0.0032); 2D n = 10: 0.43889 (−0.0056). The nominal fit errors
+// (1e-4–3e-4) are not the precision: the slope moves with the fit start (z = 80 / 130: ±0.0003 in 1D,
+// ±0.0005 in 2D; n = 10: 2D 0.4386 / 0.4396, 1D 0.4410 / 0.4416; n = 3: ±0.0001) and with the kick
 // (v = 0.005 / 0.02 give +0.0007 / −0.0024 from the prediction for 1D n = 5/2, −0.0010 / −0.0051 for
 // 1D n = 6, +0.0004 / −0.0058 for 2D n = 5/2, −0.0026 / −0.0084 for 2D n = 6), because a v = 0.01
-// kick is not yet weak near z = 100 (c/c0 − 1 = +0.07 % (n = 5/2) … +0.7 % (n = 6) at z = 100,
-// falling with depth) — a one-sided bias, below the prediction; the 2D lattice adds its own −0.0004
-// (n = 5/2) / −0.001 (n = 6): the long-wave c0(z) of physics.md fitted over z = 100–440. The full set
-// (z = 100–8000 / 100–1500) measures −0.0014 (1D n = 6) and −0.0033 (2D n = 6).
-// Bands: symmetric where the bias is small against them, one-sided room for the known low bias at
-// n = 6 in 2D; every band is narrower than 0.01, so a prediction 0.01 off in either direction fails.
-TEST_CASE("figures --quick: weak-pulse slope of c(z) is (n−2)/(2(n−1)) within ±0.0015 (1D, n = 5/2), ±0.003 (2D, n = 5/2), ±0.005 (1D, n = 6), −0.007/+0.003 (2D, n = 6)") {
+// kick is not yet weak near z = 100 (c/c0 − 1 = +0.07 % (n = 5/2) … +0.7 % (n = 6) … +1.1 % (n = 10)
+// at z = 100, falling with depth) — a one-sided bias, below the prediction; the 2D lattice adds its
+// own: the long-wave c0(z) of physics.md fitted over z = 100–440 has slope −0.0004 (n = 5/2), −0.001
+// (n = 3, 6), −0.0007 (n = 10) from the prediction (compaction tilts the bonds). The full set (z =
+// 100–8000 / 100–6000) measures −0.0014 (1D n = 6), −0.0020 (1D n = 10), −0.0027 (2D n = 6), −0.0029
+// (2D n = 10). Bands: symmetric where the bias is small against them, one-sided room for the known
+// low bias; every band is narrower than 0.01, so a prediction 0.01 off in either direction fails.
+TEST_CASE("figures --quick: weak-pulse slope of c(z) is (n−2)/(2(n−1)) within ±0.0015 (1D, n = 5/2 and 3), ±0.003 (2D, n = 5/2), ±0.005 (1D, n = 6), −0.007/+0.003 (2D, n = 6), −0.004/+0.003 (2D, n = 3), −0.006/+0.003 (1D, n = 10), −0.009/+0.003 (2D, n = 10)") {
   const json& j = figures_json();
   struct Band {
     const char* key;
     double n, below, above;
   };
   for (const Band& b : {Band{"slope_1d_n2.5", 2.5, 0.0015, 0.0015}, Band{"slope_2d_n2.5", 2.5, 0.003, 0.003},
-                        Band{"slope_1d_n6", 6.0, 0.005, 0.005}, Band{"slope_2d_n6", 6.0, 0.007, 0.003}}) {
+                        Band{"slope_1d_n6", 6.0, 0.005, 0.005}, Band{"slope_2d_n6", 6.0, 0.007, 0.003},
+                        Band{"slope_1d_n3", 3.0, 0.0015, 0.0015}, Band{"slope_2d_n3", 3.0, 0.004, 0.003},
+                        Band{"slope_1d_n10", 10.0, 0.006, 0.003}, Band{"slope_2d_n10", 10.0, 0.009, 0.003}}) {
+    INFO(b.key);
+    REQUIRE(j.contains(b.key));
     const double predicted = (b.n - 2.0) / (2.0 * (b.n - 1.0));
     const double measured = get(j[b.key], "measured");
     INFO(b.key << ": measured " << measured << " ± " << j[b.key]["err"] << " (nominal), predicted " << predicted);
@@ -388,7 +402,9 @@ TEST_CASE("figures --quick: weak-pulse slope of c(z) is (n−2)/(2(n−1)) withi
 // 1.0030 / 1.0009 — the finite-amplitude excess of a v = 0.01 kick, falling with depth. Bands: 0.3 %
 // for n = 5/2 (3× the largest deviation; the z vs z + 1 load convention alone is 0.17 % at z = 100),
 // 1 % for n = 6 (above the +0.75 % excess at z = 100). The program's c0 must equal the formula.
-TEST_CASE("figures --quick: 1D weak-pulse c(z) at z = 100, 300, 1000 is the long-wave c0 = sqrt(a n (n−1) δ^(n−2)) from the sum rule, to 0.3 % (n = 5/2) and 1 % (n = 6)") {
+// n = 3 (a = 1e4) and n = 10 (a = 1e13), from figures.slopes at z = 100 and 1000: measured c/c0 =
+// 1.0005 / 0.9995 (n = 3) and 1.0108 / 1.0015 (n = 10, the kick's excess again); bands 0.3 % and 1.5 %.
+TEST_CASE("figures --quick: 1D weak-pulse c(z) at z = 100, 300, 1000 is the long-wave c0 = sqrt(a n (n−1) δ^(n−2)) from the sum rule, to 0.3 % (n = 5/2, 3), 1 % (n = 6) and 1.5 % (n = 10)") {
   const json& j = figures_json();
   for (auto [fig, n, a, band] : {std::tuple{"fig3", 2.5, 1e4, 0.003}, std::tuple{"fig4", 6.0, 1e8, 0.01}}) {
     const auto& rows = j["figures"][fig]["c_over_c0"];
@@ -400,6 +416,168 @@ TEST_CASE("figures --quick: 1D weak-pulse c(z) at z = 100, 300, 1000 is the long
       CHECK(std::fabs(r["c"].get<double>() / c0 - 1.0) < band);
     }
   }
+  int checked = 0;
+  for (const auto& run : j["figures"]["slopes"]["runs"]) {
+    if (run["dim"].get<int>() != 1) continue;
+    const double n = run["n"].get<double>(), a = run["a"].get<double>();
+    if (n != 3.0 && n != 10.0) continue;
+    const double band = n == 3.0 ? 0.003 : 0.015;
+    REQUIRE(run["c_over_c0"].size() == 2);
+    for (const auto& r : run["c_over_c0"]) {
+      const double z = r["z"].get<double>(), c0 = c0_1d(n, a, z);
+      INFO("n = " << n << ", a = " << a << ", z = " << z << ": c = " << r["c"] << ", c0 (formula) = " << c0);
+      CHECK(r["c0"].get<double>() == Approx(c0).epsilon(1e-9));
+      CHECK(std::fabs(r["c"].get<double>() / c0 - 1.0) < band);
+      ++checked;
+    }
+  }
+  CHECK(checked == 4);
+}
+
+// Figs. 3 and 5 (6 and 4) in one unit of distance. Long-wave theory with the uncompacted lattice
+// (θ = 30°, row spacing h = (√3/2) r_c), written out here: at a distance D below the surface the
+// chain's contact carries f1 = m g D, the 2D column has z2 = D/h rows above and each of a grain's two
+// bonds carries f2 = m g z2 / (2 cos θ) = (2/3) f1; the plane-wave stiffness is 2 k cos²θ = (3/2) k
+// and k ∝ f^(2p), p = (n − 2)/(2(n − 1)); in distance per time c_2D/c_1D = h sqrt(3/2) (2/3)^p =
+// (3/(2√2)) (2/3)^p: 0.9914 for n = 5/2, 0.9019 for n = 6. In the figures' own units (rows/τ over
+// grains/τ at the same z) f2/f1 = 1/√3: sqrt(3/2) 3^(−p/2) = 1.1176 and 0.9832. Measured (quick, D =
+// 100–443): 0.9908–0.9915 and 0.8935–0.8954 (−0.7 … −0.9 %: the compaction, δ ≈ 0.03 at n = 6,
+// tilts the bonds and shortens the rows); rows over grains 1.1169–1.1181 and 0.9782–0.9789. The full
+// set (D to ~6000) measures down to 0.9856 and 0.8875. Band 1.5 % (1.6× the largest departure). So
+// the paper's "2D ≈ 1D" holds in the same units for n = 5/2 (within 1.5 % of 1, while rows/τ and
+// grains/τ differ by > 10 %) and in rows against grains for n = 6 (within 3 %, while in the same
+// units 2D is > 8 % slower).
+TEST_CASE("figures --quick: at the same distance below the surface the 2D weak pulse runs at (3/(2√2))(2/3)^p of the 1D one to 1.5 % (2D ≈ 1D for n = 5/2, 10 % slower for n = 6), and at the same z at sqrt(3/2) 3^(−p/2)") {
+  const json& j = figures_json();
+  const auto& by_n = j["figures"]["speed_1d_vs_2d"]["by_n"];
+  REQUIRE(by_n.size() == 2);
+  for (const auto& e : by_n) {
+    const double n = e["n"].get<double>(), p = (n - 2.0) / (2.0 * (n - 1.0));
+    const double same_D = 3.0 / (2.0 * std::sqrt(2.0)) * std::pow(2.0 / 3.0, p), same_z = std::sqrt(1.5) * std::pow(3.0, -p / 2.0);
+    REQUIRE(e["table"].size() >= 5);
+    for (const auto& r : e["table"]) {
+      const double ratio = r["ratio"].get<double>(), native = r["ratio_native_units_same_z"].get<double>();
+      INFO("n = " << n << ", D = " << r["D"] << ": c2D/c1D = " << ratio << " (theory " << same_D << "), same z " << native
+                  << " (theory " << same_z << "), row spacing " << r["row_spacing_2d"]);
+      CHECK(std::fabs(ratio / same_D - 1.0) < 0.015);
+      CHECK(std::fabs(native / same_z - 1.0) < 0.015);
+      CHECK(r["row_spacing_2d"].get<double>() == Approx(std::sqrt(3.0) / 2.0).epsilon(0.03));  // compacted below (√3/2) r_c
+      CHECK(r["row_spacing_2d"].get<double>() < std::sqrt(3.0) / 2.0);
+      if (n == 2.5) {
+        CHECK(std::fabs(ratio - 1.0) < 0.015);
+        CHECK(native > 1.10);
+      } else {
+        CHECK(ratio < 0.92);
+        CHECK(std::fabs(native - 1.0) < 0.03);
+      }
+    }
+  }
+}
+
+// Figs. 5, 6 with sideways noise (quick: W = 8, 600 rows to z = 400, and 300 rows; x = 1e-12, 1e-6).
+// The symmetric runs have no sideways motion at all (exactly 0). The noise itself holds at most
+// ½ k x² per bond, k < 2400 at the bottom of a 600-row column (n = 5/2), 4 bonds per grain: below
+// 1e-20 of energy for x = 1e-12, ~2e-14 of the pulse's 4e-4 — measured, the sideways kinetic
+// energy reaches 3.5e-6 of the pulse's (600 rows; the lattice amplifies it by > 1e8: the deepest rows
+// buckle first), 8e-11 in 300 rows. Yet the pulse does not notice: c(z) changes by 1e-14 / 3e-11 at
+// z = 100 / 300 and the amplitude by 3e-10 (x = 1e-12); by ≤ 2e-5 and ≤ 3e-5 (x = 1e-6). Bands 1e-8
+// and 2e-4 (≥ 6× the measured); slope change (same depths): measured ≤ 5e-5 — band 5e-4. With n = 6
+// (a = 1e8) the noisy columns buckle within t ≈ 11 (600 rows) and every noisy run ends in a named
+// stop (the energy guard, or the front's stall), not a hang or NaN.
+TEST_CASE("figures --quick, Figs. 5 and 6 with sideways noise: the symmetric runs have exactly zero sideways kinetic energy, 1e-12 noise grows to > 1e-8 of the pulse energy yet moves c(z) by < 1e-8, 1e-6 noise by < 2e-4, and n = 6 noisy columns end in named stops") {
+  const json& j = figures_json();
+  for (const char* fig : {"fig5", "fig6"}) {
+    INFO(fig);
+    CHECK(get(j["figures"][fig]["symmetry"], "sideways_ke_max") == 0.0);
+    CHECK(get(j["figures"][fig]["symmetry"], "symmetry_broken_time") < 0);
+  }
+  const auto& runs = j["figures"]["noise_2d"]["runs"];
+  int completed = 0, stopped = 0;
+  for (const auto& r : runs) {
+    INFO(r["run"]);
+    const double n = r["n"].get<double>(), x = r["amplitude"].get<double>();
+    if (n == 6.0) {
+      CHECK(r["status"] == "stopped");
+      const std::string e = r["error"].get<std::string>();
+      CHECK((e.find("energy error") != std::string::npos || e.find("stalled") != std::string::npos));
+      ++stopped;
+      continue;
+    }
+    REQUIRE(r["status"] == "completed");
+    ++completed;
+    const double side = get(r, "sideways_ke_max_over_pulse_energy");
+    if (x == 1e-12 && r["rows"].get<int>() == 600) CHECK(side > 1e-8);
+    CHECK(side > 0);
+    const double band = x == 1e-12 ? 1e-8 : 2e-4;
+    REQUIRE(r["at_depths"].size() >= 1);
+    for (const auto& a : r["at_depths"]) {
+      INFO("z = " << a["z"] << ": c change " << a["c_rel_change"] << ", amplitude change " << a["amplitude_rel_change"]);
+      CHECK(std::fabs(a["c_rel_change"].get<double>()) < band);
+      CHECK(std::fabs(a["amplitude_rel_change"].get<double>()) < band);
+    }
+    INFO("slope change " << r["slope"]["change"]);
+    CHECK(std::fabs(r["slope"]["change"].get<double>()) < 5e-4);
+  }
+  CHECK(completed == 4);
+  CHECK(stopped == 4);
+}
+
+// Fig. 9's columns with sideways noise (quick: 300 rows, ε = 0 and 12.5 %). The voids already break
+// the symmetry (sideways motion 0.26 of the pulse energy without noise). Measured: x = 1e-12 moves
+// c(z) by ≤ 6e-8 and k (A/A0 = 1 − kε) by 1e-7; x = 1e-6 moves c(z) by ≤ 1.7 % (ε = 12.5 %) and
+// k by −0.004 (1.245 → 1.242). Bands: 1e-6 for c and k at x = 1e-12; for x = 1e-6, c within 5 % and k
+// within 0.03 of the noise-free k — the scatter of k between void placements (σ_seed = 0.030, see
+// the Fig. 9 test): the noise moves k by less than one placement does.
+TEST_CASE("figures --quick, Fig. 9 with sideways noise: 1e-12 noise changes c(z) and the void prefactor slope k by < 1e-6, 1e-6 noise changes c(z) by < 5 % and k by less than one void placement's scatter (0.03)") {
+  const json& j = figures_json();
+  const auto& f = j["figures"]["fig9_noise"];
+  const double k0 = get(f["prefactor_fits"]["no_noise"], "k");
+  const double k12 = get(f["prefactor_fits"]["noise_1e-12"], "k"), k6 = get(f["prefactor_fits"]["noise_1e-06"], "k");
+  INFO("k: no noise " << k0 << ", x = 1e-12 " << k12 << ", x = 1e-6 " << k6);
+  CHECK(std::fabs(k12 - k0) < 1e-6);
+  CHECK(std::fabs(k6 - k0) < 0.03);
+  REQUIRE(f["runs"].size() == 4);
+  for (const auto& r : f["runs"]) {
+    INFO(r["run"] << ": c change max " << r["c_rel_change_max"]);
+    REQUIRE(r.contains("c_rel_change_max"));
+    CHECK(r["depths"].get<int>() >= 10);
+    CHECK(get(r, "c_rel_change_max") < (r["amplitude"].get<double>() == 1e-12 ? 1e-6 : 0.05));
+  }
+}
+
+// Light and heavy defects (quick: fractions 0.25, 0.5 and the pristine column; 1D 2000 grains, 2D
+// 300 rows). Over six (four) placements, measured with these columns: q = 0.321 ± 0.010 per placement
+// (1D, μ = 0.1; two of six placements stop: light grains at the surface outrun the pulse), 0.332 ±
+// 0.010 (1D, μ = 0.5), 0.318 ± 0.014 (2D, μ = 0.5); the quick set's own placement: 0.322, 0.326,
+// 0.318, and 0.332 / 0.334 for μ = 2. Band ±0.035 in 1D and ±0.05 in 2D (3.5 σ_seed); q = 1/2 (mass
+// without the load) and 1/6 lie more than 0.1 away. Where the paper's front cannot be followed —
+// heavy grains of 5 m near the surface (1D and 2D), light ones of 0.1 m in 2D — the run must end in a
+// stop that names it (the fastest row left behind the leading edge), never a NaN or a hang.
+TEST_CASE("figures --quick, light and heavy mass defects: m̄^q c collapses at q = 1/3 ± 0.035 (1D) and ± 0.05 (2D) for every ratio whose pulse can be followed, and every other run ends in a named stop") {
+  const json& j = figures_json();
+  const auto& mr = j["figures"]["mass_ratios"];
+  int collapses = 0, stops = 0;
+  for (const char* dim : {"1d", "2d"})
+    for (const auto& r : mr[dim]["by_ratio"]) {
+      const double mu = r["mass_ratio"].get<double>();
+      INFO(dim << " μ = " << mu << ": fractions " << r["fractions"] << ", q = " << r["collapse_exponent"]["q"]);
+      for (const auto& st : r["stopped"]) {
+        const std::string e = st["error"].get<std::string>();
+        INFO(st["run"] << ": " << e);
+        CHECK(e.find("fastest row") != std::string::npos);
+        CHECK(e.find("nan") == std::string::npos);
+        ++stops;
+      }
+      if (r["fractions"].size() < 3) continue;
+      const double q = r["collapse_exponent"]["q"].get<double>();
+      CHECK(std::fabs(q - 1.0 / 3.0) < (std::string(dim) == "1d" ? 0.035 : 0.05));
+      CHECK(std::fabs(q - 0.5) > 0.1);
+      CHECK(std::fabs(q - 1.0 / 6.0) > 0.1);
+      CHECK(r["spread_rel"].get<double>() < 0.5 * r["spread_rel_unscaled"].get<double>());
+      ++collapses;
+    }
+  CHECK(collapses == 5);  // 1D μ = 0.1, 0.5, 2; 2D μ = 0.5, 2
+  CHECK(stops == 6);      // 1D μ = 5 (2), 2D μ = 0.1 (2), 2D μ = 5 (2)
 }
 
 // One placement per ε (seed 1), exponent held at 1/6, fit z = 20–220 of 300 rows. Measured: A/A0 =
@@ -572,7 +750,44 @@ TEST_CASE("figures --quick: every plot (Figs. 2–9, 11) has its data colours in
   }
 }
 
-TEST_CASE("figures --quick: the column pictures (Figs. 1, 10) show grains, force chains and a colour bar in every column, void rings only in the void columns, heavy-grain rings only in the mass-defect column") {
+// The figures beyond the paper's (issue 19): each panel's data colours inside its box, outside the
+// legend (the same checker as Figs. 2–9, 11). Minimum counts about a third of the measured ones,
+// spans about two thirds. Measured (quick): same units (a) Blue 1657 px (span 0.41), Vermilion 6106,
+// Green 3844, Orange 2960; (b) 2109, 1522. Noise: (a) lines 440 / 400 px; (b) 682 / 582 (spans 0.16 /
+// 0.20); (c) 533 / 541 (0.17 / 0.20). Fig. 9 noise: (a) 122 (0.15) / 4427 (0.46); (b) Blue 947
+// (0.19), Vermilion 265. Mass ratios: 717, 374; 551, 386 (a few markers each).
+TEST_CASE("figures --quick: the figures beyond the paper's (1D and 2D in one unit, slopes against n, sideways noise, mass ratios) have their data colours in every panel") {
+  const json& j = figures_json();
+  const std::vector<std::pair<const char*, std::vector<PanelExpect>>> figs = {
+      {"speed_1d_vs_2d",
+       {{{"1D n = 5/2 (Blue)", C::Blue, 600, 0.27, +1}, {"2D n = 5/2 (Vermilion)", C::Vermilion, 2000, 0.3, +1},
+         {"1D n = 6 (Green)", C::Green, 1200, 0.5, +1}, {"2D n = 6 (Orange)", C::Orange, 1000, 0.3, +1}},
+        {{"n = 5/2 ratios (Vermilion)", C::Vermilion, 700, 0.5, 0}, {"n = 6 ratios (Orange)", C::Orange, 500, 0.5, 0}}}},
+      {"slopes",  // four markers per colour (594, 896; 786, 1006 px): no span to speak of
+       {{{"1D (Blue)", C::Blue, 200, 0.01, 0}, {"2D (Vermilion)", C::Vermilion, 300, 0.01, 0}},
+        {{"1D (Blue)", C::Blue, 260, 0.01, 0}, {"2D (Vermilion)", C::Vermilion, 330, 0.01, 0}}}},
+      {"noise_2d",
+       {{{"x = 1e-12, tall (Blue)", C::Blue, 150, 0.5, 0}, {"x = 1e-6, tall (Green)", C::Green, 130, 0.5, 0}},
+        {{"c change (Blue)", C::Blue, 220, 0.1, 0}, {"c change (Green)", C::Green, 190, 0.13, 0}},
+        {{"amplitude change (Blue)", C::Blue, 170, 0.1, 0}, {"amplitude change (Green)", C::Green, 180, 0.13, 0}}}},
+      {"fig9_noise",
+       {{{"x = 1e-12 (Vermilion)", C::Vermilion, 40, 0.1, 0}, {"x = 1e-6 (Green)", C::Green, 1400, 0.3, 0}},
+        {{"no noise (Blue)", C::Blue, 300, 0.12, 0}, {"x = 1e-12 (Vermilion)", C::Vermilion, 90, 0.01, 0}}}},
+      {"mass_ratios",
+       {{{"μ = 0.5 (Vermilion)", C::Vermilion, 240, 0.05, 0}, {"μ = 2 (Green)", C::Green, 120, 0.05, 0}},
+        {{"μ = 0.1 (Blue)", C::Blue, 180, 0.05, 0}, {"μ = 2 (Green)", C::Green, 130, 0.05, 0}}}},
+  };
+  for (const auto& [key, expect] : figs) {
+    INFO(key);
+    REQUIRE(j["figures"].contains(key));
+    const P::Image im = P::load(quick().dir / j["figures"][key]["file"].get<std::string>());
+    const auto missing = check_plot(im, expect);
+    INFO(joined(missing));
+    CHECK(missing.empty());
+  }
+}
+
+TEST_CASE("figures --quick: the column pictures (Figs. 1, 10) show grains, force chains and a colour bar in every column, void rings only in the void columns, pale heavy grains of the same size only in the mass-defect column") {
   const json& j = figures_json();
   const P::Image f1 = load_figure(1), f10 = load_figure(10);
   if (j["figures"]["fig1"]["drawn_by"] == "grainpulse renderer") {
