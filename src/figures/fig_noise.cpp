@@ -99,6 +99,12 @@ FigureResult figure_noise_2d(const FigureConfig& cfg, const RunSet& runs, const 
         if (!runs.ok(name)) {
           j["status"] = "stopped";
           j["error"] = runs.at(name).error;
+          // Measured (n = 6, 8000 rows): at integrator.tolerance 1e-3 as at 1e-2 the same stop, with the
+          // column's sideways kinetic energy at 5e4 times the pulse's by t = 2 and the integration error
+          // 6e-5 of it: the guard, which measures the error against the pulse's energy, marks the buckling.
+          if (runs.at(name).error.find("energy error") != std::string::npos)
+            j["reading"] = "the buckled column's own motion outweighs the pulse's energy many times over; the energy guard "
+                           "(error against the pulse's energy) stops the run — lowering dt does not help";
           stopped.push_back(fmt::format("n = {:g}, x = {}, {} rows: {}", n, amp_label(amp), rows, short_error(runs.at(name).error)));
           list.push_back(j);
           continue;
