@@ -14,13 +14,14 @@
 #include <string>
 #include <vector>
 
+#include "model/force_law.hpp"
+#include "scene/colouring.hpp"
+
 namespace gp {
 
 enum class Method { Verlet, Gear3, Yoshida4, DormandPrince };
-enum class Colouring { Kinetic, ForceTotal, ForceDynamic };
 
 const char* method_name(Method m);
-const char* colouring_name(Colouring c);
 
 struct ColumnDef {
   int dimension = 1;  // 1: vertical chain; 2: triangular lattice, periodic in x
@@ -33,6 +34,7 @@ struct PhysicsDef {
   double a = 1e4;     // prefactor of V (energy / length^n), > 0
   double g = 0.01;    // gravity (length / time²), ≥ 0
   double mass = 1.0;  // mass of a pristine grain, > 0
+  ContactLaw law() const { return {n, a}; }
 };
 
 struct ImpulseDef {
