@@ -61,8 +61,8 @@ double speed_a(double n) {
 
 std::vector<RunSpec> all_runs(const FigureConfig& c) {
   std::vector<RunSpec> r;
-  // Figs. 3–6 and the slopes for other n: weak pulses (the 2D ones in the tall column first: they
-  // are the longest runs, and starting them first keeps both threads busy to the end).
+  // Figs. 3–6 and the slopes for other n: weak pulses (the 2D ones in the 8000-row column cost
+  // ~20 s each on an idle core, the 1D ones 2–7 s).
   std::vector<double> weak_n{2.5, 6.0};
   weak_n.insert(weak_n.end(), c.extra_slope_n.begin(), c.extra_slope_n.end());
   for (double n : weak_n)
