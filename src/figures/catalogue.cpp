@@ -1,8 +1,10 @@
 #include "figures/catalogue.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 namespace gp::figures {
 
@@ -38,8 +40,11 @@ std::vector<std::string> law(double n, double a, double v) {
 }  // namespace
 
 std::string speed_run(int dim, double n, double v) { return fmt::format("{}d_n{}_v{}", dim, n, v); }
-std::string shock_run(double a, double v) { return v > 0 ? fmt::format("shock_a{:g}_v{}", a, v) : fmt::format("shock_a{:g}_weak", a); }
-std::string spectra_run() { return "spectra_1d_n2.5_v0.05"; }
+std::string shock_run(int dim, double n, double a, double v) {
+  return v > 0 ? fmt::format("shock_{}d_n{}_a{:g}_v{}", dim, n, a, v) : fmt::format("shock_{}d_n{}_a{:g}_weak", dim, n, a);
+}
+double shock_a(double n) { return std::pow(kShockA, n / kShockN); }
+std::string spectra_run(int dim) { return fmt::format("spectra_{}d_n2.5_v0.05", dim); }
 std::string void_run(double eps) { return eps > 0 ? fmt::format("2d_voids_eps{}", eps) : "2d_defect_size_pristine"; }
 std::string ke_profile_run() { return "2d_voids_ke_profile"; }
 std::string ke_profile_pristine_run() { return "2d_pristine_ke_profile"; }
@@ -62,24 +67,35 @@ std::vector<RunSpec> all_runs(const FigureConfig& c) {
       r.push_back({speed_run(2, n, v), plus(column_2d(c.rows_2d, c.fit_from_2d, c.fit_to_2d, c.tolerance_2d),
                                             law(n, speed_a(n), v))});
   }
-  // Fig. 7: shocks, n = 3, at the a that reproduces Eq. (14) and at the project's a = 1e4.
+  // Figs. 7, 7b–d: shocks. Every law n at a^(1/n) = (3.6e5)^(1/3) (shock_a), each kick v and its weak
+  // reference, 1D and 2D; and n = 3 at the project's a = 1e4 (the a-sensitivity of Fig. 7).
   // c over z(1 ± 0.2): a solitary wave's fastest grain jitters by ~2 % over z(1 ± 0.05) (measured at z ≈ 100–200).
-  // The front must reach z·1.2 for c(z): run to 100 grains above the bottom.
-  const double shock_fit_to = std::min(c.xi_fit_to, (c.grains_shock - 100) / 1.2 - 10);
-  auto shock_cols = plus(column_1d(c.grains_shock, c.xi_fit_from, shock_fit_to), {"analysis.window=0.2"});
-  shock_cols[2] = fmt::format("run.until_depth={}", c.grains_shock - 100);
-  r.push_back({shock_run(kShockA, 0), plus(shock_cols, law(kShockN, kShockA, kWeakV)), true});
-  for (double v : c.shock_v) r.push_back({shock_run(kShockA, v), plus(shock_cols, law(kShockN, kShockA, v)), true});
-  r.push_back({shock_run(kShockAProject, 0), plus(shock_cols, law(kShockN, kShockAProject, kWeakV)), true});
-  r.push_back({shock_run(kShockAProject, 1.0), plus(shock_cols, law(kShockN, kShockAProject, 1.0)), true});
-  // Fig. 8: spectra at the paper's parameters (n = 5/2, v = 0.05); run until the pulse is 100 grains from the bottom.
+  // The front must reach z·1.2 for c(z): run to 100 grains (rows) above the bottom.
+  auto shock_cols = [&](int dim) {
+    const int rows = dim == 1 ? c.grains_shock : c.rows_shock_2d;
+    const double to = std::min(dim == 1 ? c.xi_fit_to : c.xi_fit_to_2d, (rows - 100) / 1.2 - 10);
+    auto cols = dim == 1 ? column_1d(rows, c.xi_fit_from, to) : column_2d(rows, c.xi_fit_from, to, c.tolerance_2d);
+    cols[dim == 1 ? 2 : 3] = fmt::format("run.until_depth={}", rows - 100);
+    return plus(cols, {"analysis.window=0.2"});
+  };
+  for (int dim : {1, 2})
+    for (double n : c.shock_n) {
+      const double a = shock_a(n);
+      r.push_back({shock_run(dim, n, a, 0), plus(shock_cols(dim), law(n, a, kWeakV)), true});
+      for (double v : c.shock_v) r.push_back({shock_run(dim, n, a, v), plus(shock_cols(dim), law(n, a, v)), true});
+    }
+  r.push_back({shock_run(1, kShockN, kShockAProject, 0), plus(shock_cols(1), law(kShockN, kShockAProject, kWeakV)), true});
+  r.push_back({shock_run(1, kShockN, kShockAProject, 1.0), plus(shock_cols(1), law(kShockN, kShockAProject, 1.0)), true});
+  // Figs. 8, 8b: spectra at the paper's parameters (n = 5/2, v = 0.05), 1D and 2D (W = 8: the grain in
+  // column 0 of each recorded row); run until the pulse is 100 grains (rows) from the bottom.
   {
-    std::string depths = "analysis.spectra_depths=[";
-    for (std::size_t i = 0; i < c.spectra_depths.size(); ++i) depths += (i ? "," : "") + fmt::format("{}", c.spectra_depths[i]);
-    depths += "]";
+    const std::string depths = fmt::format("analysis.spectra_depths=[{}]", fmt::join(c.spectra_depths, ","));
     auto cols = column_1d(c.grains_spectra, 30, 0.8 * c.grains_spectra);
     cols[2] = fmt::format("run.until_depth={}", c.grains_spectra - 100);
-    r.push_back({spectra_run(), plus(plus(cols, law(2.5, 1e4, 0.05)), {depths})});
+    r.push_back({spectra_run(1), plus(plus(cols, law(2.5, 1e4, 0.05)), {depths})});
+    auto cols2 = column_2d(c.grains_spectra, 30, 0.8 * c.grains_spectra, c.tolerance_2d);
+    cols2[3] = fmt::format("run.until_depth={}", c.grains_spectra - 100);
+    r.push_back({spectra_run(2), plus(plus(cols2, law(2.5, 1e4, 0.05)), {depths})});
   }
   // Figs. 1, 9: voids (and the pristine column of the same size, shared with Fig. 11).
   const auto defect_cols =

@@ -11,8 +11,8 @@
 namespace gp::figures {
 
 std::string speed_run(int dim, double n, double v);        // Figs. 3–6
-std::string shock_run(double a, double v);                 // Fig. 7; v = 0 is the weak reference
-std::string spectra_run();                                 // Fig. 8
+std::string shock_run(int dim, double n, double a, double v);  // Figs. 7, 7b–d; v = 0 is the weak reference
+std::string spectra_run(int dim);                              // Figs. 8 (1D), 8b (2D)
 std::string void_run(double eps);                          // Figs. 1, 9 (eps = 0: pristine)
 std::string ke_profile_run();                              // Fig. 2
 std::string ke_profile_pristine_run();                     // Fig. 2, the pristine column for comparison
@@ -20,8 +20,15 @@ std::string mass_run(int dim, double fraction);            // Figs. 10, 11 (frac
 
 // The a of Figs. 3–6 for each n (the project's scenes): 1e4 for n = 5/2, 1e8 for n = 6.
 double speed_a(double n);
-// Fig. 7: a = 3.6e5 reproduces Eq. (14) (physics.md: Π = v² a^(1/(n−1)) / g^(n/(n−1)) ≈ 6e5).
+// Fig. 7: a = 3.6e5 reproduces Eq. (14) (physics.md: Π = v² a^(1/(n−1)) / g^(n/(n−1)) ≈ 6e5 at v = 1);
+// the paper does not state a, so this is a calibration, not a check.
 constexpr double kShockN = 3.0, kShockA = 3.6e5, kShockAProject = 1e4, kWeakV = 0.01;
+// The a of the shock runs for law n: a^(1/n) the same as n = 3's calibrated a = 3.6e5. A kick v into an
+// uncompressed chain makes contact forces ~ a^(1/n) v^(2(n−1)/n) (m = 1), so the depth at which the
+// static load m g z reaches the pulse's force, Φ = a^(1/n) v^(2(n−1)/n) / g grains, is the same for
+// every n at a given v (7.1e3 at v = 1). At equal Π instead the n = 10 pulse would outweigh the static
+// load to z ~ 1e5 and the v = 0.01 reference itself would be 17 % faster than c0 at z = 100 (measured).
+double shock_a(double n);
 
 std::vector<RunSpec> all_runs(const FigureConfig& c);
 

@@ -21,9 +21,8 @@ FigureConfig make_config(bool quick) {
   c.fit_from_defects = 20, c.fit_to_defects = 220;
   c.mass_fractions = {0.0, 0.25, 0.5};
   c.fig2_times = {1, 2, 4};
-  c.grains_shock = 3000;
-  c.xi_fit_from = 30, c.xi_fit_to = 2400;
-  c.shock_v = {0.3, 1.0};
+  c.grains_shock = 3000, c.rows_shock_2d = 600;
+  c.xi_fit_from = 30, c.xi_fit_to = 2400, c.xi_fit_to_2d = 400;
   c.grains_spectra = 1800;
   return c;
 }

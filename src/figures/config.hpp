@@ -25,11 +25,13 @@ struct FigureConfig {
   double mass_ratio = 2.0;
   double fig2_void_fraction = 0.033, fig2_v = 0.1;
   std::vector<double> fig2_times{2, 5, 10, 15};
-  // Shocks (Fig. 7): 1D, n = 3, a = 3.6e5 (Π ≈ 6e5, the value that reproduces Eq. 14).
-  int grains_shock = 12600;
-  double xi_fit_from = 100, xi_fit_to = 10000;
+  // Shocks (Figs. 7, 7b–d): laws n at a = shock_a(n) (n = 3: 3.6e5, Π ≈ 6e5 at v = 1, the value that
+  // reproduces Eq. 14), kicks v; 1D chains of grains_shock grains, 2D W = 8 columns of rows_shock_2d rows.
+  int grains_shock = 12600, rows_shock_2d = 2000;
+  double xi_fit_from = 100, xi_fit_to = 10000, xi_fit_to_2d = 1500;
+  std::vector<double> shock_n{2.5, 3.0, 6.0, 10.0};
   std::vector<double> shock_v{0.1, 0.3, 1.0};
-  // Spectra (Fig. 8): 1D, n = 5/2, v = 0.05.
+  // Spectra (Figs. 8, 8b): n = 5/2, v = 0.05, 1D and 2D (W = 8) columns of grains_spectra grains (rows).
   int grains_spectra = 2500;
   std::vector<double> spectra_depths{100, 200, 400, 800, 1600};
   // 2D runs use integrator.tolerance = 1e-2 (dt ≈ 3× the default; c changes by ≤ 0.1 %, measured).

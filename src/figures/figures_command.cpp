@@ -70,7 +70,10 @@ int figures_command(const FiguresOptions& opt) {
     j["mass_collapse"] = nullptr;
   }
   j["xi_fit"] = pick("fig7", "xi_fit");
+  j["shocks"] = pick("fig7", "table");
   j["spectra"] = pick("fig8", "depths");
+  j["spectra_2d"] = pick("fig8", "depths_2d");
+  j["spectra_verdict"] = {{"1d", pick("fig8", "verdict")}, {"2d", pick("fig8", "verdict_2d")}};
   j["figures"] = figs;
   if (!errors.empty()) j["errors"] = errors;
   json run_list = json::array();
