@@ -8,6 +8,8 @@ add_executable(impure_tests
   test_spectra.cpp
   test_ke_profile.cpp
   test_figures_quick.cpp
+  test_fig_pulse_spectra_shocks.cpp
+  quick_figures.cpp
   png_content.cpp
 )
 target_link_libraries(impure_tests PRIVATE grainpulse_core grainpulse_figures gp_catch_main)

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
+#include <random>
 
 #include "analysis/shock.hpp"
 #include "builder/ground_state.hpp"
@@ -116,6 +118,80 @@ TEST_CASE("PeakForceProbe's F0(z) is the static force of the bonds below the gra
         load *= 2.0 * m.d0z[c] / m.r0[c];
       }
       CHECK(load == Approx(z + 1.0).epsilon(1e-12));
+    }
+  }
+}
+
+// d ln y / d ln z by least squares over ±0.25 decade: exact (to round-off) for a power law; for
+// the broken power law y = z^−0.2 (1 + z/100)^−0.6, whose local slope −0.2 − 0.6 z/(z + 100) is
+// written out here, it averages the slope over the window (measured worst deviation 0.0023 at 16
+// points per decade, where the slope changes fastest, z ≈ 100); band 0.005.
+TEST_CASE("Local log slope: exact for a power law, within 0.005 of the analytic slope of a broken power law (±0.25 decade windows)") {
+  const auto z = log_spaced_depths(10, 10000, 16);
+  std::vector<double> pow_law, broken;
+  for (double x : z) pow_law.push_back(3.0 * std::pow(x, -0.7)), broken.push_back(std::pow(x, -0.2) * std::pow(1 + x / 100, -0.6));
+  const auto s1 = local_log_slope(z, pow_law, 0.25), s2 = local_log_slope(z, broken, 0.25);
+  double worst = 0;
+  for (std::size_t i = 0; i < z.size(); ++i) {
+    CHECK(s1[i] == Approx(-0.7).epsilon(1e-9));
+    if (z[i] < 10 * std::pow(10, 0.25) || z[i] > 10000 / std::pow(10, 0.25)) continue;  // full windows only
+    worst = std::max(worst, std::fabs(s2[i] - (-0.2 - 0.6 * z[i] / (z[i] + 100))));
+  }
+  INFO("worst |local slope − analytic| of the broken power law: " << worst);
+  CHECK(worst < 0.005);
+}
+
+// The power-law test on inputs of known form, with 0.3 % noise (like measured ξ at z ≤ 1e4: the
+// exponential-sum fit to v = 1 leaves 0.3–0.8 % relative residuals): a power law must come out
+// with no curvature (|c2| < 3σ in at least 19 of 20 draws; measured 0.2–2.3σ) and a power-law
+// rms residual at the noise (within the χ² 99.9 % range); the paper's Eq. (14) must come out
+// curved (|c2| > 20σ; measured 36–42σ over the 20 draws) with a power-law residual over 10× the
+// exponential sum's (measured 26–44×).
+TEST_CASE("analyse_xi_shape tells a power law (log curvature within 3σ of 0) from the paper's Eq. (14) (curvature beyond 20σ, power-law residual over 10× the exponential sum's)") {
+  const auto z = log_spaced_depths(100, 10000, 16);
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> noise(0.0, 0.003);
+  int curved_within_3sigma = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    std::vector<double> pl, eq;
+    for (double x : z) pl.push_back(2.0 * std::pow(x, -0.6) * (1 + noise(rng))), eq.push_back(paper_eq14(x) * (1 + noise(rng)));
+    const XiShape a = analyse_xi_shape(z, pl, 100, 10000, 3), b = analyse_xi_shape(z, eq, 100, 10000, 3);
+    INFO("trial " << trial << ": power law c2 = " << a.log_curvature << " ± " << a.log_curvature_err << ", rms " << a.power_rms_ln
+                  << "; Eq. 14 c2 = " << b.log_curvature << " ± " << b.log_curvature_err << ", power rms " << b.power_rms_ln << ", exp rms "
+                  << b.exp_rms_ln);
+    CHECK(a.power_law.slope == Approx(-0.6).margin(0.005));
+    CHECK(a.power_rms_ln > 0.6 * 0.003);  // the χ² 99.9 % range of an rms over 33 points, 31 degrees of freedom
+    CHECK(a.power_rms_ln < 1.4 * 0.003);
+    curved_within_3sigma += std::fabs(a.log_curvature) < 3 * a.log_curvature_err;
+    CHECK(std::fabs(b.log_curvature) > 20 * b.log_curvature_err);
+    CHECK(b.power_rms_ln > 10 * b.exp_rms_ln);
+  }
+  CHECK(curved_within_3sigma >= 19);  // 3σ: 99.7 % for Gaussian noise
+}
+
+// ξ's limit as z → 0 (analysis/shock.hpp): with no static load a chain of V = a δ^n has no scale
+// of its own, so a kick v gives the solution of a kick v_w rescaled, speeds by (v/v_w)^((n−2)/n).
+// With g = 0 that holds at every depth and the program's run is an exact rescaling (dt follows
+// the impulse's stiffness): the ratio of the v = 1 and v = 0.01 fronts' speeds equals the
+// prediction to 4e-15 at z = 20–200 (measured); band 1e-9, round-off. (At z = 3–5 the c(z)
+// windows reach the first samples after the kick, 1 % off for n = 3: not checked.) The ξ of
+// Fig. 7 (g = 0.01) stays below this limit (test_fig_pulse_spectra_shocks.cpp).
+TEST_CASE("Without gravity the speeds of two kicks differ by exactly (v1/v2)^((n−2)/n) at every depth (n = 5/2, 3, 6): the finite limit of ξ as z → 0") {
+  for (double n : {2.5, 3.0, 6.0}) {
+    auto front = [&](double v) {
+      auto s = std::make_unique<Simulation>(scene_with({"column.grains=400", "run.until_depth=300", "analysis.fit_from=10", "analysis.fit_to=200",
+                                                        "analysis.window=0.2", "physics.g=0", "physics.n=" + std::to_string(n),
+                                                        "physics.a=" + std::to_string(std::pow(3.6e5, n / 3)), "impulse.velocity=" + std::to_string(v)}));
+      run_to_end(*s);
+      return s;
+    };
+    const auto strong = front(1.0), weak = front(0.01);
+    const double predicted = std::pow(100.0, (n - 2) / n);
+    for (double z : {20.0, 50.0, 100.0, 200.0}) {
+      const double ratio = strong->speed_at(z).c / weak->speed_at(z).c;
+      INFO("n = " << n << ", z = " << z << ": c(v = 1)/c(v = 0.01) = " << ratio << ", (v1/v2)^((n−2)/n) = " << predicted);
+      CHECK(std::fabs(ratio / predicted - 1) < 1e-9);
+      CHECK(shallow_xi_limit(1.0, 0.01, n) == Approx(predicted - 1).epsilon(1e-12));
     }
   }
 }
