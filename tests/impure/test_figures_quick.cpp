@@ -265,14 +265,33 @@ std::vector<PanelExpect> expected_plot(int fig) {
     case 5:
     case 6:
       return {kSpeed2d};
-    case 7:  // measured: v = 1 points + fit Blue 6390 px span 0.73 (ξ falls); v = 0.3 Green 5286
-      return {{{"v = 1 and its fit (Blue)", C::Blue, 2000, 0.45, -1}, {"v = 0.3 (Green)", C::Green, 1500, 0.45, -1}}};
-    case 8: {  // measured per panel: 700–1200 px per depth's colour, spans 0.28–0.58
-      PanelExpect p;
+    case 7:  // panels: ξ(z), residuals against the fit, ξ(a = 1e4)/ξ(a = 3.6e5). Measured (ξ falls in the first):
+             // v = 1 Blue 3838 px span 0.67, v = 0.3 Orange 8344 / 0.70, v = 0.1 Green 6723 / 0.71, LM fit Vermilion
+             // 1184 / 0.61, a = 1e4 Grey 1648 / 0.65; residuals Blue 2232 / 0.66, Eq. (14) Black 525 / 0.56;
+             // the ratio Grey 1410 / 0.82, falling
+      return {{{"v = 1 (Blue)", C::Blue, 1200, 0.45, -1},
+               {"v = 0.3 (Orange)", C::Orange, 2500, 0.45, -1},
+               {"v = 0.1 (Green)", C::Green, 2000, 0.45, -1},
+               {"LM fit (Vermilion)", C::Vermilion, 400, 0.4, 0},
+               {"a = 1e4 (Grey)", C::Grey, 500, 0.4, -1}},
+              {{"measured − fit (Blue)", C::Blue, 700, 0.4, 0}, {"Eq. (14) − fit (Black)", C::Black, 150, 0.35, 0}},
+              {{"a-sensitivity ratio (Grey)", C::Grey, 450, 0.5, -1}}};
+    case 8: {  // panels in checker order (a) traces, (c) pulse vs Eq. (16), (b) spectra, (d) ω99 vs depth. Measured:
+               // (a) z = 1600 Purple 566 px span 0.38 (drawn last, over the others), window Grey 763; (c) 479–621 px
+               // per depth, spans 0.36–0.89, Eq. (16) Black 903 / 0.60, thermal chain Grey 1661 / 0.75; (b) 563–814
+               // px, spans 0.40–0.65; (d) pulse Blue 549, wake Vermilion 676 (markers), 2ω0(z) Black 801 / 0.99
+      PanelExpect spectra;
       for (auto [n, c] : {std::pair{"z = 100 (Blue)", C::Blue}, {"z = 200 (Vermilion)", C::Vermilion}, {"z = 400 (Green)", C::Green},
                           {"z = 800 (Orange)", C::Orange}, {"z = 1600 (Purple)", C::Purple}})
-        p.push_back({n, c, 150, 0.15, 0});
-      return {p, p};
+        spectra.push_back({n, c, 150, 0.2, 0});
+      PanelExpect relative = spectra;
+      relative.push_back({"Eq. (16) (Black)", C::Black, 300, 0.4, 0});
+      relative.push_back({"thermal chain (Grey)", C::Grey, 500, 0.5, 0});
+      return {{{"z = 1600 trace (Purple)", C::Purple, 180, 0.25, 0}, {"window edges (Grey)", C::Grey, 250, 0.0, 0}},
+              relative,
+              spectra,
+              {{"pulse ω99 (Blue)", C::Blue, 180, 0.05, 0}, {"wake ω99 (Vermilion)", C::Vermilion, 220, 0.05, 0},
+               {"2ω0(z) (Black)", C::Black, 250, 0.65, 0}}};
     }
     case 9: {  // measured (a): 1045–3598 px per ε, spans 0.79–0.83; (b): Blue 1054 span 0.86, Vermilion (1 − 1.2ε) 340
       PanelExpect a;
@@ -460,16 +479,17 @@ TEST_CASE("figures --quick, Fig. 11: m̄^q c collapses best at q = 1/3 ± 0.035 
 }
 
 // Eq. (14) (n = 3, v = 1) against ξ(z) of the quick 1D chain (3000 grains) at a = 3.6e5 (Π = 6e5,
-// physics.md): measured −1.2 … −3.6 % at every depth z = 100–2400 (smooth, not noise: a systematic
-// of the fit the paper made over 100–10 000 against ours). Band 5 %. At a = 1e4 (Π = 1e5) ξ is
-// measured 44–62 % below Eq. (14) (physics.md: "about half"): it must stay more than 30 % below,
-// which a Π-independent ξ would fail. The quick fit's parameters (fit over 30–2400: b0 = 0.125 ±
-// 0.020, α = 1.35 ± 0.17, 1.34 ± 0.13, β = 6.0 ± 0.6, 5.1 ± 0.6) are not comparable with Eq. (14)'s
+// physics.md; a is calibrated to Eq. 14, so this checks the shape, not a prediction): measured
+// −0.9 … −4.1 % at the 23 depths z = 100–2400 (16 per decade from z = 3; the strong pulse's c
+// jitters by ~1 % there). Band 5 %. At a = 1e4 (Π = 1e5) ξ is measured 44–62 % below Eq. (14): it
+// must stay more than 30 % below, which a Π-independent ξ would fail (the ratio by depth:
+// test_fig_pulse_spectra_shocks.cpp). The quick fit's parameters (fit over 30–2400: b0 = 0.133 ±
+// 0.013, α = 1.32 ± 0.12, 1.28 ± 0.13, β = 6.3 ± 0.5, 4.8 ± 0.5) are not comparable with Eq. (14)'s
 // over 100–10 000 (a three-exponential fit is ill-conditioned and its asymptote b0 lies beyond the
 // quick range), so the test compares the fitted curve, not the parameters: within 5 % of Eq. (14)
-// over 100–2400, with a residual below 0.015 (measured rms 0.0072) and d1 < d2 < d3.
-// Nesterenko's speed ratio from the measured F_m/F0: (1 + ξ_N)/(1 + ξ) − 1 measured within −0.02 …
-// 0 at z ≥ 100; band 3 %.
+// over 100–2400, with a residual below 0.015 (measured rms 0.0061) and d1 < d2 < d3.
+// Nesterenko's speed ratio from the measured F_m/F0: (1 + ξ_N)/(1 + ξ) − 1 measured within −0.022 …
+// −0.005 at z ≥ 100; band 3 %.
 TEST_CASE("figures --quick, Fig. 7: ξ(z) for v = 1, a = 3.6e5 and its LM fit are within 5 % of the paper's Eq. (14) over z = 100–2400, at a = 1e4 ξ is more than 30 % smaller, Nesterenko's speed within 3 %") {
   const json& j = figures_json();
   const double B0 = 0.04107, B[3] = {0.2519, 0.4527, 0.8019}, D[3] = {0.0003244, 0.001911, 0.01019};
@@ -518,25 +538,36 @@ TEST_CASE("figures --quick, Fig. 7: ξ(z) for v = 1, a = 3.6e5 and its LM fit ar
   CHECK(checked_project >= 20);
 }
 
-// Fig. 8 (1D, n = 5/2, v = 0.05, depths 100–1600). ω0 is the formula written out (physics.md,
-// load of z grains). Eq. (16)'s spectrum 1/sqrt(4ω0² − ω²) holds 99 % of its power below
-// 2ω0 sin(0.99 π/2) = 0.9999 · 2ω0; the quick run measures ω99/2ω0 = 0.39, 0.39, 0.36, 0.34, 0.18
-// (full set: ω99 = 20–34 against 2ω0 = 72–114, ≤ 0.47): the band 0.6 decides against Eq. (16)
-// (which puts 59 % of the power above 0.6 · 2ω0) with room for the full set's 0.47. Power above
-// 2ω0 (zero for Eq. 16 as for a harmonic chain): measured 4.5e-7 at z = 100 (full set 2e-7), falling
-// to 1e-12 at depth; band 1e-5.
-TEST_CASE("figures --quick, Fig. 8: ω0 = sqrt(k(δ(z))/m) from the sum rule, single-grain spectra hold 99 % of their power below 0.6·2ω0(z) at every depth (Eq. 16: 0.9999·2ω0) and < 1e-5 above 2ω0") {
+// Fig. 8 (1D, n = 5/2, v = 0.05, depths 100–1600), measured on the pulse (passage window) and
+// on the wake after it. ω0 is the formula written out (physics.md, load of z grains). Eq. (16)'s
+// spectrum 1/sqrt(4ω0² − ω²) holds 99 % of its power below 2ω0 sin(0.99 π/2) = 0.9999 · 2ω0; the
+// quick run measures the pulse's ω99/2ω0 = 0.60, 0.45, 0.33, 0.24, 0.17 (full set the same to
+// 0.02 %): band < 0.66 at every depth (Eq. 16 puts 54 % of its power above 0.66 · 2ω0), and
+// falling with depth. Power of the pulse above 2ω0 (zero for Eq. 16 as for a harmonic chain):
+// measured 9.4e-5 at z = 100, falling to 1e-10 at depth; band 1e-3. The wake's ω90 ≤ ω99 and both
+// are below 2ω0(z) (its ω99 is the surface's 2ω0(z = 1), 0.46–0.29 of 2ω0(z)). 2D and the wake's
+// depth law: test_fig_pulse_spectra_shocks.cpp.
+TEST_CASE("figures --quick, Fig. 8: ω0 = sqrt(k(δ(z))/m) from the sum rule, single-grain pulse spectra hold 99 % of their power below 0.66·2ω0(z) at every depth (Eq. 16: 0.9999·2ω0), falling with depth, and < 1e-3 above 2ω0") {
   const json& j = figures_json();
   const auto& sp = j["spectra"];
   REQUIRE(sp.size() == 5);
+  double last = 1.0;
   for (const auto& d : sp) {
     const double z = d["z"].get<double>(), w0 = c0_1d(2.5, 1e4, z);
-    INFO("z = " << z << ": ω0 " << d["omega0"] << " (formula " << w0 << "), ω99 " << d["omega_99"] << ", above 2ω0 " << d["fraction_above_2omega0"]);
+    const json &p = d["pulse"], &w = d["wake"];
+    INFO("z = " << z << ": ω0 " << d["omega0"] << " (formula " << w0 << "), pulse " << p.dump() << ", wake " << w.dump());
     CHECK(d["omega0"].get<double>() == Approx(w0).epsilon(1e-9));
     CHECK(d["cutoff_2omega0"].get<double>() == Approx(2 * w0).epsilon(1e-9));
-    CHECK(d["omega_99"].get<double>() < 0.6 * 2 * w0);
-    CHECK(d["omega_90"].get<double>() <= d["omega_99"].get<double>());
-    CHECK(d["fraction_above_2omega0"].get<double>() < 1e-5);
+    const double ratio = p["omega_99"].get<double>() / (2 * w0);
+    CHECK(ratio < 0.66);
+    CHECK(ratio < last);
+    last = ratio;
+    CHECK(p["omega_90"].get<double>() <= p["omega_99"].get<double>());
+    CHECK(p["fraction_above_2omega0"].get<double>() < 1e-3);
+    if (!w.is_null()) {
+      CHECK(w["omega_90"].get<double>() <= w["omega_99"].get<double>());
+      CHECK(w["omega_99"].get<double>() < 2 * w0);
+    }
   }
 }
 
