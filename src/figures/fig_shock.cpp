@@ -173,9 +173,9 @@ plot::Series markers(const Curve& c, const std::string& label, plot::Colour colo
   return s;
 }
 
-plot::Series exp_sum_line(const Curve& c, plot::Colour colour, const std::string& label) {
+plot::Series exp_sum_line(const Curve& c, plot::Colour colour, const std::string& label, double width = 2.5) {
   plot::Series s;
-  s.label = label, s.colour = colour, s.line_width = 2.5;
+  s.label = label, s.colour = colour, s.line_width = width;
   if (c.shape.exp_sum.b.empty()) return s;
   for (double z : log_spaced_depths(c.fit_from, c.fit_to, 40)) s.x.push_back(z), s.y.push_back(c.shape.exp_sum.eval(z));
   return s;
@@ -183,7 +183,7 @@ plot::Series exp_sum_line(const Curve& c, plot::Colour colour, const std::string
 
 plot::Series power_line_of(const Curve& c, plot::Colour colour, const std::string& label) {
   plot::Series s;
-  s.label = label, s.colour = colour, s.line_style = 2, s.line_width = 1.5;
+  s.label = label, s.colour = colour, s.line_style = 2, s.line_width = 1.8;
   const auto& pl = c.shape.power_law;
   for (double z : log_spaced_depths(c.fit_from, c.fit_to, 10)) s.x.push_back(z), s.y.push_back(std::exp(pl.intercept + pl.slope * std::log(z)));
   return s;
@@ -196,9 +196,9 @@ void draw_paper_case(const FigureConfig& cfg, const std::vector<Curve>& n3, cons
   for (const auto& c : n3)
     if (c.v == 1.0) v1 = &c;
   plot::Panel main, res, sens;
-  main.vx0 = 0.09, main.vx1 = 0.97, main.vy0 = 0.50, main.vy1 = 0.95;
-  res.vx0 = 0.10, res.vx1 = 0.50, res.vy0 = 0.22, res.vy1 = 0.40;
-  sens.vx0 = 0.60, sens.vx1 = 0.97, sens.vy0 = 0.22, sens.vy1 = 0.40;
+  main.vx0 = 0.09, main.vx1 = 0.97, main.vy0 = 0.53, main.vy1 = 0.95;
+  res.vx0 = 0.10, res.vx1 = 0.50, res.vy0 = 0.26, res.vy1 = 0.42;
+  sens.vx0 = 0.60, sens.vx1 = 0.97, sens.vy0 = 0.26, sens.vy1 = 0.42;
   main.logx = main.logy = res.logx = sens.logx = true;
   main.xlabel = "depth z (grains below the surface)";
   main.ylabel = "ξ(z) = (c#dstrong#u − c#dweak#u) / c#dweak#u";
@@ -226,11 +226,11 @@ void draw_paper_case(const FigureConfig& cfg, const std::vector<Curve>& n3, cons
     const auto& f = v1->shape.exp_sum;
     fit_line = fmt::format("LM fit to v = 1 over z = {:g}–{:g}: b0 = {:.4f}±{:.4f}", v1->fit_from, v1->fit_to, f.b0, f.b0_err);
     for (std::size_t i = 0; i < f.b.size(); ++i)
-      fmt::format_to(std::back_inserter(fit_line), "{}b{} = {:.3f}±{:.3f}, d{} = {:.3e}±{:.1e}", i == 1 ? ";\n" : "; ", i + 1, f.b[i],
+      fmt::format_to(std::back_inserter(fit_line), "{}b{} = {:.3f}±{:.3f}, d{} = {:.3e}±{:.1e}", i == 0 || i == 2 ? ";\n" : "; ", i + 1, f.b[i],
                      f.b_err[i], i + 1, f.d[i], f.d_err[i]);
     if (f.alpha.size() == 2)
-      fmt::format_to(std::back_inserter(fit_line), ";\nα = b(k+1)/b(k) = {:.2f}±{:.2f}, {:.2f}±{:.2f}; β = d(k+1)/d(k) = {:.2f}±{:.2f}, {:.2f}±{:.2f} "
-                     "(paper: α ≈ 1.8, β ≈ 5.8; Eq. 14's own ratios: α = 1.80, 1.77, β = 5.89, 5.33).",
+      fmt::format_to(std::back_inserter(fit_line), "; α = b(k+1)/b(k) = {:.2f}±{:.2f}, {:.2f}±{:.2f};\nβ = d(k+1)/d(k) = {:.2f}±{:.2f}, {:.2f}±{:.2f} "
+                     "(paper: α ≈ 1.8, β ≈ 5.8; Eq. 14's own: α = 1.80, 1.77, β = 5.89, 5.33).",
                      f.alpha[0], f.alpha_err[0], f.alpha[1], f.alpha_err[1], f.beta[0], f.beta_err[0], f.beta[1], f.beta_err[1]);
   }
   // Residuals: the measured points and Eq. (14) against the fit, relative.
@@ -270,11 +270,12 @@ void draw_paper_case(const FigureConfig& cfg, const std::vector<Curve>& n3, cons
     sens.series = {r};
   }
   plot::Figure f;
-  f.width = 1300, f.height = 1300;
+  f.width = 1300, f.height = 1400;
   f.panels = {main, res, sens};
   f.caption = fmt::format(
-      "a = {:g} is calibrated, not a check: Π = v² a^(1/(n−1)) / g^(n/(n−1)) ≈ 6e5 at v = 1 reproduces Eq. (14); the paper does not state a.\n{}\n"
-      "Depths in grains below the surface; c in grains per unit time (m = r_c = 1, g = 0.01), over z(1 ± 0.2), or ±3 grains where that is more.",
+      "a = {:g} is calibrated, not a check: Π = v² a^(1/(n−1)) / g^(n/(n−1)) ≈ 6e5 at v = 1 reproduces Eq. (14);\n"
+      "the paper does not state a. {}\nDepths in grains below the surface; c in grains per unit time (m = r_c = 1, g = 0.01),\n"
+      "measured over z(1 ± 0.2), or over ±3 grains where that is more.",
       kShockA, fit_line);
   write_png(f, dir, file);
   out["residuals_v1"] = residuals;
@@ -291,7 +292,7 @@ void draw_grid(int dim, const std::vector<Curve>& curves, const std::vector<doub
     plot::Panel p;
     const int col = int(k % 2), row = int(k / 2);
     p.vx0 = col ? 0.57 : 0.08, p.vx1 = col ? 0.97 : 0.48;
-    p.vy0 = row ? 0.15 : 0.59, p.vy1 = row ? 0.48 : 0.92;
+    p.vy0 = row ? 0.19 : 0.61, p.vy1 = row ? 0.49 : 0.93;
     p.logx = p.logy = true;
     p.text_scale = 0.7;
     p.xlabel = fmt::format("depth z ({} below the surface)", unit);
@@ -300,17 +301,19 @@ void draw_grid(int dim, const std::vector<Curve>& curves, const std::vector<doub
     for (const auto& c : curves) {
       if (c.n != ns[k]) continue;
       p.series.push_back(markers(c, fmt::format("v = {:g}: Π = {:.2g}, Φ = {:.2g}", c.v, c.pi(), c.phi()), v_colour(c.v), v_marker(c.v)));
-      p.series.push_back(exp_sum_line(c, v_colour(c.v), c.v == 1.0 ? fmt::format("exponential sum ({} terms)", terms_for(dim)) : ""));
-      p.series.push_back(power_line_of(c, plot::Black, c.v == 1.0 ? "power law A z#u−p#d (each v)" : ""));
+      // The fits in colours of their own over the markers: black the exponential sum, vermilion the power law.
+      p.series.push_back(exp_sum_line(c, plot::Black, c.v == 1.0 ? fmt::format("exponential sum ({} terms), each v", terms_for(dim)) : "", 1.3));
+      p.series.push_back(power_line_of(c, plot::Vermilion, c.v == 1.0 ? "power law A z#u−p#d, each v" : ""));
     }
     p.legend_at = plot::Panel::Corner::TopRight;
     p.room_top = 0.7;  // the legend above the data
     f.panels.push_back(p);
   }
   f.caption = fmt::format(
-      "Fig. 7{}: ξ(z), {}, c#dweak#u from v = {:g}; fits over z = {:g}–{:g} {}: solid exponential sum (Eq. 14's form), dashes power law.\n"
-      "a^(1/n) is the same for every n, so Φ = a^(1/n) v^(2(n−1)/n) / g (the depth where the static load reaches the kick's force scale)\n"
-      "is the same at each v. Depths in {}; c in {} per unit time (m = r_c = 1, g = 0.01). α, β with their errors: Fig. 7e, figures.json.",
+      "Fig. 7{}: ξ(z), {}, c#dweak#u from v = {:g}; fits over z = {:g}–{:g} {}:\n"
+      "black the exponential sum (Eq. 14's form), vermilion a power law. a^(1/n) is the same for every n, so\n"
+      "Φ = a^(1/n) v^(2(n−1)/n) / g, the depth where the static load reaches the kick's force scale, is the same at each v.\n"
+      "Depths in {}; c in {} per unit time (m = r_c = 1, g = 0.01). α, β with their errors: Fig. 7e, figures.json.",
       dim == 1 ? "b" : "c", dim == 1 ? "1D chain" : "2D, W = 8, whole top row kicked", kWeakV, curves.empty() ? 0.0 : curves.front().fit_from,
       curves.empty() ? 0.0 : curves.front().fit_to, unit, unit, unit);
   write_png(f, dir, file);
@@ -340,7 +343,8 @@ void draw_slopes(const std::vector<Curve>& one, const std::vector<Curve>& two, c
     f.panels.push_back(p);
   }
   f.caption = "Fig. 7d: d ln ξ / d ln z from the points within ±0.25 decade; solid v = 1, long dashes v = 0.3, short dashes v = 0.1.\n"
-              "Shallow: ξ tends to the finite (v / v#dweak#u)#u(n−2)/n#d − 1 (both kicks solitary waves), so the slope rises toward 0.";
+              "Shallow: ξ tends to the finite (v / v#dweak#u)#u(n−2)/n#d − 1 where both kicks are solitary waves, z ≪ Φ(v#dweak#u) = 28, 15,\n"
+              "3.3, 1.8 grains for n = 5/2, 3, 6, 10: the slope rises toward 0 for n = 5/2 and 3; for n = 6 and 10 z = 3 is not shallow enough.";
   write_png(f, dir, file);
 }
 
@@ -351,20 +355,20 @@ void draw_alpha_beta(const std::vector<Curve>& one, const std::vector<Curve>& tw
   for (int which : {0, 1}) {  // α, β
     plot::Panel p;
     p.vx0 = which ? 0.56 : 0.07, p.vx1 = which ? 0.97 : 0.48, p.vy0 = 0.2, p.vy1 = 0.9;
-    p.logx = true;
     p.text_scale = 0.8;
-    p.xlabel = "law exponent n";
+    p.xlabel = "law: 1 = (n = 5/2), 2 = (n = 3), 3 = (n = 6), 4 = (n = 10)";
     p.ylabel = which ? "β = d#dk+1#u / d#dk#u" : "α = b#dk+1#u / b#dk#u";
     p.title = which ? "(b) β" : "(a) α";
-    p.xmin = 2.1, p.xmax = 12;
-    p.ymin = 0, p.ymax = which ? 10 : 5;
-    // Side by side at each n: v (and 1D/2D, term k) offset by a few per cent in n.
-    auto add = [&](const Curve& c, std::size_t k, const std::string& glyph, double decades) {
+    p.xmin = 0.5, p.xmax = 4.5;
+    p.ymin = 0, p.ymax = which ? 12 : 5;
+    // At each law's position: 1D k = 1, 1D k = 2, 2D side by side, and the three v's a little apart within each.
+    auto add = [&](const Curve& c, std::size_t k, const std::string& glyph, double offset) {
       const auto& fit = c.shape.exp_sum;
       const auto& val = which ? fit.beta : fit.alpha;
       const auto& err = which ? fit.beta_err : fit.alpha_err;
       if (k >= val.size() || !std::isfinite(val[k])) return;
-      const double x = c.n * std::pow(10.0, decades + (c.v >= 1.0 ? 0.01 : c.v >= 0.3 ? 0.0 : -0.01));
+      const double position = c.n == 2.5 ? 1 : c.n == 3 ? 2 : c.n == 6 ? 3 : 4;
+      const double x = position + offset + (c.v >= 1.0 ? 0.06 : c.v >= 0.3 ? 0.0 : -0.06);
       plot::Series m, bar;
       m.style = plot::Style::Markers, m.colour = v_colour(c.v), m.marker = glyph;
       m.x = {x}, m.y = {val[k]};
@@ -372,19 +376,19 @@ void draw_alpha_beta(const std::vector<Curve>& one, const std::vector<Curve>& tw
       bar.x = {x, x}, bar.y = {std::max(0.0, val[k] - err[k]), val[k] + err[k]};
       p.series.push_back(bar), p.series.push_back(m);
     };
-    for (const auto& c : one) add(c, 0, "●", -0.035), add(c, 1, "▲", 0.0);
-    for (const auto& c : two) add(c, 0, "○", 0.035);
+    for (const auto& c : one) add(c, 0, "●", -0.25), add(c, 1, "▲", -0.03);
+    for (const auto& c : two) add(c, 0, "○", 0.22);
     plot::Series unity, paper;
-    unity.colour = plot::Grey, unity.line_style = 2, unity.x = {2.1, 12}, unity.y = {1, 1};
+    unity.colour = plot::Grey, unity.line_style = 2, unity.x = {0.5, 4.5}, unity.y = {1, 1};
     paper.label = "paper, n = 3, v = 1", paper.style = plot::Style::Markers, paper.colour = plot::Black, paper.marker = "◆";
-    paper.x = {3.0}, paper.y = {which ? 5.8 : 1.8};
+    paper.x = {2.0 - 0.03}, paper.y = {which ? 5.8 : 1.8};
     p.series.push_back(unity), p.series.push_back(paper);
     for (double v : {0.1, 0.3, 1.0}) {
       plot::Series key;
       key.label = fmt::format("v = {:g}", v), key.style = plot::Style::Markers, key.colour = v_colour(v), key.marker = "■";
       p.series.push_back(key);
     }
-    p.legend_at = which ? plot::Panel::Corner::BottomRight : plot::Panel::Corner::TopRight;
+    p.legend_at = which ? plot::Panel::Corner::TopLeft : plot::Panel::Corner::TopRight;
     f.panels.push_back(p);
   }
   f.caption = "Fig. 7e: the ratios of the exponential-sum fits (Fig. 7b, 7c), ± one standard error (first-order, with the fits' full covariance).\n"

@@ -221,7 +221,7 @@ SpectraResult spectra_figure(int dim, const Simulation& sim, const PowerSpectrum
       ratio_pulse.empty()
           ? "no traces"
           : fmt::format("{}: the pulse's ω99/2ω0(z) goes {:.2f} → {:.2f} from z = {:g} to {:g};\n"
-                        "its ω99 ∝ z^({:.3f} ± {:.3f}) while 2ω0 ∝ z^{:.3f}; the wake's ω99 ∝ z^({:.3f} ± {:.3f}), {:.2f}–{:.2f} × the surface's 2ω0(z = 1) = {:.1f}",
+                        "its ω99 ∝ z^({:.3f} ± {:.3f}) while 2ω0 ∝ z^{:.3f};\nthe wake's ω99 ∝ z^({:.3f} ± {:.3f}), {:.2f}–{:.2f} × the surface's 2ω0(z = 1) = {:.1f}",
                         approaches ? "the spectra approach Eq. (16)'s cut-off 2ω0(z)" : "the spectra do not approach Eq. (16)'s cut-off 2ω0(z)",
                         ratio_pulse.front(), ratio_pulse.back(), zs.front(), zs.back(), fp.slope, fp.slope_err, cutoff_exponent, fw.slope,
                         fw.slope_err, ww.empty() ? NAN : *std::min_element(ww.begin(), ww.end()) / surface_cut,
@@ -245,11 +245,11 @@ SpectraResult spectra_figure(int dim, const Simulation& sim, const PowerSpectrum
   f.width = 1500, f.height = 1250;
   f.panels = {tr, sp, rel, edge};
   f.caption = fmt::format(
-      "{}: {}, n = 5/2, a = {:g}, v_impact = 0.05, {} {}; v#dz#u of {}; ω0 = sqrt({}/m){}.\n"
+      "{}: {}, n = 5/2, a = {:g}, v_impact = 0.05, {} {}; v#dz#u of {}; ω0 = sqrt({}/m){}\n"
       "Pulse: Tukey window around the peak of |v|, flat over ±4τ, zero at ±6τ, mean kept. Wake: the rest of the record, mean removed.\n{}",
       fig_name, dim == 1 ? "1D chain" : "2D, W = 8, whole top row kicked", sc.physics.a, sim.model().rows, unit,
       dim == 1 ? "single grains" : "the grain in column 0 of each row", dim == 1 ? "k(δ(z))" : "K(z)",
-      dim == 2 ? fmt::format("; sideways kinetic energy ≤ {:.1e}", st.sideways_ke_max) : "", verdict_text);
+      dim == 2 ? fmt::format(";\nsideways kinetic energy ≤ {:.1e} (the plane wave stays one)", st.sideways_ke_max) : "", verdict_text);
   write_png(f, dir, file);
   return out;
 }
