@@ -325,7 +325,7 @@ void draw_slopes(const std::vector<Curve>& one, const std::vector<Curve>& two, c
   f.width = 1500, f.height = 760;
   for (int dim : {1, 2}) {
     plot::Panel p;
-    p.vx0 = dim == 1 ? 0.07 : 0.56, p.vx1 = dim == 1 ? 0.47 : 0.96, p.vy0 = 0.17, p.vy1 = 0.90;
+    p.vx0 = dim == 1 ? 0.07 : 0.56, p.vx1 = dim == 1 ? 0.47 : 0.96, p.vy0 = 0.24, p.vy1 = 0.92;
     p.logx = true;
     p.text_scale = 0.8;
     p.xlabel = fmt::format("depth z ({})", dim == 1 ? "grains" : "rows");
@@ -356,7 +356,7 @@ void draw_alpha_beta(const std::vector<Curve>& one, const std::vector<Curve>& tw
     plot::Panel p;
     p.vx0 = which ? 0.56 : 0.07, p.vx1 = which ? 0.97 : 0.48, p.vy0 = 0.2, p.vy1 = 0.9;
     p.text_scale = 0.8;
-    p.xlabel = "law: 1 = (n = 5/2), 2 = (n = 3), 3 = (n = 6), 4 = (n = 10)";
+    p.xlabel = "law: 1 = n 5/2, 2 = n 3, 3 = n 6, 4 = n 10";
     p.ylabel = which ? "β = d#dk+1#u / d#dk#u" : "α = b#dk+1#u / b#dk#u";
     p.title = which ? "(b) β" : "(a) α";
     p.xmin = 0.5, p.xmax = 4.5;

@@ -69,8 +69,8 @@ SpectraResult spectra_figure(int dim, const Simulation& sim, const PowerSpectrum
   plot::Panel tr, sp, rel, edge;
   tr.vx0 = rel.vx0 = 0.07, tr.vx1 = rel.vx1 = 0.47;
   sp.vx0 = edge.vx0 = 0.57, sp.vx1 = edge.vx1 = 0.97;
-  tr.vy0 = sp.vy0 = 0.64, tr.vy1 = sp.vy1 = 0.95;
-  rel.vy0 = edge.vy0 = 0.2, rel.vy1 = edge.vy1 = 0.51;
+  tr.vy0 = sp.vy0 = 0.66, tr.vy1 = sp.vy1 = 0.95;
+  rel.vy0 = edge.vy0 = 0.23, rel.vy1 = edge.vy1 = 0.53;
   tr.text_scale = sp.text_scale = rel.text_scale = edge.text_scale = 0.7;
   tr.xlabel = "(t − t#dpeak#u) / τ    (τ: the pulse's FWHM in time)";
   tr.ylabel = "v#dz#u / |v#dz#u(t#dpeak#u)|";
@@ -245,11 +245,12 @@ SpectraResult spectra_figure(int dim, const Simulation& sim, const PowerSpectrum
   f.width = 1500, f.height = 1250;
   f.panels = {tr, sp, rel, edge};
   f.caption = fmt::format(
-      "{}: {}, n = 5/2, a = {:g}, v_impact = 0.05, {} {}; v#dz#u of {}; ω0 = sqrt({}/m){}\n"
+      "{}: {}, n = 5/2, a = {:g}, v_impact = 0.05, {} {}; ω0 = sqrt({}/m).\n{}"
       "Pulse: Tukey window around the peak of |v|, flat over ±4τ, zero at ±6τ, mean kept. Wake: the rest of the record, mean removed.\n{}",
-      fig_name, dim == 1 ? "1D chain" : "2D, W = 8, whole top row kicked", sc.physics.a, sim.model().rows, unit,
-      dim == 1 ? "single grains" : "the grain in column 0 of each row", dim == 1 ? "k(δ(z))" : "K(z)",
-      dim == 2 ? fmt::format(";\nsideways kinetic energy ≤ {:.1e} (the plane wave stays one)", st.sideways_ke_max) : "", verdict_text);
+      fig_name, dim == 1 ? "1D chain, single-grain v#dz#u" : "2D, W = 8, whole top row kicked", sc.physics.a, sim.model().rows, unit,
+      dim == 1 ? "k(δ(z))" : "K(z)",
+      dim == 2 ? fmt::format("v#dz#u of the grain in column 0 of each row; sideways kinetic energy ≤ {:.1e} (the plane wave stays one).\n", st.sideways_ke_max) : "",
+      verdict_text);
   write_png(f, dir, file);
   return out;
 }
