@@ -1,4 +1,4 @@
-// Figs. 7, 7b–d: ξ(z) = (c_strong − c_weak)/c_weak for strong kicks.
+// Figs. 7, 7b–e: ξ(z) = (c_strong − c_weak)/c_weak for strong kicks.
 //   fig7  — the paper's case (1D, n = 3, v = 1) at the calibrated a = 3.6e5: measured ξ, the
 //           Levenberg–Marquardt fit of b0 + Σ b_k exp(−d_k z), the paper's Eq. (14), Nesterenko's
 //           long-wave ξ from the measured pulse force; below, the residuals against the fit and
@@ -6,6 +6,7 @@
 //   fig7b — 1D, n = 5/2, 3, 6, 10 and v = 0.1, 0.3, 1: ξ with the exponential-sum and power-law fits.
 //   fig7c — the same in 2D (W = 8, whole top row kicked, distances in rows).
 //   fig7d — the local slope d ln ξ / d ln z of every curve: a power law would be a flat line.
+//   fig7e — α = b(k+1)/b(k) and β = d(k+1)/d(k) of every fit with their errors.
 #include "figures/figures.hpp"
 
 #include <cmath>
@@ -190,7 +191,7 @@ plot::Series power_line_of(const Curve& c, plot::Colour colour, const std::strin
 }
 
 // Fig. 7 proper: the paper's case.
-void draw_paper_case(const FigureConfig& cfg, const std::vector<Curve>& n3, const Curve* project, const std::filesystem::path& dir,
+void draw_paper_case(const std::vector<Curve>& n3, const Curve* project, const std::filesystem::path& dir,
                      const std::string& file, json& out) {
   const Curve* v1 = nullptr;
   for (const auto& c : n3)
@@ -428,7 +429,7 @@ FigureResult figure_shock(const FigureConfig& cfg, const RunSet& runs, const std
     project = std::make_unique<Curve>(measure(runs, 1, kShockN, kShockAProject, 1.0, depths, n3.front().fit_from, n3.front().fit_to, 0.0));
   }
   json paper_case;
-  draw_paper_case(cfg, n3, project.get(), dir, out.file, paper_case);
+  draw_paper_case(n3, project.get(), dir, out.file, paper_case);
   draw_grid(1, one, cfg.shock_n, dir, grid1);
   draw_grid(2, two, cfg.shock_n, dir, grid2);
   draw_slopes(one, two, dir, slopes);
