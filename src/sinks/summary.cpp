@@ -88,24 +88,38 @@ nlohmann::json make_summary(const Simulation& sim, const std::string& status, do
     nlohmann::json sp = nlohmann::json::array();
     const ContactLaw law = sc.physics.law();
     for (const auto& tr : sim.velocity_traces()) {
-      const std::size_t from = first_significant_sample(tr.vz, 1e-3);  // from the pulse's arrival
-      PowerSpectrum ps = velocity_power_spectrum(tr.vz, tr.interval, from);
+      // The pulse's passage and the wake after it, each its own spectrum (analysis/spectrum.hpp): a
+      // window from the arrival would weight the pulse ~5e-4 and show the column's settling instead.
+      PassageSpectra ps = passage_spectra(tr.vz, tr.interval);
       nlohmann::json row{{"z", tr.depth}, {"grain", tr.grain}, {"samples", tr.vz.size()}, {"interval", tr.interval},
-                         {"record_time", double(tr.vz.size() - std::min(from, tr.vz.size())) * tr.interval}};
+                         {"record_time", double(tr.vz.size()) * tr.interval}};
       // ω0 = sqrt(k(δ(z))/m) of the pristine 1D chain; no such single-spring form in 2D or with defects.
       const double w0 = m.dimension == 1 && !sim.defects().any ? c0_pristine(1, law, sc.physics.g, sc.physics.mass, tr.depth) : NAN;
       row["omega0"] = num(w0);
       row["cutoff_2omega0"] = num(2 * w0);
-      if (!ps.power.empty()) {
-        ps.normalise();
-        row["omega_90"] = frequency_containing(ps, 0.90);
-        row["omega_99"] = frequency_containing(ps, 0.99);
-        row["fraction_above_2omega0"] = std::isfinite(w0) ? num(power_fraction_above(ps, 2 * w0)) : nlohmann::json(nullptr);
+      auto describe = [&](PowerSpectrum& spectrum) {
+        nlohmann::json d{{"omega_90", frequency_containing(spectrum, 0.90)}, {"omega_99", frequency_containing(spectrum, 0.99)}};
+        d["fraction_above_2omega0"] = std::isfinite(w0) ? num(power_fraction_above(spectrum, 2 * w0)) : nlohmann::json(nullptr);
+        return d;
+      };
+      if (ps.passage.found && !ps.pulse.power.empty()) {
+        row.update(describe(ps.pulse));  // the pulse: omega_90, omega_99, fraction_above_2omega0 at the top level
+        row["pulse_fwhm"] = ps.passage.fwhm;
+        row["pulse_clipped"] = ps.passage.clipped;
+      }
+      if (!ps.wake.power.empty()) {
+        nlohmann::json wake = describe(ps.wake);
+        wake["energy_over_pulse"] = ps.pulse_energy > 0 ? num(ps.wake_energy / ps.pulse_energy) : nlohmann::json(nullptr);
+        row["wake"] = wake;
+      } else {
+        row["wake"] = nullptr;  // shorter than 20 pulse widths
       }
       sp.push_back(row);
     }
     j["spectra"] = {{"depths", sp},
-                    {"normalisation", "Hann window from the pulse's arrival; one-sided periodogram divided by its integral (unit area)"}};
+                    {"normalisation", "the pulse: a window flat over ±4 FWHM of the peak of |v|, zero at ±6 FWHM; the wake: "
+                                      "the rest of the record, mean removed; each a one-sided periodogram divided by its "
+                                      "integral (unit area)"}};
   }
   if (!sim.kinetic_profiles().empty()) {
     nlohmann::json kp = nlohmann::json::array();

@@ -201,12 +201,14 @@ TEST_CASE("summary.json carries the spectra (ω0 = the reference sqrt(k/m) at z 
     CHECK(std::fabs(r["cutoff_2omega0"].get<double>() / (2 * w0) - 1) < 1e-12);
     std::printf("summary spectrum z = %g: omega_99/2w0 = %.3f, fraction above 2w0 %.3e\n", r["z"].get<double>(),
                 r["omega_99"].get<double>() / (2 * w0), r["fraction_above_2omega0"].get<double>());
-    // A pulse carries less than the local cutoff 2ω0 (physics.md). Measured at z = 50 / 200:
-    // ω99/2ω0 = 0.53 / 0.39 (bound 0.8, 1.5×), power above 2ω0 1.1e-4 / 7.6e-7 (bound 1e-3: it
-    // falls by decades with depth, so a decade above the shallower one).
-    CHECK(r["omega_99"].get<double>() < 0.8 * r["cutoff_2omega0"].get<double>());
-    CHECK(r["fraction_above_2omega0"].get<double>() < 1e-3);
+    // The pulse (its passage window) carries less than the local cutoff 2ω0 (physics.md). Measured
+    // at z = 50 / 200: ω99/2ω0 = 0.79 / 0.45 (bound: the cutoff itself), power above 2ω0 1.6e-3 / 1.5e-6
+    // (bound 1e-2, 6× the shallower; and it falls by three decades between them: bound one decade).
+    CHECK(r["omega_99"].get<double>() < r["cutoff_2omega0"].get<double>());
+    CHECK(r["fraction_above_2omega0"].get<double>() < 1e-2);
+    CHECK(r.contains("wake"));
   }
+  CHECK(rows[1]["fraction_above_2omega0"].get<double>() < 0.1 * rows[0]["fraction_above_2omega0"].get<double>());
   REQUIRE(j["ke_profiles"].size() == 2);
   CHECK(j["ke_profiles"][0]["ke_by_depth"].size() == 400);
   CHECK(human_summary(j).find("spectrum at z = 200") != std::string::npos);
