@@ -98,9 +98,10 @@ struct Simulation::Impl {
                        "edge at {:.1f} (more than a pulse's width, {} rows) at t = {:.4g}: grains behind the pulse stay "
                        "faster than it{}, so c(z) by the fastest row is lost from there on; {}",
                        f.depth, f.edge - f.depth, f.edge, lag_max, f.time,
-                       defects.mass_defects > 0 ? " (heavy grains near the surface)"
-                       : defects.voids > 0      ? " (energy scattered at the voids)"
-                                                : "",
+                       defects.mass_defects > 0 && scene.defects.mass_ratio > 1 ? " (heavy grains near the surface: each a striker behind the pulse)"
+                       : defects.mass_defects > 0                             ? " (light grains near the surface, rattling)"
+                       : defects.voids > 0                                    ? " (energy scattered at the voids)"
+                                                                              : "",
                        f.depth >= 10 ? fmt::format("lower run.until_depth below {:.0f}{}", f.depth,
                                                    scene.analysis.track_window > 16 ? ", or narrow analysis.track_window" : "")
                                      : std::string("the pulse itself goes on: run.h5 holds its leading edge "
