@@ -1,8 +1,10 @@
 #include "figures/catalogue.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 namespace gp::figures {
 
@@ -38,8 +40,11 @@ std::vector<std::string> law(double n, double a, double v) {
 }  // namespace
 
 std::string speed_run(int dim, double n, double v) { return fmt::format("{}d_n{}_v{}", dim, n, v); }
-std::string shock_run(double a, double v) { return v > 0 ? fmt::format("shock_a{:g}_v{}", a, v) : fmt::format("shock_a{:g}_weak", a); }
-std::string spectra_run() { return "spectra_1d_n2.5_v0.05"; }
+std::string shock_run(int dim, double n, double a, double v) {
+  return v > 0 ? fmt::format("shock_{}d_n{}_a{:g}_v{}", dim, n, a, v) : fmt::format("shock_{}d_n{}_a{:g}_weak", dim, n, a);
+}
+double shock_a(double n) { return std::pow(kShockA, n / kShockN); }
+std::string spectra_run(int dim) { return fmt::format("spectra_{}d_n2.5_v0.05", dim); }
 std::string void_run(double eps) { return eps > 0 ? fmt::format("2d_voids_eps{}", eps) : "2d_defect_size_pristine"; }
 std::string void_study_run(const FigureConfig& c, std::size_t column, double eps, int seed) {
   if (column == 0 && (eps == 0 || seed == 1)) return void_run(eps);
@@ -50,43 +55,87 @@ std::string void_study_run(const FigureConfig& c, std::size_t column, double eps
 std::string zero_mass_run(double eps) { return fmt::format("2d_zero_mass_eps{}", eps); }
 std::string ke_profile_run() { return "2d_voids_ke_profile"; }
 std::string ke_profile_pristine_run() { return "2d_pristine_ke_profile"; }
-std::string mass_run(int dim, double f) {
+std::string mass_run(int dim, double f, double ratio) {
   if (f == 0 && dim == 2) return void_run(0);
-  return fmt::format("{}d_mass_f{}", dim, f);
+  if (f == 0 || ratio == 2.0) return fmt::format("{}d_mass_f{}", dim, f);
+  return fmt::format("{}d_mass_mu{}_f{}", dim, ratio, f);
 }
-double speed_a(double n) { return n == 6 ? 1e8 : 1e4; }
+std::string speed_noise_run(double n, double amplitude, int rows, const FigureConfig& c) {
+  const std::string base = amplitude > 0 ? fmt::format("{}_noise{:g}", speed_run(2, n, kWeakV), amplitude) : speed_run(2, n, kWeakV);
+  return rows == c.rows_2d ? base : fmt::format("{}_h{}", base, rows);
+}
+std::string void_noise_run(double eps, double amplitude) { return fmt::format("{}_noise{:g}", void_run(eps), amplitude); }
+double speed_a(double n) {
+  if (n == 6) return 1e8;
+  if (n == 10) return 1e13;
+  return 1e4;
+}
 
 std::vector<RunSpec> all_runs(const FigureConfig& c) {
   std::vector<RunSpec> r;
-  // Figs. 3–6: weak and strong pulses, n = 5/2 and 6, 1D and 2D.
+  // Figs. 3–6 and the slopes for other n: weak pulses (the 2D ones in the 8000-row column cost
+  // ~20 s each on an idle core, the 1D ones 2–7 s).
+  std::vector<double> weak_n{2.5, 6.0};
+  weak_n.insert(weak_n.end(), c.extra_slope_n.begin(), c.extra_slope_n.end());
+  for (double n : weak_n)
+    r.push_back({speed_run(2, n, kWeakV), plus(column_2d(c.rows_2d, c.fit_from_2d, c.fit_to_2d, c.tolerance_2d),
+                                               law(n, speed_a(n), kWeakV))});
+  // Figs. 5, 6 with sideways noise: the tall column to noise_until_depth, and a shorter one to 90 %.
+  // analysis.energy_every = 0.05: the symmetry-break time to within 0.05 time units.
+  // The shorter column also runs without noise: the front is sampled every 0.2 rows at the deepest
+  // row's c0, so columns of different heights sample it differently, which moves c(z) by ~2e-4 and
+  // the sampled amplitude by ~1e-3 (measured): each noisy run is compared with the same column.
+  std::vector<double> amplitudes{0.0};
+  amplitudes.insert(amplitudes.end(), c.noise_amplitudes.begin(), c.noise_amplitudes.end());
+  for (double n : {2.5, 6.0})
+    for (double amp : amplitudes)
+      for (int rows : {c.rows_2d, c.noise_rows_short}) {
+        if (amp == 0 && rows == c.rows_2d) continue;  // the weak run above
+        auto o = plus(column_2d(rows, c.fit_from_2d, std::min(c.fit_to_2d, 0.8 * rows), c.tolerance_2d), law(n, speed_a(n), kWeakV));
+        if (rows == c.rows_2d) o[3] = fmt::format("run.until_depth={}", c.noise_until_depth);
+        if (amp > 0) o = plus(o, {fmt::format("impulse.sideways_noise={:g}", amp), "run.energy_every=0.05"});
+        r.push_back({speed_noise_run(n, amp, rows, c), o});
+      }
+  for (double n : weak_n)
+    r.push_back({speed_run(1, n, kWeakV), plus(column_1d(c.grains_1d, c.fit_from_1d, c.fit_to_1d), law(n, speed_a(n), kWeakV))});
+  // Figs. 3–6: strong pulses, n = 5/2 and 6 (2D: in the shorter column, see config.hpp).
   for (double n : {2.5, 6.0}) {
-    std::vector<double> v1{kWeakV}, v2{kWeakV};
-    v1.insert(v1.end(), c.strong_v_1d.begin(), c.strong_v_1d.end());
-    v2.insert(v2.end(), c.strong_v_2d.begin(), c.strong_v_2d.end());
-    for (double v : v1)
+    for (double v : c.strong_v_1d)
       r.push_back({speed_run(1, n, v), plus(column_1d(c.grains_1d, c.fit_from_1d, c.fit_to_1d), law(n, speed_a(n), v))});
-    for (double v : v2)
-      r.push_back({speed_run(2, n, v), plus(column_2d(c.rows_2d, c.fit_from_2d, c.fit_to_2d, c.tolerance_2d),
-                                            law(n, speed_a(n), v))});
+    for (double v : c.strong_v_2d)
+      r.push_back({speed_run(2, n, v),
+                   plus(column_2d(c.rows_2d_strong, c.fit_from_2d, std::min(c.fit_to_2d, 0.8 * c.rows_2d_strong), c.tolerance_2d),
+                        law(n, speed_a(n), v))});
   }
-  // Fig. 7: shocks, n = 3, at the a that reproduces Eq. (14) and at the project's a = 1e4.
+  // Figs. 7, 7b–d: shocks. Every law n at a^(1/n) = (3.6e5)^(1/3) (shock_a), each kick v and its weak
+  // reference, 1D and 2D; and n = 3 at the project's a = 1e4 (the a-sensitivity of Fig. 7).
   // c over z(1 ± 0.2): a solitary wave's fastest grain jitters by ~2 % over z(1 ± 0.05) (measured at z ≈ 100–200).
-  // The front must reach z·1.2 for c(z): run to 100 grains above the bottom.
-  const double shock_fit_to = std::min(c.xi_fit_to, (c.grains_shock - 100) / 1.2 - 10);
-  auto shock_cols = plus(column_1d(c.grains_shock, c.xi_fit_from, shock_fit_to), {"analysis.window=0.2"});
-  shock_cols[2] = fmt::format("run.until_depth={}", c.grains_shock - 100);
-  r.push_back({shock_run(kShockA, 0), plus(shock_cols, law(kShockN, kShockA, kWeakV)), true});
-  for (double v : c.shock_v) r.push_back({shock_run(kShockA, v), plus(shock_cols, law(kShockN, kShockA, v)), true});
-  r.push_back({shock_run(kShockAProject, 0), plus(shock_cols, law(kShockN, kShockAProject, kWeakV)), true});
-  r.push_back({shock_run(kShockAProject, 1.0), plus(shock_cols, law(kShockN, kShockAProject, 1.0)), true});
-  // Fig. 8: spectra at the paper's parameters (n = 5/2, v = 0.05); run until the pulse is 100 grains from the bottom.
+  // The front must reach z·1.2 for c(z): run to 100 grains (rows) above the bottom.
+  auto shock_cols = [&](int dim) {
+    const int rows = dim == 1 ? c.grains_shock : c.rows_shock_2d;
+    const double to = std::min(dim == 1 ? c.xi_fit_to : c.xi_fit_to_2d, (rows - 100) / 1.2 - 10);
+    auto cols = dim == 1 ? column_1d(rows, c.xi_fit_from, to) : column_2d(rows, c.xi_fit_from, to, c.tolerance_2d);
+    cols[dim == 1 ? 2 : 3] = fmt::format("run.until_depth={}", rows - 100);
+    return plus(cols, {"analysis.window=0.2"});
+  };
+  for (int dim : {1, 2})
+    for (double n : c.shock_n) {
+      const double a = shock_a(n);
+      r.push_back({shock_run(dim, n, a, 0), plus(shock_cols(dim), law(n, a, kWeakV)), true});
+      for (double v : c.shock_v) r.push_back({shock_run(dim, n, a, v), plus(shock_cols(dim), law(n, a, v)), true});
+    }
+  r.push_back({shock_run(1, kShockN, kShockAProject, 0), plus(shock_cols(1), law(kShockN, kShockAProject, kWeakV)), true});
+  r.push_back({shock_run(1, kShockN, kShockAProject, 1.0), plus(shock_cols(1), law(kShockN, kShockAProject, 1.0)), true});
+  // Figs. 8, 8b: spectra at the paper's parameters (n = 5/2, v = 0.05), 1D and 2D (W = 8: the grain in
+  // column 0 of each recorded row); run until the pulse is 100 grains (rows) from the bottom.
   {
-    std::string depths = "analysis.spectra_depths=[";
-    for (std::size_t i = 0; i < c.spectra_depths.size(); ++i) depths += (i ? "," : "") + fmt::format("{}", c.spectra_depths[i]);
-    depths += "]";
+    const std::string depths = fmt::format("analysis.spectra_depths=[{}]", fmt::join(c.spectra_depths, ","));
     auto cols = column_1d(c.grains_spectra, 30, 0.8 * c.grains_spectra);
     cols[2] = fmt::format("run.until_depth={}", c.grains_spectra - 100);
-    r.push_back({spectra_run(), plus(plus(cols, law(2.5, 1e4, 0.05)), {depths})});
+    r.push_back({spectra_run(1), plus(plus(cols, law(2.5, 1e4, 0.05)), {depths})});
+    auto cols2 = column_2d(c.grains_spectra, 30, 0.8 * c.grains_spectra, c.tolerance_2d);
+    cols2[3] = fmt::format("run.until_depth={}", c.grains_spectra - 100);
+    r.push_back({spectra_run(2), plus(plus(cols2, law(2.5, 1e4, 0.05)), {depths})});
   }
   const auto defect_cols =
       plus(column_2d(c.rows_defects, c.fit_from_defects, c.fit_to_defects, c.tolerance_2d), law(2.5, 1e4, kWeakV));
@@ -125,6 +174,19 @@ std::vector<RunSpec> all_runs(const FigureConfig& c) {
                        plus(cols, {fmt::format("defects.void_fraction={}", e), fmt::format("defects.seed={}", seed)})});
     }
   }
+  // Fig. 9 with sideways noise. analysis.track_window = 256 (the default), not 16: the leading edge
+  // searches only track_window rows ahead of itself, and its noise floor is measured 32–160 rows
+  // ahead, so with 16 it never measures one and 1e-6 noise (row speeds ~1e-5 at once) reads as the
+  // pulse's edge running away (the run stops at t = 0.03). The fastest row is still searched only
+  // 16 rows behind the last one and never ahead of the edge; without noise 16 and 256 give the same
+  // c(z) to every printed digit (measured at ε = 0.05).
+  for (double e : c.noise_void_fractions)
+    for (double amp : c.noise_amplitudes) {
+      auto o = defect_cols;
+      if (e > 0) o.push_back(fmt::format("defects.void_fraction={}", e));
+      r.push_back({void_noise_run(e, amp), plus(o, {"analysis.track_window=256", "analysis.window=0.2",
+                                                    fmt::format("impulse.sideways_noise={:g}", amp)})});
+    }
   // Fig. 2: kinetic energy vs depth, ε = 3.3 %, v = 0.1.
   {
     auto o = plus(column_2d(c.rows_defects, c.fit_from_defects, c.fit_to_defects, c.tolerance_2d), law(2.5, 1e4, c.fig2_v));
@@ -137,15 +199,18 @@ std::vector<RunSpec> all_runs(const FigureConfig& c) {
     o.erase(std::remove_if(o.begin(), o.end(), [](const std::string& x) { return x.rfind("defects.", 0) == 0; }), o.end());
     r.push_back({ke_profile_pristine_run(), plus(o, {t + "]"})});
   }
-  // Figs. 10, 11: bimodal mass defects in 2D (relaxed) and 1D (exact).
-  for (double f : c.mass_fractions) {
-    auto mass = std::vector<std::string>{fmt::format("defects.mass_fraction={}", f), fmt::format("defects.mass_ratio={}", c.mass_ratio)};
-    if (f == 0) mass.clear();
-    const double fit_to = std::min(c.fit_to_1d, 0.9 * c.grains_1d / 1.2 - 10);  // c(z) needs the front at 1.2 z
-    auto one_d = plus(plus(column_1d(c.grains_1d, c.fit_from_1d, fit_to), law(2.5, 1e4, kWeakV)), kDisorderedAnalysis);
-    r.push_back({mass_run(1, f), plus(one_d, mass)});
-    if (f > 0) r.push_back({mass_run(2, f), plus(plus(defect_cols, kDisorderedAnalysis), mass)});
-  }
+  // Figs. 10, 11 and the mass-ratio study: bimodal mass defects in 2D (relaxed) and 1D (exact), for
+  // every ratio μ (the pristine column, f = 0, is shared by all ratios).
+  const double mass_fit_to = std::min(c.fit_to_1d, 0.9 * c.grains_1d / 1.2 - 10);  // c(z) needs the front at 1.2 z
+  const auto one_d = plus(plus(column_1d(c.grains_1d, c.fit_from_1d, mass_fit_to), law(2.5, 1e4, kWeakV)), kDisorderedAnalysis);
+  r.push_back({mass_run(1, 0), one_d});
+  for (double mu : c.mass_ratios)
+    for (double f : c.mass_fractions) {
+      if (f == 0) continue;
+      const std::vector<std::string> mass{fmt::format("defects.mass_fraction={}", f), fmt::format("defects.mass_ratio={}", mu)};
+      r.push_back({mass_run(1, f, mu), plus(one_d, mass)});
+      r.push_back({mass_run(2, f, mu), plus(plus(defect_cols, kDisorderedAnalysis), mass)});
+    }
   return r;
 }
 

@@ -1,6 +1,9 @@
 #include "figures/common.hpp"
 
+#include <algorithm>
 #include <cmath>
+
+#include <fmt/format.h>
 
 namespace gp::figures {
 
@@ -45,21 +48,6 @@ void profile_in_range(const Simulation& sim, double from, double to, std::vector
     if (p.depth >= from * 0.999 && p.depth <= to * 1.001 && std::isfinite(p.c)) z.push_back(p.depth), c.push_back(p.c);
 }
 
-std::vector<plot::Series> error_bars(const std::vector<double>& x, const std::vector<double>& y,
-                                     const std::vector<double>& err, plot::Colour colour) {
-  std::vector<plot::Series> bars;
-  for (std::size_t i = 0; i < x.size() && i < y.size() && i < err.size(); ++i) {
-    if (!std::isfinite(err[i]) || !std::isfinite(y[i])) continue;
-    plot::Series b;
-    b.colour = colour;
-    b.line_width = 1.2;
-    b.x = {x[i], x[i]};
-    b.y = {y[i] - err[i], y[i] + err[i]};
-    bars.push_back(b);
-  }
-  return bars;
-}
-
 std::vector<plot::Series> split_at_gaps(const plot::Series& s, bool logy) {
   std::vector<plot::Series> pieces;
   plot::Series piece = s;
@@ -74,6 +62,20 @@ std::vector<plot::Series> split_at_gaps(const plot::Series& s, bool logy) {
   }
   flush();
   return pieces;
+}
+
+void scale_to_decade(plot::Panel& p, const std::string& quantity) {
+  double big = 0;
+  for (const auto& s : p.series)
+    for (double y : s.y)
+      if (std::isfinite(y)) big = std::max(big, std::fabs(y));
+  const int k = big > 0 ? int(std::floor(std::log10(big))) : 0;
+  const double f = std::pow(10.0, -k);
+  for (auto& s : p.series) {
+    for (auto& y : s.y) y *= f;
+    for (auto& e : s.y_err) e *= f;
+  }
+  p.ylabel = k == 0 ? quantity : fmt::format("({}) × 10#u{}#d", quantity, -k);
 }
 
 void write_png(const plot::Figure& f, const std::filesystem::path& dir, const std::string& file) {

@@ -403,9 +403,9 @@ FigureResult figure_void_prefactor(const FigureConfig& cfg, const RunSet& runs, 
       plot::Series pts;
       pts.label = i == 0 ? std::string("ε = 0 (pristine)") : fmt::format("ε = {:.1f} %", 100 * eps);
       pts.style = plot::Style::Markers, pts.colour = colour, pts.marker = marker(int(i)), pts.marker_scale = 0.6;
-      pts.x = p.z, pts.y = p.mean;
+      pts.x = p.z, pts.y = p.mean, pts.y_err = p.se;
+      pts.line_width = 1.2;  // the error bars'
       a.series.push_back(pts);
-      for (auto& bar : error_bars(p.z, p.mean, p.se, colour)) a.series.push_back(bar);
       a.series.push_back(power_line(A, exponent, headline.from, headline.to, "", colour));
     }
     a.notes = {fmt::format("lines: c = A z#ub#d, b free (paper), z = {:g}–{:g}", headline.from, headline.to),
@@ -438,9 +438,8 @@ FigureResult figure_void_prefactor(const FigureConfig& cfg, const RunSet& runs, 
       plot::Series pts;
       pts.label = fmt::format("{}: k = {:.3f} ± {:.3f}", name, k->mean, k->se);
       pts.style = plot::Style::Markers, pts.colour = colour, pts.marker = glyph;
-      pts.x = x, pts.y = y;
+      pts.x = x, pts.y = y, pts.y_err = err;
       b.series.push_back(pts);
-      for (auto& bar : error_bars(x, y, err, colour)) b.series.push_back(bar);
       plot::Series line;
       line.colour = colour;
       for (double xx : {0.86, 1.0}) line.x.push_back(xx), line.y.push_back(1.0 - k->mean * (1.0 - xx));
@@ -472,9 +471,8 @@ FigureResult figure_void_prefactor(const FigureConfig& cfg, const RunSet& runs, 
       plot::Series pts;
       pts.label = fmt::format("voids {:g} %, {}", 100 * e, short_label(*cr.col));
       pts.style = plot::Style::LineMarkers, pts.colour = colour, pts.marker = marker(i), pts.line_width = 1.0, pts.marker_scale = 0.5;
-      pts.x = p.z, pts.y = p.mean;
+      pts.x = p.z, pts.y = p.mean, pts.y_err = p.se;
       c.series.push_back(pts);
-      for (auto& bar : error_bars(p.z, p.mean, p.se, colour)) c.series.push_back(bar);
       ++i;
     };
     add(base, col0.void_fractions.front());
@@ -504,7 +502,7 @@ FigureResult figure_void_prefactor(const FigureConfig& cfg, const RunSet& runs, 
   d.title = "(d) k against the fit range (± s.e.)";
   d.legend_at = plot::Panel::Corner::TopLeft;
   d.notes_at = plot::Panel::Corner::BottomRight;
-  d.room_top = 1.1;
+  d.room_top = 1.1, d.room_bottom = 0.15;
   {
     double zlo = INFINITY, zhi = 0;
     for (int fixed = 1; fixed >= 0; --fixed) {
@@ -518,8 +516,8 @@ FigureResult figure_void_prefactor(const FigureConfig& cfg, const RunSet& runs, 
         line.x.push_back(std::exp(v.mean_ln_z)), line.y.push_back(k.mean), err.push_back(k.se);
         zlo = std::min(zlo, line.x.back()), zhi = std::max(zhi, line.x.back());
       }
+      line.y_err = err;
       d.series.push_back(line);
-      for (auto& bar : error_bars(line.x, line.y, err, line.colour)) d.series.push_back(bar);
     }
     for (std::size_t k = 1; k < columns.size(); ++k)
       for (int fixed = 1; fixed >= 0; --fixed) {
@@ -533,8 +531,8 @@ FigureResult figure_void_prefactor(const FigureConfig& cfg, const RunSet& runs, 
           pts.x.push_back(std::exp(v.mean_ln_z) * (1.0 + 0.05 * k)), pts.y.push_back(kk.mean), err.push_back(kk.se);
           zlo = std::min(zlo, pts.x.back()), zhi = std::max(zhi, pts.x.back());
         }
+        pts.y_err = err;
         d.series.push_back(pts);
-        for (auto& bar : error_bars(pts.x, pts.y, err, pts.colour)) d.series.push_back(bar);
       }
     for (auto [k, style] : {std::pair{kPaperK, 2}, std::pair{kIndependentK, 3}}) {
       plot::Series line;

@@ -14,13 +14,14 @@
 #include <string>
 #include <vector>
 
+#include "model/force_law.hpp"
+#include "scene/colouring.hpp"
+
 namespace gp {
 
 enum class Method { Verlet, Gear3, Yoshida4, DormandPrince };
-enum class Colouring { Kinetic, ForceTotal, ForceDynamic };
 
 const char* method_name(Method m);
-const char* colouring_name(Colouring c);
 
 struct ColumnDef {
   int dimension = 1;  // 1: vertical chain; 2: triangular lattice, periodic in x
@@ -33,6 +34,7 @@ struct PhysicsDef {
   double a = 1e4;     // prefactor of V (energy / length^n), > 0
   double g = 0.01;    // gravity (length / time²), ≥ 0
   double mass = 1.0;  // mass of a pristine grain, > 0
+  ContactLaw law() const { return {n, a}; }
 };
 
 struct ImpulseDef {
@@ -130,7 +132,8 @@ struct SceneKeyInfo {
 };
 const std::vector<SceneKeyInfo>& scene_keys();
 
-// Re-serialises a scene to TOML (canonical, every key), so stored scenes are complete.
-std::string scene_to_toml(const Scene& s);
+// Re-serialises a scene to TOML (canonical, every key of the registry in its order), so stored scenes are
+// complete; with_docs puts each key's doc, type and default above it (`grainpulse scene`).
+std::string scene_to_toml(const Scene& s, bool with_docs = false);
 
 }  // namespace gp

@@ -150,7 +150,7 @@ TEST_CASE("sideways kinetic energy: none in a pristine column (its rows move as 
   CHECK(v.near_void_grain_fraction < 0.8);
 }
 
-TEST_CASE("split_at_gaps cuts a log-axis series at zeros and NaN, keeping the label on the first piece; error_bars skips NaN errors") {
+TEST_CASE("split_at_gaps cuts a log-axis series at zeros and NaN, keeping the label on the first piece") {
   plot::Series s;
   s.label = "t = 1";
   s.x = {0, 1, 2, 3, 4, 5, 6};
@@ -163,7 +163,4 @@ TEST_CASE("split_at_gaps cuts a log-axis series at zeros and NaN, keeping the la
   CHECK(pieces[0].label == "t = 1");
   CHECK(pieces[1].label.empty());
   CHECK(split_at_gaps(s, false).size() == 2);  // on a linear axis a zero is drawable
-  const auto bars = error_bars({1, 2, 3}, {10, 20, 30}, {1, NAN, 2}, plot::Blue);
-  REQUIRE(bars.size() == 2);
-  CHECK(bars[1].y == std::vector<double>{28, 32});
 }
