@@ -24,7 +24,7 @@ export LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp"
 #   n = 6; core:Strong pulse ...; numerics:The compacted lattice is linearly
 #   unstable ... (a dense eigensolve of the whole lattice); impure:Void prefactor ...
 # Check what is left out with  ctest --test-dir build-asan -N -R "$SLOW".
-SLOW='^(core: ?((1D|2D) weak pulse|Strong pulse)|numerics: ?The compacted lattice is linearly unstable|impure: ?Void prefactor)'
+SLOW='^(core: ?((1D|2D) weak pulse|Strong pulse)|numerics: ?The compacted lattice is linearly unstable|impure: ?Void prefactor|impure: ?figures --quick)'
 # A pattern that matches nothing (the tests were renamed) would silently run everything: refuse.
 excluded=$(ctest --test-dir build-asan -N -R "$SLOW" | grep -c 'Test *#' || true)
 if [ "$excluded" -eq 0 ]; then
