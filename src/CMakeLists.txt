@@ -4,6 +4,9 @@ add_library(grainpulse_core STATIC
   scene/utf8.cpp
   scene/text.cpp
   model/column.cpp
+  kinds/registry.cpp
+  kinds/chain_1d.cpp
+  kinds/lattice_2d.cpp
   builder/ground_state.cpp
   builder/defects.cpp
   builder/relaxation.cpp

@@ -1,4 +1,5 @@
 #include "panel.hpp"
+#include "kinds/column_kind.hpp"
 
 #include <algorithm>
 #include <array>
@@ -91,7 +92,7 @@ Scene scene_from_settings(const PanelSettings& p) {
   Scene parsed = parse_scene(scene_to_toml(s), "panel");
   // An interactive panel also keeps the column to a size it can build in a moment
   // (the parser allows W = 4096 by H = 2 000 000, far beyond the machine's memory).
-  const double grains = double(parsed.column.grains) * (parsed.column.dimension == 2 ? parsed.column.width : 1);
+  const double grains = double(parsed.column.grains) * column_kind(parsed.column.dimension).grains_per_layer(parsed.column);
   if (grains > kMaxPanelGrains)
     throw SceneError(fmt::format("panel: key 'column.grains': W x H = {:.0f} grains; the panel builds at most {:.0f} "
                                  "(`grainpulse run` takes bigger columns)",

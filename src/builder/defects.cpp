@@ -1,4 +1,5 @@
 #include "builder/defects.hpp"
+#include "kinds/column_kind.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -91,7 +92,7 @@ int void_count(const Scene& s) {
   // Voids go one per block of rows in rows 1 .. H−1−kVoidFreeSurfaceRows; ε is
   // counted against those rows (the reported fraction is against every free grain).
   const int free_rows = std::max(0, s.column.grains - 1 - kVoidFreeSurfaceRows);
-  if (s.column.dimension != 2) return 0;
+  if (!column_kind(s.column.dimension).holds_voids) return 0;
   if (s.defects.void_every_rows > 0) return free_rows / s.defects.void_every_rows;
   return int(std::lround(s.defects.void_fraction * s.column.width * free_rows));
 }
@@ -203,33 +204,26 @@ DefectiveColumn build_defective_column(const Scene& s, const RelaxationSchedule&
   DefectReport& rep = out.report;
   rep.any = scene_has_defects(s);
   rep.mass_ratio = s.defects.mass_ratio;
-  if (s.column.dimension == 1) {
-    ColumnModel pristine = build_chain_1d(s);
-    if (!rep.any) {
-      out.model = std::move(pristine);
-      rep.mean_mass = s.physics.mass;
-      return out;
-    }
-    // The 1D sum rule is exact for any masses: no relaxation needed.
-    auto masses = bimodal_masses(pristine, s.defects.mass_fraction, s.defects.mass_ratio, s.physics.mass, s.defects.seed);
-    out.model = build_chain_1d(s, masses);
-  } else {
-    ColumnModel pristine = build_lattice_2d(s);
-    if (!rep.any) {
-      out.model = std::move(pristine);
-      rep.mean_mass = s.physics.mass;
-      return out;
-    }
-    const int nv = void_count(s);
-    rep.void_sites = choose_void_sites(pristine, nv, s.defects.seed);
+  // The kind builds the pristine column, then the one with the defects: exactly where its ground
+  // state stays exact (the 1D sum rule holds for any masses), else a layer-wise guess relaxed here.
+  const ColumnKind& kind = column_kind(s.column.dimension);
+  ColumnModel pristine = kind.build_pristine(s);
+  if (!rep.any) {
+    out.model = std::move(pristine);
+    rep.mean_mass = s.physics.mass;
+    return out;
+  }
+  const int nv = void_count(s);
+  rep.void_sites = choose_void_sites(pristine, nv, s.defects.seed);
+  ColumnModel marked = pristine;
+  for (int v : rep.void_sites) marked.present[v] = 0, marked.inv_mass[v] = 0.0;
+  std::vector<double> masses = s.defects.mass_fraction > 0 ? bimodal_masses(marked, s.defects.mass_fraction,
+                                                                             s.defects.mass_ratio, s.physics.mass,
+                                                                             s.defects.seed)
+                                                           : std::vector<double>(pristine.grain_count(), s.physics.mass);
+  out.model = kind.build_with_defects(s, masses, rep.void_sites);
+  if (!(kind.exact_with_mass_defects && rep.void_sites.empty())) {
     const GrainPairs pairs = void_neighbour_pairs(pristine, rep.void_sites);
-    ColumnModel marked = pristine;
-    for (int v : rep.void_sites) marked.present[v] = 0, marked.inv_mass[v] = 0.0;
-    std::vector<double> masses = s.defects.mass_fraction > 0 ? bimodal_masses(marked, s.defects.mass_fraction,
-                                                                               s.defects.mass_ratio, s.physics.mass,
-                                                                               s.defects.seed)
-                                                             : std::vector<double>(pristine.grain_count(), s.physics.mass);
-    out.model = build_lattice_rowwise(s, masses, rep.void_sites);
     rep.relaxed = true;
     rep.relaxation = relax_column(out.model, pairs, schedule);
     const auto& rx = rep.relaxation;
@@ -239,7 +233,7 @@ DefectiveColumn build_defective_column(const Scene& s, const RelaxationSchedule&
       defect_error(s, key,
                    fmt::format("the column cannot hold {} voids (ε = {:.4g}): {}; lower the void fraction or stiffen "
                                "the grains (physics.a)",
-                               nv, double(nv) / (s.column.width * (s.column.grains - 1)), rx.summary()));
+                               nv, double(nv) / (kind.grains_per_layer(s.column) * (s.column.grains - 1)), rx.summary()));
     if (!rx.converged)
       defect_error(s, key, fmt::format("the damped column did not settle into a rest state: {}", rx.summary()));
   }

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "kinds/column_kind.hpp"
 #include "stepper/bond_force.hpp"
 
 namespace gp {
@@ -202,15 +203,7 @@ double ground_state_residual(const ColumnModel& m) {
 }
 
 double c0_pristine(int dimension, const ContactLaw& law, double g, double mass, double depth) {
-  if (depth <= 0) return 0.0;
-  if (dimension == 1) {
-    double d = law.overlap_for_force(mass * g * depth);
-    return std::sqrt(law.stiffness(d) / mass);
-  }
-  double d = lattice_overlap_for_load(law, mass * g * depth / 2.0);
-  double r = 1.0 - d, s = 0.5 / r, c2 = 1.0 - s * s;
-  double K = 2.0 * (law.stiffness(d) * c2 - law.force(d) / r * s * s);
-  return std::sqrt(K / mass);
+  return c0_of_kind(column_kind(dimension), law, g, mass, depth);
 }
 
 }  // namespace gp

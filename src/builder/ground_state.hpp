@@ -35,8 +35,9 @@ double ground_state_residual(const ColumnModel& m);
 void fill_static_forces(ColumnModel& m);
 
 // Analytic long-wavelength sound speed at depth z (grains/rows per unit time)
-// for a pristine column: 1D c0 = sqrt(k/m); 2D plane wave c0 = sqrt(K/m) with
-// K = 2 (k cos²θ − (f/r) sin²θ) per grain. The contact at depth z carries z grains/rows.
+// for a pristine column of the kind column.dimension = dimension (kinds/column_kind.hpp):
+// 1D c0 = sqrt(k/m); 2D plane wave c0 = sqrt(K/m) with K = 2 (k cos²θ − (f/r) sin²θ)
+// per grain. The contact at depth z carries z grains/rows.
 double c0_pristine(int dimension, const ContactLaw& law, double g, double mass, double depth);
 
 }  // namespace gp

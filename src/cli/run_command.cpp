@@ -1,4 +1,5 @@
 #include "cli/run_command.hpp"
+#include "kinds/column_kind.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -158,7 +159,7 @@ RunStart prepare(const RunOptions& opt) {
 // early and the drawing catch up later. Bounded by memory: ~128 MB of
 // snapshots (≈ 200 bytes a grain with its contacts), 3 … 64 of them.
 std::size_t frame_queue_capacity(const Scene& s) {
-  const double grains = double(s.column.grains) * (s.column.dimension == 2 ? s.column.width : 1);
+  const double grains = double(s.column.grains) * column_kind(s.column.dimension).grains_per_layer(s.column);
   return std::size_t(std::clamp(128e6 / (200.0 * std::max(1.0, grains)), 3.0, 64.0));
 }
 

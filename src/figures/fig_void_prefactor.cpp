@@ -502,7 +502,7 @@ FigureResult figure_void_prefactor(const FigureConfig& cfg, const RunSet& runs, 
   d.title = "(d) k against the fit range (± s.e.)";
   d.legend_at = plot::Panel::Corner::TopLeft;
   d.notes_at = plot::Panel::Corner::BottomRight;
-  d.room_top = 1.1, d.room_bottom = 0.15;
+  d.room_top = 1.45, d.room_bottom = 0.15;  // the six-line legend clears the highest free-exponent k
   {
     double zlo = INFINITY, zhi = 0;
     for (int fixed = 1; fixed >= 0; --fixed) {

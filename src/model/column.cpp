@@ -11,10 +11,16 @@ ColumnState make_rest_state(const ColumnModel& m) {
   s.uz.assign(N, 0.0);
   s.vz.assign(N, 0.0);
   s.az.assign(N, 0.0);
-  if (m.dimension == 2) {
+  // A column moves along as many axes as it has dimensions: z, then x, then y.
+  if (m.dimension >= 2) {
     s.ux.assign(N, 0.0);
     s.vx.assign(N, 0.0);
     s.ax.assign(N, 0.0);
+  }
+  if (m.dimension >= 3) {
+    s.uy.assign(N, 0.0);
+    s.vy.assign(N, 0.0);
+    s.ay.assign(N, 0.0);
   }
   s.active_from = 1;
   return s;
@@ -22,9 +28,13 @@ ColumnState make_rest_state(const ColumnModel& m) {
 
 double contact_overlap(const ColumnModel& m, const ColumnState& s, std::size_t c) {
   const int a = m.ca[c], b = m.cb[c];
-  if (m.dimension == 1) return m.delta0[c] - (s.uz[b] - s.uz[a]);
+  if (s.ux.empty()) return m.delta0[c] - (s.uz[b] - s.uz[a]);
   const double dx = s.ux[b] - s.ux[a], dz = s.uz[b] - s.uz[a];
-  const double sq = 2.0 * (m.d0x[c] * dx + m.d0z[c] * dz) + dx * dx + dz * dz;
+  double sq = 2.0 * (m.d0x[c] * dx + m.d0z[c] * dz) + dx * dx + dz * dz;
+  if (!s.uy.empty()) {
+    const double dy = s.uy[b] - s.uy[a];
+    sq = 2.0 * (m.d0x[c] * dx + m.d0y[c] * dy + m.d0z[c] * dz) + dx * dx + dy * dy + dz * dz;
+  }
   const double r0 = m.r0[c];
   const double r = std::sqrt(r0 * r0 + sq);
   return m.delta0[c] - sq / (r + r0);
@@ -49,7 +59,9 @@ std::uint64_t state_hash(const ColumnState& s) {
   std::uint64_t h = 1469598103934665603ull;
   fnv(h, &s.time, sizeof s.time);
   fnv(h, &s.step, sizeof s.step);
-  for (const auto* v : {&s.ux, &s.uz, &s.vx, &s.vz, &s.ax, &s.az, &s.bx, &s.bz}) fnv_vec(h, *v);
+  std::size_t k = 0;
+  for (const StateArray& a : kStateArrays)
+    if (k++ < kStateArraysBefore3D || !(s.*a.member).empty()) fnv_vec(h, s.*a.member);
   return h;
 }
 

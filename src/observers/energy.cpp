@@ -23,15 +23,20 @@ EnergySample measure_energy(const ColumnModel& m, const ColumnState& s) {
 EnergySample measure_energy(const ColumnModel& m, const ColumnState& s, int from_row, std::span<const double> overlaps) {
   EnergySample e{s.step, s.time, 0, 0, 0, 0, 0};
   const int row0 = std::max(from_row - 1, 0);
-  const std::size_t g0 = std::size_t(row0) * m.width, N = m.grain_count();
+  const std::size_t g0 = std::size_t(row0) * m.layer_size(), N = m.grain_count();
   for (std::size_t i = g0; i < N; ++i) {
     if (!m.present[i]) continue;
     e.kinetic += 0.5 * m.mass[i] * s.vz[i] * s.vz[i];
     e.gravitational += m.mass[i] * m.g * s.uz[i];
-    if (m.dimension == 2) {
+    if (!s.vx.empty()) {
       double kx = 0.5 * m.mass[i] * s.vx[i] * s.vx[i];
       e.kinetic += kx;
       e.sideways_kinetic += kx;
+    }
+    if (!s.vy.empty()) {
+      double ky = 0.5 * m.mass[i] * s.vy[i] * s.vy[i];
+      e.kinetic += ky;
+      e.sideways_kinetic += ky;
     }
   }
   double U = 0.0;
@@ -42,7 +47,8 @@ EnergySample measure_energy(const ColumnModel& m, const ColumnState& s, int from
       e.contact += dV;
       const int a = m.ca[c], b = m.cb[c];
       double work = m.f0z[c] * (s.uz[b] - s.uz[a]);
-      if (m.dimension == 2) work += m.f0x[c] * (s.ux[b] - s.ux[a]);
+      if (!s.ux.empty()) work += m.f0x[c] * (s.ux[b] - s.ux[a]);
+      if (!s.uy.empty()) work += m.f0y[c] * (s.uy[b] - s.uy[a]);
       U += dV + work;
     }
     return 0;
@@ -50,7 +56,8 @@ EnergySample measure_energy(const ColumnModel& m, const ColumnState& s, int from
   if (!m.residual_fz.empty())
     for (std::size_t i = g0; i < N; ++i) {
       U -= m.residual_fz[i] * s.uz[i];
-      if (m.dimension == 2) U -= m.residual_fx[i] * s.ux[i];
+      if (!s.ux.empty()) U -= m.residual_fx[i] * s.ux[i];
+      if (!s.uy.empty()) U -= m.residual_fy[i] * s.uy[i];
     }
   e.total = e.kinetic + U;
   return e;

@@ -15,7 +15,7 @@ VelocityRecorder::VelocityRecorder(const ColumnModel& m, const std::vector<doubl
     if (d < 0 || d > m.rows - 2) continue;  // the fixed bottom row never moves
     VelocityTrace t;
     t.depth = d;
-    t.grain = m.row_of_depth(d) * m.width;
+    t.grain = m.row_of_depth(d) * m.layer_size();
     t.interval = dt * every_;
     traces_.push_back(std::move(t));
   }
@@ -70,12 +70,10 @@ std::vector<double> kinetic_energy_by_depth(const ColumnModel& m, const ColumnSt
   for (int r = 0; r < m.rows; ++r) {
     double sum = 0.0;
     int n = 0;
-    for (int j = 0; j < m.width; ++j) {
-      const std::size_t i = std::size_t(r) * m.width + j;
+    for (int j = 0; j < m.layer_size(); ++j) {
+      const std::size_t i = std::size_t(r) * m.layer_size() + j;
       if (!m.present[i]) continue;
-      double v2 = s.vz[i] * s.vz[i];
-      if (m.dimension == 2) v2 += s.vx[i] * s.vx[i];
-      sum += 0.5 * m.mass[i] * v2;
+      sum += 0.5 * m.mass[i] * speed2(s, i);
       ++n;
     }
     ke[m.depth_of_row(r)] = n ? sum / n : 0.0;

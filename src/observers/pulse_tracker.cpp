@@ -17,14 +17,12 @@ void PulseTracker::restore(std::vector<FrontSample> track, int front_row, double
 
 // Mean squared speed of the grains present in a row.
 double PulseTracker::row_speed2(const ColumnState& s, int row) const {
-  const std::size_t b = std::size_t(row) * m_.width, e = b + m_.width;
+  const std::size_t b = std::size_t(row) * m_.layer_size(), e = b + m_.layer_size();
   double sum = 0.0;
   int n = 0;
   for (std::size_t i = b; i < e; ++i) {
     if (!m_.present[i]) continue;
-    double v2 = s.vz[i] * s.vz[i];
-    if (m_.dimension == 2) v2 += s.vx[i] * s.vx[i];
-    sum += v2;
+    sum += speed2(s, i);
     ++n;
   }
   return n ? sum / n : 0.0;

@@ -8,6 +8,8 @@ ColumnSnapshot make_snapshot(const ColumnModel& m, const ColumnState& s, bool wi
   ColumnSnapshot out;
   out.dimension = m.dimension;
   out.width = m.width;
+  out.breadth = m.breadth;
+  out.box_breadth = m.box_breadth;
   out.rows = m.rows;
   out.r_c = m.r_c;
   out.box_width = m.box_width;
@@ -22,7 +24,13 @@ ColumnSnapshot make_snapshot(const ColumnModel& m, const ColumnState& s, bool wi
   for (std::size_t i = 0; i < N; ++i) {
     out.x[i] = grain_x(m, s, i);
     out.z[i] = grain_z(m, s, i);
-    if (m.dimension == 2) out.vx[i] = s.vx[i];
+    if (!s.vx.empty()) out.vx[i] = s.vx[i];
+  }
+  if (!s.uy.empty()) {
+    out.y.resize(N);
+    out.vy.assign(s.vy.begin(), s.vy.end());
+    for (std::size_t i = 0; i < N; ++i) out.y[i] = grain_y(m, s, i);
+    out.bond_dy = m.d0y;
   }
   out.ca = m.ca;
   out.cb = m.cb;

@@ -14,16 +14,19 @@ struct ColumnState;
 
 struct ColumnSnapshot {
   int dimension = 1;
-  int width = 1;          // grains per row (1 in 1D)
-  int rows = 0;           // grains (1D) or rows (2D); row 0 = bottom, rows−1 = surface
+  int width = 1;          // grains per row along x (1 in 1D)
+  int breadth = 1;        // rows along y in a layer (3D; 1 below)
+  int rows = 0;           // grains (1D), rows (2D) or layers (3D); row 0 = bottom, rows−1 = surface
   double r_c = 1.0;       // grain diameter
   double box_width = 1.0; // periodic box width in x (2D)
+  double box_breadth = 0.0; // periodic box length in y (3D)
   double pristine_mass = 1.0;
   double time = 0.0;
 
-  // Per grain, index = row * width + col.
+  // Per grain, index = row * width * breadth + y_row * width + col.
   std::vector<double> x, z;        // current centre positions
   std::vector<double> vx, vz;      // velocities (vx all zero in 1D)
+  std::vector<double> y, vy;       // 3D only (empty below)
   std::vector<double> mass;
   std::vector<std::uint8_t> present;  // 0 = void
 
@@ -34,6 +37,7 @@ struct ColumnSnapshot {
   std::vector<double> force_total, force_dynamic;
   // Ground-state bond vector of each contact (b − a), so periodic bonds can be drawn.
   std::vector<double> bond_dx, bond_dz;
+  std::vector<double> bond_dy;     // 3D only
 
   // Pulse observables at this time (NaN when not known).
   double front_depth = 0.0;  // rows below the surface

@@ -29,6 +29,7 @@ std::uint64_t model_hash(const ColumnModel& m, double dt) {
   Fnv f;
   f.value(m.dimension), f.value(m.width), f.value(m.rows), f.value(dt);
   f.vec(m.mass), f.vec(m.present), f.vec(m.x0), f.vec(m.z0), f.vec(m.delta0), f.vec(m.f0), f.vec(m.residual_fz);
+  if (!m.y0.empty()) f.value(m.breadth), f.vec(m.y0);  // 3D only: 1D/2D hashes stay as they were
   return f.h;
 }
 
@@ -63,10 +64,12 @@ void check_checkpoint_fits(const Checkpoint& c, const ColumnModel& m, double dt,
         "(another version or build of grainpulse?): it cannot continue bit-identically");
   const std::size_t N = m.grain_count();
   const auto& s = c.state;
-  const bool two_d = m.dimension == 2, gear = method == Method::Gear3;
+  // z always, x from 2D, y from 3D; the jerks b only for Gear.
+  const bool has_x = m.dimension >= 2, has_y = m.dimension >= 3, gear = method == Method::Gear3;
   auto sized = [&](const GrainArray& v, bool wanted) { return v.size() == (wanted ? N : 0); };
-  if (!sized(s.uz, true) || !sized(s.vz, true) || !sized(s.az, true) || !sized(s.ux, two_d) || !sized(s.vx, two_d) ||
-      !sized(s.ax, two_d) || !sized(s.bz, gear) || !sized(s.bx, gear && two_d))
+  if (!sized(s.uz, true) || !sized(s.vz, true) || !sized(s.az, true) || !sized(s.ux, has_x) || !sized(s.vx, has_x) ||
+      !sized(s.ax, has_x) || !sized(s.bz, gear) || !sized(s.bx, gear && has_x) || !sized(s.uy, has_y) ||
+      !sized(s.vy, has_y) || !sized(s.ay, has_y) || !sized(s.by, gear && has_y))
     throw std::runtime_error(fmt::format("checkpoint arrays do not match the column ({} grains)", N));
   if (s.active_from < 1 || s.active_from >= m.rows || c.front_row < 0 || c.front_row >= m.rows)
     throw std::runtime_error("checkpoint rows lie outside the column");

@@ -1,4 +1,5 @@
 #include "run/simulation.hpp"
+#include "kinds/column_kind.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -222,7 +223,7 @@ struct Simulation::Impl {
                        "(lower impulse.velocity or raise physics.a)",
                        dmax, e.time));
     check_stability_limit(e.time, from);
-    if (model.dimension == 2) {
+    if (column_kind(model.dimension).moves_sideways) {
       stats.sideways_ke_max = std::max(stats.sideways_ke_max, e.sideways_kinetic);
       if (stats.symmetry_broken_time < 0 && e.sideways_kinetic > 1e-3 * injected) stats.symmetry_broken_time = e.time;
     }
@@ -278,7 +279,7 @@ Simulation::Simulation(const Scene& scene) : impl_(std::make_unique<Impl>()) {
       throw NumericalFailure(fmt::format(
           "the ground state's overlap {:.3g} at row {} from the bottom reaches r_c/2 (the column's own weight{} "
           "compresses it beyond the power law's range); raise physics.a or lower column.grains{}",
-          m.delta0[worst], std::min(m.ca[worst], m.cb[worst]) / m.width,
+          m.delta0[worst], std::min(m.ca[worst], m.cb[worst]) / m.layer_size(),
           I.defects.mass_defects > 0 ? fmt::format(", with {} grains of mass {:g} m", I.defects.mass_defects, scene.defects.mass_ratio)
                                      : std::string(),
           I.defects.mass_defects > 0 ? ", defects.mass_ratio or defects.mass_fraction" : ""));
@@ -297,7 +298,7 @@ Simulation::Simulation(const Scene& scene) : impl_(std::make_unique<Impl>()) {
 
   I.state = make_rest_state(I.model);
   // The impulse: the top grain (1D) or top row (2D) moves down at v_impact.
-  const int W = I.model.width, top = I.model.rows - 1;
+  const int W = I.model.layer_size(), top = I.model.rows - 1;
   int kicked = 0;
   for (int j = 0; j < W; ++j) {
     const std::size_t i = std::size_t(top) * W + j;
@@ -307,7 +308,7 @@ Simulation::Simulation(const Scene& scene) : impl_(std::make_unique<Impl>()) {
     ++kicked;
   }
   // Symmetry probe: tiny random sideways displacements (physics.md: the 2D lattice is marginally stable).
-  if (scene.impulse.sideways_noise > 0 && I.model.dimension == 2) {
+  if (scene.impulse.sideways_noise > 0 && column_kind(I.model.dimension).moves_sideways) {
     std::mt19937_64 rng(scene.defects.seed);
     std::uniform_real_distribution<double> u(-scene.impulse.sideways_noise, scene.impulse.sideways_noise);
     for (std::size_t i = 0; i < I.model.grain_count(); ++i)

@@ -7,6 +7,7 @@
 #include "scene/scene.hpp"
 #include "scene/text.hpp"
 #include "scene/utf8.hpp"
+#include "kinds/column_kind.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -214,8 +215,13 @@ const std::vector<KeyDef>& registry() {
   static const std::vector<KeyDef> keys = [] {
     std::vector<KeyDef> k;
     // column
-    k.push_back(integer("column.dimension", "1: vertical chain; 2: triangular lattice, periodic in x", 1, 2,
-                        [](Scene& s) -> int& { return s.column.dimension; }));
+    {
+      std::string doc;  // "1: 1D chain; 2: 2D triangular lattice" — from the kinds' registry
+      for (const ColumnKind* kind : column_kinds())
+        doc += fmt::format("{}{}: {}", doc.empty() ? "" : "; ", kind->dimension, kind->name);
+      k.push_back(integer("column.dimension", doc, column_kinds().front()->dimension, column_kinds().back()->dimension,
+                          [](Scene& s) -> int& { return s.column.dimension; }));
+    }
     k.push_back(integer("column.grains", "1D: grains in the chain; 2D: rows H (both include the fixed bottom)",
                         3, 2000000, [](Scene& s) -> int& { return s.column.grains; }));
     k.push_back(integer("column.width", "2D: grains per row W (≥ 3, periodic in x)", 1, 4096,
@@ -432,33 +438,18 @@ constexpr double kOverlapWarning = 0.1;
 
 double compaction_limit_overlap(const Scene& s) {
   // Largest ground-state overlap: the bottom contact carries every grain above, mass defects included
-  // at their expected share (the exact check on the built column is in Simulation).
+  // at their expected share (the exact check on the built column is in Simulation). A load beyond what
+  // the kind's bonds can carry (a lattice's rows flatten as they compress) has no ground state: +inf.
+  const ColumnKind& kind = column_kind(s.column.dimension);
+  const ContactLaw law = s.physics.law();
   const double mean_mass = s.physics.mass * (1.0 + s.defects.mass_fraction * (s.defects.mass_ratio - 1.0));
-  double weight = mean_mass * s.physics.g * double(s.column.grains - 1);
-  const double an = s.physics.a * s.physics.n;
-  if (s.column.dimension == 1) return std::pow(weight / an, 1.0 / (s.physics.n - 1.0));
-  // 2D: each grain rests on two bonds whose vertical force a n δ^(n−1) cos θ carries half the load, with
-  // sin θ = (r_c/2)/(r_c − δ): compression flattens the rows, so the bonds' vertical capacity peaks and falls
-  // to zero at δ = r_c/2. A load beyond the peak has no ground state at all (the lattice collapses): +inf.
-  const double load = weight / 2.0, n = s.physics.n;
-  auto carried = [&](double d) {
-    const double sn = 0.5 / (1.0 - d);
-    return an * std::pow(d, n - 1.0) * std::sqrt(std::max(0.0, 1.0 - sn * sn));
-  };
-  double lo = 0.0, hi = 0.5;  // golden-section search for the peak of carried() (unimodal on (0, r_c/2))
-  const double phi = 0.5 * (std::sqrt(5.0) - 1.0);
-  for (int i = 0; i < 200; ++i) {
-    const double x1 = hi - phi * (hi - lo), x2 = lo + phi * (hi - lo);
-    (carried(x1) < carried(x2) ? lo : hi) = carried(x1) < carried(x2) ? x1 : x2;
+  const double weight = mean_mass * s.physics.g * double(s.column.grains - 1);
+  if (!(weight <= kind.max_load(law))) return std::numeric_limits<double>::infinity();
+  try {
+    return kind.overlap_for_load(law, weight);
+  } catch (const std::domain_error&) {
+    return std::numeric_limits<double>::infinity();
   }
-  const double peak = 0.5 * (lo + hi);
-  if (!(carried(peak) >= load)) return std::numeric_limits<double>::infinity();
-  lo = 0.0, hi = peak;
-  for (int i = 0; i < 200; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (carried(mid) < load ? lo : hi) = mid;
-  }
-  return hi;
 }
 
 // Voids are placed "semirandomly", one grain removed every i rows. A row holds
@@ -468,33 +459,44 @@ double compaction_limit_overlap(const Scene& s) {
 void validate_void_density(const Scene& s, const Origin& o) {
   const auto& c = s.column;
   const int free_rows = c.grains - 1;  // the bottom row is fixed
+  const int per_layer = column_kind(c.dimension).grains_per_layer(c);
   if (s.defects.void_fraction > 0) {
-    const int per_row = std::max(1, c.width / 8);
-    const double most = double(per_row) / c.width;
+    const int per_row = std::max(1, per_layer / 8);
+    const double most = double(per_row) / per_layer;
     require(s.defects.void_fraction <= most, o, "defects.void_fraction",
-            fmt::format("{} is more than a {}-wide column holds: {} void{} per row at most (one per 8 grains), ε ≤ {:.4g}",
-                        s.defects.void_fraction, c.width, per_row, per_row > 1 ? "s" : "", most));
-    require(s.defects.void_fraction * c.width * free_rows >= 1.0, o, "defects.void_fraction",
+            fmt::format("{} is more than a column of {} grains per row holds: {} void{} per row at most (one per 8 "
+                        "grains), ε ≤ {:.4g}",
+                        s.defects.void_fraction, per_layer, per_row, per_row > 1 ? "s" : "", most));
+    require(s.defects.void_fraction * per_layer * free_rows >= 1.0, o, "defects.void_fraction",
             fmt::format("{} of {} free grains is less than one void; raise it or column.grains", s.defects.void_fraction,
-                        c.width * free_rows));
+                        per_layer * free_rows));
   }
   if (s.defects.void_every_rows > 0) {
     require(s.defects.void_every_rows <= free_rows, o, "defects.void_every_rows",
             fmt::format("one void every {} rows places none in a column of {} free rows", s.defects.void_every_rows,
                         free_rows));
     // The same bound as defects.void_fraction: the study (and the relaxation) covers ε ≤ 12.5 %.
-    const double eps = 1.0 / (double(s.defects.void_every_rows) * c.width);
+    const double eps = 1.0 / (double(s.defects.void_every_rows) * per_layer);
     require(eps <= 0.125, o, "defects.void_every_rows",
-            fmt::format("one void every {} rows of a {}-wide column is ε = {:.4g}, above the 0.125 the study covers; "
-                        "use at least {} rows",
-                        s.defects.void_every_rows, c.width, eps, int(std::ceil(8.0 / c.width))));
+            fmt::format("one void every {} rows of a column of {} grains per row is ε = {:.4g}, above the 0.125 the "
+                        "study covers; use at least {} rows",
+                        s.defects.void_every_rows, per_layer, eps, int(std::ceil(8.0 / per_layer))));
   }
 }
 
 void validate(Scene& s) {
   Origin o{s.source_name};
   auto& c = s.column;
-  if (c.dimension == 2) require(c.width >= 3, o, "column.width", fmt::format("must be ≥ 3 in 2D (got {})", c.width));
+  const ColumnKind* kind_ptr = nullptr;
+  try {
+    kind_ptr = &column_kind(c.dimension);
+  } catch (const std::invalid_argument& e) {
+    require(false, o, "column.dimension", fmt::format("{} is not a kind of column (known: {})", c.dimension, known_dimensions()));
+  }
+  const ColumnKind& kind = *kind_ptr;
+  if (kind.min_width > 1)
+    require(c.width >= kind.min_width, o, "column.width",
+            fmt::format("must be ≥ {} for a {} (got {})", kind.min_width, kind.name, c.width));
   if (s.run.until_depth_auto) s.run.until_depth = std::floor(kAutoUntilDepthFraction * c.grains);
   require(s.run.until_depth <= c.grains - 1, o, "run.until_depth",
           fmt::format("is deeper than the column ({} > {} = column.grains − 1)", s.run.until_depth, c.grains - 1));
@@ -505,9 +507,11 @@ void validate(Scene& s) {
           fmt::format("compaction beyond r_c/2: the bottom contact's overlap would be {:.3g} ≥ 0.5{} "
                       "(δ_max = (m̄ g N / (a n))^(1/(n−1)), m̄ the mean grain mass); raise physics.a or lower column.grains{}",
                       dmax,
-                      c.dimension == 2 ? " (2D: a n δ^(n−1) cos θ per bond, sin θ = (r_c/2)/(r_c − δ); inf = the rows flatten, "
-                                         "no ground state)"
-                                       : "",
+                      std::isinf(kind.max_load(s.physics.law()))
+                          ? ""
+                          : fmt::format(" ({}: the bonds below a grain carry a n δ^(n−1) cos θ each; inf = the layers "
+                                        "flatten, no ground state)",
+                                        kind.name),
                       s.defects.mass_fraction > 0 && s.defects.mass_ratio > 1 ? " (or defects.mass_ratio)" : ""));
   // Peak overlap of the first collision: ½ m v² = a δ^n against the (nearly free) grain below.
   double dimp = std::pow(s.physics.mass * s.impulse.velocity * s.impulse.velocity / (2 * s.physics.a), 1.0 / s.physics.n);
@@ -527,15 +531,15 @@ void validate(Scene& s) {
         "{}: impulse.velocity: the impact compresses the surface contact to ≈ {:.3g} r_c (½ m v² = a δ^n), not ≪ r_c/2 "
         "(warning from {} r_c, refused at 0.5 r_c); lower impulse.velocity or raise physics.a",
         s.source_name, dimp + dmax, kOverlapWarning));
-  if (s.impulse.sideways_noise > 0 && c.dimension != 2)
-    s.warnings.push_back(fmt::format("{}: impulse.sideways_noise applies to 2D columns only (ignored)", s.source_name));
-  if (c.dimension == 1) {
+  if (s.impulse.sideways_noise > 0 && !kind.moves_sideways)
+    s.warnings.push_back(fmt::format("{}: impulse.sideways_noise: a {}'s grains do not move sideways (ignored)",
+                                     s.source_name, kind.name));
+  if (!kind.holds_voids)
     require(s.defects.void_fraction == 0 && s.defects.void_every_rows == 0, o, "defects.void_fraction",
-            "voids need a 2D column (column.dimension = 2)");
-  }
+            fmt::format("a {} holds no voids (the grains above would fall); use a lattice (column.dimension ≥ 2)", kind.name));
   require(!(s.defects.void_fraction > 0 && s.defects.void_every_rows > 0), o, "defects.void_every_rows",
           "give either defects.void_fraction or defects.void_every_rows, not both");
-  if (c.dimension == 2) validate_void_density(s, o);
+  if (kind.holds_voids) validate_void_density(s, o);
   if (!s.render.movie.empty())
     require(s.render.width % 2 == 0 && s.render.height % 2 == 0, o, "render.size",
             fmt::format("MP4 (yuv420p) needs even width and height (got {}x{})", s.render.width, s.render.height));

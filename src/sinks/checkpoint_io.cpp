@@ -16,15 +16,6 @@ namespace {
 using h5::Id;
 
 constexpr const char* kRoot = "checkpoint";
-constexpr std::array<const char*, 8> kStateArrays = {"ux", "uz", "vx", "vz", "ax", "az", "bx", "bz"};
-
-std::array<const GrainArray*, 8> state_arrays(const ColumnState& s) {
-  return {&s.ux, &s.uz, &s.vx, &s.vz, &s.ax, &s.az, &s.bx, &s.bz};
-}
-std::array<GrainArray*, 8> state_arrays(ColumnState& s) {
-  return {&s.ux, &s.uz, &s.vx, &s.vz, &s.ax, &s.az, &s.bx, &s.bz};
-}
-
 // A whole 1-D dataset, chunked and lightly compressed when large.
 template <class T, class A>
 void write_vector(hid_t group, const char* name, const std::vector<T, A>& v) {
@@ -154,11 +145,10 @@ StoredCheckpoint read_group(hid_t root) {
   c.observer_hash = h5::read_attr<std::uint64_t>(root, "observer_hash");
   c.stats = read_stats(root);
   out.snapshot_frames = h5::read_attr<std::int64_t>(root, "snapshot_frames");
-  auto arrays = state_arrays(c.state);
-  for (std::size_t k = 0; k < kStateArrays.size(); ++k)
-    if (H5Lexists(root, kStateArrays[k], H5P_DEFAULT) > 0) {
-      const std::vector<double> v = h5::read_vector<double>(root, kStateArrays[k]);
-      arrays[k]->assign(v.begin(), v.end());
+  for (const StateArray& a : kStateArrays)
+    if (H5Lexists(root, a.name, H5P_DEFAULT) > 0) {
+      const std::vector<double> v = h5::read_vector<double>(root, a.name);
+      (c.state.*a.member).assign(v.begin(), v.end());
     }
 
   const auto nf = std::size_t(h5::read_attr<std::int64_t>(root, "front_samples"));
@@ -210,9 +200,8 @@ void sync_path(const std::filesystem::path& p, int flags) {
 
 void write_checkpoint_group(hid_t file, const Checkpoint& c, std::int64_t snapshot_frames) {
   Id root(h5::checked(H5Gcreate2(file, kRoot, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "create /checkpoint"));
-  const auto arrays = state_arrays(c.state);
-  for (std::size_t k = 0; k < kStateArrays.size(); ++k)
-    if (!arrays[k]->empty()) write_vector(root, kStateArrays[k], *arrays[k]);
+  for (const StateArray& a : kStateArrays)
+    if (!(c.state.*a.member).empty()) write_vector(root, a.name, c.state.*a.member);
   {
     Id g(h5::checked(H5Gcreate2(root, "front", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "create checkpoint/front"));
     const auto& t = c.front_track;

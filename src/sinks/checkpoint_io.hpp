@@ -4,7 +4,7 @@
 // checkpoint file below):
 //   /checkpoint                     attrs step, time, active_from, front_row, deepest,
 //                                   snapshot_frames, model/state/observer hashes, statistics
-//   /checkpoint/{ux,uz,vx,vz,ax,az,bx,bz}     the state arrays present for this column/integrator
+//   /checkpoint/{ux,uz,vx,vz,ax,az,bx,bz,uy,vy,ay,by}  the state arrays present for this column/integrator (kStateArrays)
 //   /checkpoint/front/{step,time,depth,row,speed}
 //   /checkpoint/energy/{step,time,kinetic,contact,gravitational,total,sideways_kinetic}
 //   /checkpoint/recorders/velocity/vz_K, /checkpoint/recorders/kinetic_profiles/ke_K

@@ -1,4 +1,5 @@
 #include "sinks/summary.hpp"
+#include "kinds/column_kind.hpp"
 
 #include <cmath>
 
@@ -62,7 +63,7 @@ nlohmann::json make_summary(const Simulation& sim, const std::string& status, do
   j["energy_drift_rel_max"] = st.energy_drift_max;
   j["ground_state_residual"] = st.ground_state_residual;
   j["tolerance"] = sc.integrator.tolerance;
-  if (m.dimension == 2) {
+  if (column_kind(m.dimension).moves_sideways) {
     j["sideways_kinetic_max"] = st.sideways_ke_max;
     j["sideways_kinetic_max_rel"] = sim.injected_energy() > 0 ? st.sideways_ke_max / sim.injected_energy() : 0.0;
     j["symmetry_broken_time"] = st.symmetry_broken_time >= 0 ? nlohmann::json(st.symmetry_broken_time) : nlohmann::json(nullptr);
@@ -93,8 +94,11 @@ nlohmann::json make_summary(const Simulation& sim, const std::string& status, do
       PassageSpectra ps = passage_spectra(tr.vz, tr.interval);
       nlohmann::json row{{"z", tr.depth}, {"grain", tr.grain}, {"samples", tr.vz.size()}, {"interval", tr.interval},
                          {"record_time", double(tr.vz.size()) * tr.interval}};
-      // ω0 = sqrt(k(δ(z))/m) of the pristine 1D chain; no such single-spring form in 2D or with defects.
-      const double w0 = m.dimension == 1 && !sim.defects().any ? c0_pristine(1, law, sc.physics.g, sc.physics.mass, tr.depth) : NAN;
+      // ω0 = sqrt(k(δ(z))/m) of a pristine column whose grains rest on one bond (the 1D chain); no such
+      // single-spring form in a lattice or with defects.
+      const double w0 = column_kind(m.dimension).bonds_below == 1 && !sim.defects().any
+                            ? c0_pristine(m.dimension, law, sc.physics.g, sc.physics.mass, tr.depth)
+                            : NAN;
       row["omega0"] = num(w0);
       row["cutoff_2omega0"] = num(2 * w0);
       auto describe = [&](PowerSpectrum& spectrum) {

@@ -1,4 +1,5 @@
 #include "sweep/run_cost.hpp"
+#include "kinds/column_kind.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -25,7 +26,8 @@ double force_evaluations_per_step(Method m) {
 
 double expected_grain_steps(const Scene& s) {
   const ContactLaw law = s.physics.law();
-  const double width = s.column.dimension == 2 ? s.column.width : 1;
+  const ColumnKind& kind = column_kind(s.column.dimension);
+  const double width = kind.grains_per_layer(s.column);
   const double grains = s.column.grains;
   const double mean_mass = s.physics.mass * (1.0 + s.defects.mass_fraction * (s.defects.mass_ratio - 1.0));
   const double lightest = s.defects.mass_fraction > 0 ? s.physics.mass * std::min(1.0, s.defects.mass_ratio) : s.physics.mass;
@@ -37,11 +39,11 @@ double expected_grain_steps(const Scene& s) {
   if (s.integrator.dt) {
     dt = *s.integrator.dt;
   } else {
-    const double bottom_load = mean_mass * s.physics.g * (grains - 1) / (s.column.dimension == 2 ? 2.0 : 1.0);
-    const double d_bottom = law.overlap_for_force(bottom_load);
+    const double bottom_load = mean_mass * s.physics.g * (grains - 1);
+    const double d_bottom = bottom_load <= kind.max_load(law) ? kind.overlap_for_load(law, bottom_load) : 0.5;
     const double d_impact = std::pow(s.physics.mass * s.impulse.velocity * s.impulse.velocity / (2 * s.physics.a), 1.0 / s.physics.n);
     const double k = std::max(law.stiffness(d_bottom), law.stiffness(d_impact));
-    const double omega = (s.column.dimension == 2 ? 2.5 : 2.0) * std::sqrt(std::max(k, 1e-300) / lightest);
+    const double omega = kind.max_frequency_factor * std::sqrt(std::max(k, 1e-300) / lightest);
     double x = s.integrator.method == Method::DormandPrince ? 0.5 : omega_dt_for_tolerance(s.integrator.method, s.integrator.tolerance);
     if (s.integrator.method == Method::Gear3) x = std::min(x, omega_dt_for_tolerance(Method::Verlet, s.integrator.tolerance));
     dt = x / omega;
@@ -65,7 +67,7 @@ double expected_grain_steps(const Scene& s) {
   double cost = width * active_time / std::max(dt, 1e-300) * force_evaluations_per_step(s.integrator.method);
   // Building: the ground state is O(N); voids and 2D mass defects are relaxed by damped dynamics first.
   const bool relaxed = s.defects.void_fraction > 0 || s.defects.void_every_rows > 0 ||
-                       (s.column.dimension == 2 && s.defects.mass_fraction > 0);
+                       (!kind.exact_with_mass_defects && s.defects.mass_fraction > 0);
   cost += width * grains * (relaxed ? 2000.0 : 1.0);
   return cost;
 }

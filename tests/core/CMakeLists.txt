@@ -5,6 +5,7 @@ add_executable(core_tests
   test_c0_reference.cpp
   test_scene.cpp
   test_outputs.cpp
+  test_column_kinds.cpp
 )
 target_link_libraries(core_tests PRIVATE grainpulse_core gp_catch_main)
 target_compile_definitions(core_tests PRIVATE GP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GP_BINARY="$<TARGET_FILE:grainpulse>")

@@ -66,7 +66,7 @@ TEST_CASE("Bad scenes are rejected with the file, the key and the reason") {
   CHECK_THAT(error_of("[column\ngrains = 10\n"), Contains("bad.toml:1") && Contains("malformed TOML"));
   CHECK_THAT(error_of(base, {"physics.q=3"}), Contains("--set physics.q=3") && Contains("unknown key"));
   CHECK_THAT(error_of(base, {"physics.n=1"}), Contains("--set physics.n=1") && Contains("physics.n"));
-  CHECK_THAT(error_of(base, {"defects.void_fraction=0.05"}), Contains("defects.void_fraction") && Contains("2D"));
+  CHECK_THAT(error_of(base, {"defects.void_fraction=0.05"}), Contains("defects.void_fraction") && Contains("1D chain holds no voids"));
 }
 
 TEST_CASE("Every shipped scene in assets/scenes parses") {

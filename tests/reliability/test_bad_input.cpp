@@ -105,7 +105,7 @@ TEST_CASE("Impossible combinations are refused naming the key and the reason") {
   const fs::path d = fresh_dir("bad_combo");
   SECTION("voids in 1D") {
     auto r = refuse(d, {"--set", "defects.void_fraction=0.05"});
-    CHECK_THAT(r.err, Contains("defects.void_fraction") && Contains("2D"));
+    CHECK_THAT(r.err, Contains("defects.void_fraction") && Contains("1D chain holds no voids"));
   }
   SECTION("width below 3") {
     auto r = refuse(d, with_sets({}, {"column.dimension=2", "column.width=2", "column.grains=300", "run.until_depth=250",
@@ -116,7 +116,7 @@ TEST_CASE("Impossible combinations are refused naming the key and the reason") {
     // A 12-wide column holds one void per row (one per 8 grains of a row): ε ≤ 1/12.
     auto r = refuse(d, with_sets({}, {"column.dimension=2", "column.width=12", "column.grains=300", "run.until_depth=250",
                                      "analysis.fit_from=20", "analysis.fit_to=200", "defects.void_fraction=0.1"}));
-    CHECK_THAT(r.err, Contains("defects.void_fraction") && Contains("12-wide column") && Contains("ε ≤ 0.08333"));
+    CHECK_THAT(r.err, Contains("defects.void_fraction") && Contains("12 grains per row") && Contains("ε ≤ 0.08333"));
   }
   SECTION("voids placed more sparsely than the column is tall") {
     auto r = refuse(d, with_sets({}, {"column.dimension=2", "column.width=8", "column.grains=300", "run.until_depth=250",

@@ -1,0 +1,63 @@
+// The 2D triangular lattice, periodic in x: each grain rests on two grains of the
+// row below at angle θ from the vertical, sin θ = (r_c/2)/(r_c − δ), and touches
+// its in-row neighbours at zero force. Compression flattens the rows, so the
+// bonds' vertical capacity a n δ^(n−1) cos θ peaks before δ = r_c/2: beyond that
+// load there is no ground state. Voids and mass defects break the per-row
+// balance; the row-wise guess is relaxed (builder/defects.hpp).
+#include <algorithm>
+#include <cmath>
+
+#include "builder/defects.hpp"
+#include "builder/ground_state.hpp"
+#include "kinds/column_kind.hpp"
+
+namespace gp {
+
+namespace {
+
+// Vertical load one bond carries at overlap δ (r_c = 1).
+double bond_capacity(const ContactLaw& law, double d) {
+  const double sn = 0.5 / (1.0 - d);
+  return law.a * law.n * std::pow(d, law.n - 1.0) * std::sqrt(std::max(0.0, 1.0 - sn * sn));
+}
+
+// Two bonds carry a grain: twice the single bond's peak capacity, found by golden-section
+// search (the capacity is unimodal on (0, r_c/2)).
+double max_grain_load(const ContactLaw& law) {
+  double lo = 0.0, hi = 0.5;
+  const double phi = 0.5 * (std::sqrt(5.0) - 1.0);
+  for (int i = 0; i < 200; ++i) {
+    const double x1 = hi - phi * (hi - lo), x2 = lo + phi * (hi - lo);
+    if (bond_capacity(law, x1) < bond_capacity(law, x2)) lo = x1;
+    else hi = x2;
+  }
+  return 2.0 * bond_capacity(law, 0.5 * (lo + hi));
+}
+
+}  // namespace
+
+extern const ColumnKind kLattice2DKind = [] {
+  ColumnKind k;
+  k.dimension = 2;
+  k.name = "2D triangular lattice";
+  k.layer = "row";
+  k.bonds_below = 2;
+  k.min_width = 3;
+  k.moves_sideways = true;
+  k.holds_voids = true;
+  k.exact_with_mass_defects = false;
+  k.max_frequency_factor = 2.5;
+  k.overlap_for_load = [](const ContactLaw& law, double load) { return lattice_overlap_for_load(law, load / 2.0); };
+  k.max_load = max_grain_load;
+  // Per bond k cos²θ − (f/r) sin²θ (the second term: softening by the pre-stress), two bonds a grain.
+  k.plane_wave_stiffness = [](const ContactLaw& law, double d) {
+    const double r = 1.0 - d, s = 0.5 / r, c2 = 1.0 - s * s;
+    return 2.0 * (law.stiffness(d) * c2 - law.force(d) / r * s * s);
+  };
+  k.grains_per_layer = [](const ColumnDef& c) { return c.width; };
+  k.build_pristine = [](const Scene& s) { return build_lattice_2d(s); };
+  k.build_with_defects = build_lattice_rowwise;
+  return k;
+}();
+
+}  // namespace gp
