@@ -57,3 +57,27 @@ TEST_CASE("A scene loaded beyond the lattice's peak capacity is refused as havin
   const std::string toml = scene_to_toml(s);
   CHECK_THROWS_WITH(parse_scene(toml, "soft.toml"), Contains("physics.a") && Contains("inf") && Contains("no ground state"));
 }
+
+// catch_discover_tests cuts a test name at ';' and ctest then runs nothing under that name while
+// reporting it passed: three such tests once went unrun. Every name must survive the cut.
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+TEST_CASE("Every test case name survives ctest's list splitting (no semicolon), so each one runs") {
+  const std::regex name(R"re(TEST_CASE\s*\(\s*"((?:[^"\\]|\\.)*)")re");
+  int files = 0, cases = 0;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(std::filesystem::path(GP_SOURCE_DIR) / "tests")) {
+    if (e.path().extension() != ".cpp") continue;
+    std::ifstream in(e.path());
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    ++files;
+    for (std::sregex_iterator it(text.begin(), text.end(), name), end; it != end; ++it) {
+      ++cases;
+      INFO(e.path().string() << ": " << (*it)[1].str());
+      CHECK((*it)[1].str().find(';') == std::string::npos);
+    }
+  }
+  CHECK(files > 20);
+  CHECK(cases > 200);
+}

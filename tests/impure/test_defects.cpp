@@ -43,7 +43,7 @@ TEST_CASE("Void sites: ε·W·(H−4) of them, one per block of rows, none touch
 }
 
 // A row holds one void per 8 of its grains (scene.cpp): a 16-wide column reaches ε = 12.5 % with two per row.
-TEST_CASE("Void sites in a 16-wide column at ε = 12.5 %: two in every row, none touching; a 12-wide one holds one per row") {
+TEST_CASE("Void sites in a 16-wide column at ε = 12.5 %: two in every row, none touching, and a 12-wide one holds one per row") {
   Scene s = scene_with({"column.dimension=2", "column.width=16", "column.grains=200", "run.until_depth=150",
                         "analysis.fit_to=120", "defects.void_fraction=0.125", "defects.seed=5"});
   ColumnModel p = build_lattice_2d(s);

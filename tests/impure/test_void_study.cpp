@@ -13,7 +13,7 @@
 using namespace gp;
 using namespace gp::figures;
 
-TEST_CASE("mean_se: mean, sample standard deviation (n − 1) and standard error of 1, 2, 4, 5; one value has no spread") {
+TEST_CASE("mean_se: mean, sample standard deviation (n − 1) and standard error of 1, 2, 4, 5, and one value has no spread") {
   const MeanSe m = mean_se({1, 2, 4, 5});
   CHECK(m.n == 4);
   CHECK(m.mean == Approx(3.0).epsilon(1e-15));
@@ -38,7 +38,7 @@ RangeFit power_law(double A, double b, double L) {
 }
 }  // namespace
 
-TEST_CASE("study_range on made-up columns: c/c0 = 1 − 1.2ε at the data with the exponent unchanged gives k = 1.2 in both protocols; a fitted exponent rising by 0.05 per unit ε moves only the free k, by L·0.05 to first order") {
+TEST_CASE("study_range on made-up columns: c/c0 = 1 − 1.2ε at the data with the exponent unchanged gives k = 1.2 in both protocols, and a fitted exponent rising by 0.05 per unit ε moves only the free k, by L·0.05 to first order") {
   const double L = 5.0, A0 = 18.9, b0 = 0.163;
   const RangeFit pristine = power_law(A0, b0, L);
   const std::vector<double> eps{0.025, 0.05, 0.1, 0.125};
