@@ -7,6 +7,7 @@ add_library(grainpulse_core STATIC
   builder/ground_state.cpp
   builder/defects.cpp
   builder/relaxation.cpp
+  builder/lattice_3d.cpp
   stepper/stepper.cpp
   stepper/yoshida4.cpp
   stepper/gear_start.cpp

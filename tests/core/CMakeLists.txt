@@ -1,5 +1,6 @@
 add_executable(core_tests
   test_ground_state.cpp
+  test_lattice_3d.cpp
   test_integrators.cpp
   test_pulse_speed.cpp
   test_c0_reference.cpp
