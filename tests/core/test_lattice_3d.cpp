@@ -112,6 +112,22 @@ TEST_CASE("3D ground state: net force on every free grain below 1e-12 of the lar
   std::printf("3D ground state: worst residual %.2e of the largest contact force\n", worst);
 }
 
+// physics.md's independent check: 4 × 4 × 30, n = 5/2, a = 1e4, where δ_max is only 2.8e-4. The stored
+// geometry then resolves the forces to the round-off of its overlaps, (n − 1) ε/δ_max = 1.2e-12 of the largest
+// (measured 1.6e-12; bounded by 20 of them, as in test_ground_state.cpp); the reference overlaps balance to
+// 5.8e-15.
+TEST_CASE("physics.md's 3D check case (4 × 4 × 30, n = 5/2, a = 1e4): balanced to the round-off of its overlaps, 1e-12 with the reference overlaps") {
+  for (Stacking st : kStackings) {
+    const Lattice3DGeometry geo = build_lattice_3d(4, 4, 30, st, ContactLaw{2.5, 1e4}, 0.01, 1.0);
+    const double dmax = *std::max_element(geo.delta0.begin(), geo.delta0.end());
+    const double rg = net_force_residual(geo, 2.5, 1e4, 0.01, 1.0, true), r0 = net_force_residual(geo, 2.5, 1e4, 0.01, 1.0, false);
+    INFO(name(st) << ": δ_max = " << dmax << ", residual " << rg << " (geometry), " << r0 << " (reference overlaps)");
+    CHECK(rg < 20 * 1.5 * 2.220446e-16 / dmax);
+    CHECK(r0 < 1e-12);
+    std::printf("physics.md case %s 4×4×30 n = 5/2 a = 1e4: δ_max %.3g, residual %.2e (geometry), %.2e (reference overlaps)\n", name(st), dmax, rg, r0);
+  }
+}
+
 TEST_CASE("3D contacts: each free grain has 12 (3 below, 6 in its layer, 3 above), the top layer 9, the fixed bottom 3 above; no pair twice; sorted by the layer of a") {
   for (const Shape& sh : kShapes)
     for (Stacking st : kStackings) {
