@@ -93,7 +93,7 @@ const char* name(Stacking st) { return st == Stacking::Fcc ? "fcc" : "hcp"; }
 // With δ_max = 0.03 the overlaps r_c − |d0| of the stored geometry resolve the forces to (n − 1) ε/δ_max
 // ≤ 7e-14 of the largest, well under the issue's 1e-12; a bottom overlap off by one part in 1e12 (or a
 // load per bond of z + 1 instead of z layers, or the wrong horizontal reach) fails it by orders of magnitude.
-TEST_CASE("3D ground state: net force on every free grain below 1e-12 of the largest contact force (n = 2, 5/2, 3, 6, 10; fcc and hcp)") {
+TEST_CASE("3D ground state: net force on every free grain below 1e-12 of the largest contact force (n = 2, 5/2, 3, 6, 10, fcc and hcp)") {
   double worst = 0;
   for (const Shape& sh : kShapes)
     for (Stacking st : kStackings)
@@ -128,7 +128,7 @@ TEST_CASE("physics.md's 3D check case (4 × 4 × 30, n = 5/2, a = 1e4): balanced
   }
 }
 
-TEST_CASE("3D contacts: each free grain has 12 (3 below, 6 in its layer, 3 above), the top layer 9, the fixed bottom 3 above; no pair twice; sorted by the layer of a") {
+TEST_CASE("3D contacts: each free grain has 12 (3 below, 6 in its layer, 3 above), the top layer 9, the fixed bottom 3 above, no pair twice, sorted by the layer of a") {
   for (const Shape& sh : kShapes)
     for (Stacking st : kStackings) {
       INFO(name(st) << " " << sh.W << "×" << sh.B << "×" << sh.H);
@@ -219,7 +219,7 @@ double nearest_in_layer(const Lattice3DGeometry& geo, int i, int layer) {
 }
 }  // namespace
 
-TEST_CASE("Stacking: fcc layers run A B C A B C (period 3), hcp A B A B (period 2); each layer sits in the hollows of the one below") {
+TEST_CASE("Stacking: fcc layers run A B C A B C (period 3), hcp A B A B (period 2), each layer sits in the hollows of the one below") {
   const double t = 1 / (2 * std::sqrt(3.0));  // y part of the shift (r_c/2, r_c/(2√3)) between sites A, B, C
   for (Stacking st : kStackings)
     for (auto [W, B] : {std::pair{4, 4}, std::pair{8, 8}, std::pair{3, 6}}) {
@@ -315,7 +315,7 @@ ld capacity_by_golden_section(ld n, ld a) {
 }
 }  // namespace
 
-TEST_CASE("3D bond capacity: lattice3d_max_bond_load is the peak of a n δ^(n−1) cos θ; a column loading its bottom bonds to 0.999 of it builds, 1.001 is refused as having no ground state") {
+TEST_CASE("3D bond capacity: lattice3d_max_bond_load is the peak of a n δ^(n−1) cos θ, a column loading its bottom bonds to 0.999 of it builds, 1.001 is refused as having no ground state") {
   for (double n : kNs) {
     const ContactLaw law{n, 1.0};
     const ld peak = capacity_by_golden_section(n, 1.0);
