@@ -68,9 +68,10 @@ double lattice3d_overlap_for_load(const ContactLaw& law, double T, double r_c) {
   if (T <= 0) return 0.0;
   const CapacityPeak peak = capacity_peak(law, r_c);
   if (T > peak.load)
-    throw std::invalid_argument(fmt::format("3D bond load {:.6g} is more than a bond can carry: the vertical capacity a n δ^(n−1) cos θ "
-                                            "peaks at {:.6g} (δ = {:.4g}), beyond which the layers flatten into each other",
-                                            T, peak.load, peak.delta));
+    throw std::invalid_argument(
+        fmt::format("3D bond load {:.6g} is more than a bond can carry: the vertical capacity a n δ^(n−1) cos θ peaks "
+                    "at {:.6g} (δ = {:.4g}), beyond which the layers flatten into each other",
+                    T, peak.load, peak.delta));
   return solve_overlap(law, T, r_c);
 }
 
@@ -82,21 +83,29 @@ double c0_lattice_3d(const ContactLaw& law, double g, double m, double depth, do
   return std::sqrt(K / m);
 }
 
-Lattice3DGeometry build_lattice_3d(int W, int B, int H, Stacking st, const ContactLaw& law, double g, double m, double r_c) {
-  require(W >= 3, fmt::format("column.width = {}: a 3D column needs at least 3 grains along x (with fewer, a grain touches "
-                              "the same in-layer neighbour twice across the periodic boundary)", W));
-  require(B >= 4 && B % 2 == 0, fmt::format("column.breadth = {}: a 3D column needs an even number of rows along y, at least 4 (odd "
-                                            "and even rows are offset by r_c/2, so an odd B does not close the periodic box, and "
-                                            "with B = 2 a grain touches the same neighbour twice)", B));
-  require(H >= 2, fmt::format("column.grains = {}: a 3D column needs at least 2 layers (the fixed bottom and one free layer)", H));
-  require(g >= 0 && m > 0, fmt::format("physics.g = {}, physics.mass = {}: the ground state needs g ≥ 0 and m > 0", g, m));
+Lattice3DGeometry build_lattice_3d(int W, int B, int H, Stacking st, const ContactLaw& law, double g, double m,
+                                   double r_c) {
+  require(W >= 3, fmt::format("column.width = {}: a 3D column needs at least 3 grains along x (with fewer, a grain "
+                              "touches the same in-layer neighbour twice across the periodic boundary)",
+                              W));
+  require(B >= 4 && B % 2 == 0,
+          fmt::format("column.breadth = {}: a 3D column needs an even number of rows along y, at least 4 (odd and "
+                      "even rows are offset by r_c/2, so an odd B does not close the periodic box, and with B = 2 a "
+                      "grain touches the same neighbour twice)",
+                      B));
+  require(H >= 2, fmt::format("column.grains = {}: a 3D column needs at least 2 layers (the fixed bottom and one free "
+                              "layer)",
+                              H));
+  require(g >= 0 && m > 0,
+          fmt::format("physics.g = {}, physics.mass = {}: the ground state needs g ≥ 0 and m > 0", g, m));
   const CapacityPeak peak = capacity_peak(law, r_c);
   const double bottom_load = g * m * double(H - 1) / 3.0;
   require(bottom_load <= peak.load,
-          fmt::format("column.grains = {}: the bottom bonds would carry a vertical load g m (H − 1)/3 = {:.6g} each, more than the "
-                      "{:.6g} a bond can carry at all (the peak of a n δ^(n−1) cos θ, at δ = {:.4g}, beyond which the layers flatten "
-                      "into each other): no ground state exists. Use fewer layers, a smaller physics.g or physics.mass, or a larger "
-                      "physics.a", H, bottom_load, peak.load, peak.delta));
+          fmt::format("column.grains = {}: the bottom bonds would carry a vertical load g m (H − 1)/3 = {:.6g} each, "
+                      "more than the {:.6g} a bond can carry at all (the peak of a n δ^(n−1) cos θ, at δ = {:.4g}, "
+                      "beyond which the layers flatten into each other): no ground state exists. Use fewer layers, a "
+                      "smaller physics.g or physics.mass, or a larger physics.a",
+                      H, bottom_load, peak.load, peak.delta));
 
   Lattice3DGeometry geo;
   geo.width = W, geo.breadth = B, geo.layers = H, geo.stacking = st, geo.r_c = r_c;

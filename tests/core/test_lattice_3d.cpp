@@ -93,21 +93,24 @@ const char* name(Stacking st) { return st == Stacking::Fcc ? "fcc" : "hcp"; }
 // With δ_max = 0.03 the overlaps r_c − |d0| of the stored geometry resolve the forces to (n − 1) ε/δ_max
 // ≤ 7e-14 of the largest, well under the issue's 1e-12; a bottom overlap off by one part in 1e12 (or a
 // load per bond of z + 1 instead of z layers, or the wrong horizontal reach) fails it by orders of magnitude.
-TEST_CASE("3D ground state: net force on every free grain below 1e-12 of the largest contact force (n = 2, 5/2, 3, 6, 10, fcc and hcp)") {
+TEST_CASE("3D ground state: net force on every free grain below 1e-12 of the largest contact force (n = 2, 5/2, "
+          "3, 6, 10, fcc and hcp)") {
   double worst = 0;
   for (const Shape& sh : kShapes)
     for (Stacking st : kStackings)
       for (double n : kNs) {
         const double a = a_for_bottom_overlap(n, sh.g, sh.m, sh.H, 0.03L);
         const Lattice3DGeometry geo = build_lattice_3d(sh.W, sh.B, sh.H, st, ContactLaw{n, a}, sh.g, sh.m);
-        const double rg = net_force_residual(geo, n, a, sh.g, sh.m, true), r0 = net_force_residual(geo, n, a, sh.g, sh.m, false);
-        INFO(name(st) << " " << sh.W << "×" << sh.B << "×" << sh.H << ", n = " << n << ", a = " << a << ": residual " << rg
-                      << " (geometry), " << r0 << " (reference overlaps)");
+        const double rg = net_force_residual(geo, n, a, sh.g, sh.m, true);
+        const double r0 = net_force_residual(geo, n, a, sh.g, sh.m, false);
+        INFO(name(st) << " " << sh.W << "×" << sh.B << "×" << sh.H << ", n = " << n << ", a = " << a
+                      << ": residual " << rg << " (geometry), " << r0 << " (reference overlaps)");
         CHECK(rg < 1e-12);
         CHECK(r0 < 1e-12);
         CHECK(*std::max_element(geo.delta0.begin(), geo.delta0.end()) == Approx(0.03).epsilon(1e-9));
         worst = std::max({worst, rg, r0});
-        std::printf("3D residual %s %d×%d×%d n = %g: %.2e (geometry), %.2e (reference overlaps)\n", name(st), sh.W, sh.B, sh.H, n, rg, r0);
+        std::printf("3D residual %s %d×%d×%d n = %g: %.2e (geometry), %.2e (reference overlaps)\n", name(st), sh.W,
+                    sh.B, sh.H, n, rg, r0);
       }
   std::printf("3D ground state: worst residual %.2e of the largest contact force\n", worst);
 }
@@ -116,19 +119,24 @@ TEST_CASE("3D ground state: net force on every free grain below 1e-12 of the lar
 // geometry then resolves the forces to the round-off of its overlaps, (n − 1) ε/δ_max = 1.2e-12 of the largest
 // (measured 1.6e-12; bounded by 20 of them, as in test_ground_state.cpp); the reference overlaps balance to
 // 5.8e-15.
-TEST_CASE("physics.md's 3D check case (4 × 4 × 30, n = 5/2, a = 1e4): balanced to the round-off of its overlaps, 1e-12 with the reference overlaps") {
+TEST_CASE("physics.md's 3D check case (4 × 4 × 30, n = 5/2, a = 1e4): balanced to the round-off of its "
+          "overlaps, 1e-12 with the reference overlaps") {
   for (Stacking st : kStackings) {
     const Lattice3DGeometry geo = build_lattice_3d(4, 4, 30, st, ContactLaw{2.5, 1e4}, 0.01, 1.0);
     const double dmax = *std::max_element(geo.delta0.begin(), geo.delta0.end());
-    const double rg = net_force_residual(geo, 2.5, 1e4, 0.01, 1.0, true), r0 = net_force_residual(geo, 2.5, 1e4, 0.01, 1.0, false);
+    const double rg = net_force_residual(geo, 2.5, 1e4, 0.01, 1.0, true);
+    const double r0 = net_force_residual(geo, 2.5, 1e4, 0.01, 1.0, false);
     INFO(name(st) << ": δ_max = " << dmax << ", residual " << rg << " (geometry), " << r0 << " (reference overlaps)");
     CHECK(rg < 20 * 1.5 * 2.220446e-16 / dmax);
     CHECK(r0 < 1e-12);
-    std::printf("physics.md case %s 4×4×30 n = 5/2 a = 1e4: δ_max %.3g, residual %.2e (geometry), %.2e (reference overlaps)\n", name(st), dmax, rg, r0);
+    std::printf("physics.md case %s 4×4×30 n = 5/2 a = 1e4: δ_max %.3g, residual %.2e (geometry), %.2e (reference "
+                "overlaps)\n",
+                name(st), dmax, rg, r0);
   }
 }
 
-TEST_CASE("3D contacts: each free grain has 12 (3 below, 6 in its layer, 3 above), the top layer 9, the fixed bottom 3 above, no pair twice, sorted by the layer of a") {
+TEST_CASE("3D contacts: each free grain has 12 (3 below, 6 in its layer, 3 above), the top layer 9, the fixed "
+          "bottom 3 above, no pair twice, sorted by the layer of a") {
   for (const Shape& sh : kShapes)
     for (Stacking st : kStackings) {
       INFO(name(st) << " " << sh.W << "×" << sh.B << "×" << sh.H);
@@ -166,7 +174,8 @@ TEST_CASE("3D contacts: each free grain has 12 (3 below, 6 in its layer, 3 above
     }
 }
 
-TEST_CASE("3D geometry: in-layer contacts are r_c long, bonds between layers reach r_c/√3 sideways and are r_c − δ long, and every bond vector is the nearest image of the positions' difference") {
+TEST_CASE("3D geometry: in-layer contacts are r_c long, bonds between layers reach r_c/√3 sideways and are "
+          "r_c − δ long, and every bond vector is the nearest image of the positions' difference") {
   for (const Shape& sh : kShapes)
     for (Stacking st : kStackings) {
       INFO(name(st) << " " << sh.W << "×" << sh.B << "×" << sh.H);
@@ -219,7 +228,8 @@ double nearest_in_layer(const Lattice3DGeometry& geo, int i, int layer) {
 }
 }  // namespace
 
-TEST_CASE("Stacking: fcc layers run A B C A B C (period 3), hcp A B A B (period 2), each layer sits in the hollows of the one below") {
+TEST_CASE("Stacking: fcc layers run A B C A B C (period 3), hcp A B A B (period 2), each layer sits in the "
+          "hollows of the one below") {
   const double t = 1 / (2 * std::sqrt(3.0));  // y part of the shift (r_c/2, r_c/(2√3)) between sites A, B, C
   for (Stacking st : kStackings)
     for (auto [W, B] : {std::pair{4, 4}, std::pair{8, 8}, std::pair{3, 6}}) {
@@ -239,7 +249,8 @@ TEST_CASE("Stacking: fcc layers run A B C A B C (period 3), hcp A B A B (period 
           // One layer up: every grain over a hollow, r_c/√3 from its nearest neighbour below.
           CHECK(std::fabs(nearest_in_layer(geo, i, layer + 1) - 1 / std::sqrt(3.0)) < 1e-14);
           // Two up: right above in hcp, over the third site in fcc.
-          if (layer + 2 < H) CHECK(nearest_in_layer(geo, i, layer + 2) == Approx(st == Stacking::Hcp ? 0.0 : 1 / std::sqrt(3.0)).margin(1e-14));
+          const double two_up = st == Stacking::Hcp ? 0.0 : 1 / std::sqrt(3.0);
+          if (layer + 2 < H) CHECK(nearest_in_layer(geo, i, layer + 2) == Approx(two_up).margin(1e-14));
           if (layer + period < H) {  // the same layer again, bitwise, one period up
             CHECK(geo.x0[i + period * per_layer] == geo.x0[i]);
             CHECK(geo.y0[i + period * per_layer] == geo.y0[i]);
@@ -252,7 +263,8 @@ TEST_CASE("Stacking: fcc layers run A B C A B C (period 3), hcp A B A B (period 
 // The load per bond is what fixes the depth convention: 1/(z + 1) in the load is ≥ 5e-5 in c0 at
 // z = 3000 for n = 5/2, far outside the 1e-12 to which the two sides agree (both double-precision closed
 // forms, ~1e-15 apart).
-TEST_CASE("3D sum rule and depth convention: the bonds above the layer at depth z carry z grains per lattice column, and c0_lattice_3d(z) is theirs") {
+TEST_CASE("3D sum rule and depth convention: the bonds above the layer at depth z carry z grains per lattice "
+          "column, and c0_lattice_3d(z) is theirs") {
   const int W = 4, B = 4, H = 3001;
   const double g = 0.01, m = 1.0;
   struct Case {
@@ -284,17 +296,20 @@ TEST_CASE("3D sum rule and depth convention: the bonds above the layer at depth 
 
 // physics.md quotes the 3D values to 4 digits; the tangential term −(f/r) sin²θ moves them by ~1e-4
 // relative, so the formula is also checked with and without it at 1e-12.
-TEST_CASE("3D c0(z) equals physics.md's formula to 1e-12 (with its pre-stress term, which moves it by more) and its values 43.60/52.34/63.91/76.61 at z = 100/300/1000/3000") {
+TEST_CASE("3D c0(z) equals physics.md's formula to 1e-12 (with its pre-stress term, which moves it by more) and "
+          "its values 43.60/52.34/63.91/76.61 at z = 100/300/1000/3000") {
   const ContactLaw law{2.5, 1e4};
   const std::pair<int, double> quoted[] = {{100, 43.60}, {300, 52.34}, {1000, 63.91}, {3000, 76.61}};
   for (auto [z, value] : quoted) {
     const double c0 = c0_lattice_3d(law, 0.01, 1.0, z);
     const ld with = c0_formula(2.5, 1e4, 0.01, 1.0, z), without = c0_formula(2.5, 1e4, 0.01, 1.0, z, false);
-    INFO("z = " << z << ": c0 = " << c0 << ", formula " << double(with) << ", without the tangential term " << double(without));
+    INFO("z = " << z << ": c0 = " << c0 << ", formula " << double(with) << ", without the tangential term "
+                << double(without));
     CHECK(std::fabs(with - value) < 0.005);
     CHECK(std::fabs(c0 / with - 1) < 1e-12);
     CHECK(std::fabs(c0 / without - 1) > 1e-5);
-    std::printf("3D c0(%d) = %.4f layers per time (physics.md %.2f; without the tangential term %.4f)\n", z, c0, value, double(without));
+    std::printf("3D c0(%d) = %.4f layers per time (physics.md %.2f; without the tangential term %.4f)\n", z, c0, value,
+                double(without));
   }
   // Mass and gravity enter as the load m g z and the inertia m.
   CHECK(c0_lattice_3d(law, 0.004, 2.5, 300) == Approx(double(c0_formula(2.5, 1e4, 0.004, 2.5, 300))).epsilon(1e-12));
@@ -315,7 +330,8 @@ ld capacity_by_golden_section(ld n, ld a) {
 }
 }  // namespace
 
-TEST_CASE("3D bond capacity: lattice3d_max_bond_load is the peak of a n δ^(n−1) cos θ, a column loading its bottom bonds to 0.999 of it builds, 1.001 is refused as having no ground state") {
+TEST_CASE("3D bond capacity: lattice3d_max_bond_load is the peak of a n δ^(n−1) cos θ, a column loading its "
+          "bottom bonds to 0.999 of it builds, 1.001 is refused as having no ground state") {
   for (double n : kNs) {
     const ContactLaw law{n, 1.0};
     const ld peak = capacity_by_golden_section(n, 1.0);
