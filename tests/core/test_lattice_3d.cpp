@@ -88,11 +88,22 @@ struct Shape {
 const Shape kShapes[] = {{4, 4, 30, 0.01, 1.0}, {3, 6, 60, 0.004, 2.5}, {8, 8, 200, 0.01, 1.0}};
 const Stacking kStackings[] = {Stacking::Fcc, Stacking::Hcp};
 const char* name(Stacking st) { return st == Stacking::Fcc ? "fcc" : "hcp"; }
+
+// Calls check(shape, geometry) for every shape and stacking, built with n = 5/2, a = 1e4.
+template <class Check>
+void for_each_column(Check&& check) {
+  for (const Shape& sh : kShapes)
+    for (Stacking st : kStackings) {
+      INFO(name(st) << " " << sh.W << "×" << sh.B << "×" << sh.H);
+      check(sh, build_lattice_3d(sh.W, sh.B, sh.H, st, ContactLaw{2.5, 1e4}, sh.g, sh.m));
+    }
+}
 }  // namespace
 
-// With δ_max = 0.03 the overlaps r_c − |d0| of the stored geometry resolve the forces to (n − 1) ε/δ_max
-// ≤ 7e-14 of the largest, well under the issue's 1e-12; a bottom overlap off by one part in 1e12 (or a
-// load per bond of z + 1 instead of z layers, or the wrong horizontal reach) fails it by orders of magnitude.
+// With δ_max = 0.03 the overlaps r_c − |d0| of the stored geometry resolve each force to (n − 1) ε/δ_max
+// ≤ 7e-14 of the largest (measured: at most 1.3e-13, n = 10, a grain summing twelve bonds), under the issue's
+// 1e-12; a load per bond of z + 1 instead of z layers, or the 2D reach r_c/2 in the overlap solver, fails it by
+// orders of magnitude (both tried by hand). A bond to the wrong grain is the geometry test's to catch.
 TEST_CASE("3D ground state: net force on every free grain below 1e-12 of the largest contact force (n = 2, 5/2, "
           "3, 6, 10, fcc and hcp)") {
   double worst = 0;
@@ -137,84 +148,78 @@ TEST_CASE("physics.md's 3D check case (4 × 4 × 30, n = 5/2, a = 1e4): balanced
 
 TEST_CASE("3D contacts: each free grain has 12 (3 below, 6 in its layer, 3 above), the top layer 9, the fixed "
           "bottom 3 above, no pair twice, sorted by the layer of a") {
-  for (const Shape& sh : kShapes)
-    for (Stacking st : kStackings) {
-      INFO(name(st) << " " << sh.W << "×" << sh.B << "×" << sh.H);
-      const Lattice3DGeometry geo = build_lattice_3d(sh.W, sh.B, sh.H, st, ContactLaw{2.5, 1e4}, sh.g, sh.m);
-      const int per_layer = sh.W * sh.B, N = per_layer * sh.H;
-      REQUIRE(int(geo.grain_count()) == N);
-      std::vector<int> below(N, 0), in_layer(N, 0), above(N, 0);
-      std::set<std::pair<int, int>> pairs;
-      REQUIRE(int(geo.contact_layer_begin.size()) == sh.H + 1);
-      CHECK(geo.contact_layer_begin.front() == 0);
-      CHECK(geo.contact_layer_begin.back() == int(geo.contact_count()));
-      for (int layer = 0; layer < sh.H; ++layer)
-        for (int c = geo.contact_layer_begin[layer]; c < geo.contact_layer_begin[layer + 1]; ++c) {
-          const int a = geo.ca[c], b = geo.cb[c];
-          REQUIRE(layer_of(geo, a) == layer);
-          REQUIRE((layer_of(geo, b) == layer || layer_of(geo, b) == layer + 1));
-          CHECK(a != b);
-          CHECK(pairs.insert({std::min(a, b), std::max(a, b)}).second);
-          if (layer_of(geo, b) == layer) {
-            ++in_layer[a], ++in_layer[b];
-            CHECK(geo.d0z[c] == 0.0);
-          } else {
-            ++above[a], ++below[b];
-            CHECK(geo.d0z[c] > 0.0);
-          }
+  for_each_column([](const Shape& sh, const Lattice3DGeometry& geo) {
+    const int per_layer = sh.W * sh.B, N = per_layer * sh.H;
+    REQUIRE(int(geo.grain_count()) == N);
+    std::vector<int> below(N, 0), in_layer(N, 0), above(N, 0);
+    std::set<std::pair<int, int>> pairs;
+    REQUIRE(int(geo.contact_layer_begin.size()) == sh.H + 1);
+    CHECK(geo.contact_layer_begin.front() == 0);
+    CHECK(geo.contact_layer_begin.back() == int(geo.contact_count()));
+    for (int layer = 0; layer < sh.H; ++layer)
+      for (int c = geo.contact_layer_begin[layer]; c < geo.contact_layer_begin[layer + 1]; ++c) {
+        const int a = geo.ca[c], b = geo.cb[c];
+        REQUIRE(layer_of(geo, a) == layer);
+        REQUIRE((layer_of(geo, b) == layer || layer_of(geo, b) == layer + 1));
+        CHECK(a != b);
+        CHECK(pairs.insert({std::min(a, b), std::max(a, b)}).second);
+        if (layer_of(geo, b) == layer) {
+          ++in_layer[a], ++in_layer[b];
+          CHECK(geo.d0z[c] == 0.0);
+        } else {
+          ++above[a], ++below[b];
+          CHECK(geo.d0z[c] > 0.0);
         }
-      for (int i = 0; i < N; ++i) {
-        const int layer = layer_of(geo, i);
-        INFO("grain " << i << " in layer " << layer);
-        CHECK(below[i] == (layer == 0 ? 0 : 3));
-        CHECK(in_layer[i] == (layer == 0 ? 0 : 6));
-        CHECK(above[i] == (layer == sh.H - 1 ? 0 : 3));
-        if (layer > 0) CHECK(below[i] + in_layer[i] + above[i] == (layer == sh.H - 1 ? 9 : 12));
       }
+    for (int i = 0; i < N; ++i) {
+      const int layer = layer_of(geo, i);
+      INFO("grain " << i << " in layer " << layer);
+      CHECK(below[i] == (layer == 0 ? 0 : 3));
+      CHECK(in_layer[i] == (layer == 0 ? 0 : 6));
+      CHECK(above[i] == (layer == sh.H - 1 ? 0 : 3));
+      if (layer > 0) CHECK(below[i] + in_layer[i] + above[i] == (layer == sh.H - 1 ? 9 : 12));
     }
+  });
 }
 
 TEST_CASE("3D geometry: in-layer contacts are r_c long, bonds between layers reach r_c/√3 sideways and are "
           "r_c − δ long, and every bond vector is the nearest image of the positions' difference") {
-  for (const Shape& sh : kShapes)
-    for (Stacking st : kStackings) {
-      INFO(name(st) << " " << sh.W << "×" << sh.B << "×" << sh.H);
-      const Lattice3DGeometry geo = build_lattice_3d(sh.W, sh.B, sh.H, st, ContactLaw{2.5, 1e4}, sh.g, sh.m);
-      CHECK(geo.box_x == sh.W * 1.0);
-      CHECK(std::fabs(geo.box_y - sh.B * std::sqrt(3.0L) / 2) < 1e-14);
-      for (std::size_t c = 0; c < geo.contact_count(); ++c) {
-        const int a = geo.ca[c], b = geo.cb[c];
-        INFO("contact " << c << ": " << a << " → " << b);
-        const ld dx = geo.d0x[c], dy = geo.d0y[c], dz = geo.d0z[c];
-        const ld len = std::sqrt(dx * dx + dy * dy + dz * dz), reach = std::sqrt(dx * dx + dy * dy);
-        // Positions: x, y within the box; the bond vector is their difference, folded, to round-off of
-        // coordinates ≤ 8 (x is exact: multiples of r_c/2), and in z to an ulp of the height.
-        CHECK(std::fabs(fold(geo.x0[b] - geo.x0[a], geo.box_x) - geo.d0x[c]) < 1e-14);
-        CHECK(std::fabs(fold(geo.y0[b] - geo.y0[a], geo.box_y) - geo.d0y[c]) < 1e-14);
-        CHECK(std::fabs((geo.z0[b] - geo.z0[a]) - geo.d0z[c]) <= 2.3e-16 * geo.z0[b]);
-        if (dz == 0) {
-          CHECK(std::fabs(len - 1) < 4e-16);  // exactly r_c, to the round-off of √3/2
-          CHECK(geo.delta0[c] == 0.0);
-          CHECK(geo.r0[c] == 1.0);
-        } else {
-          CHECK(std::fabs(reach - 1 / std::sqrt(3.0L)) < 4e-16);
-          CHECK(std::fabs(len - geo.r0[c]) < 4e-16);
-          CHECK(std::fabs(ld(geo.r0[c]) + geo.delta0[c] - 1) < 2.3e-16);
-          // The spacing of physics.md: h = sqrt((r_c − δ)² − r_c²/3).
-          const ld r = 1 - ld(geo.delta0[c]);
-          CHECK(std::fabs(dz - std::sqrt(r * r - kRho2)) < 1e-15);
-        }
+  for_each_column([](const Shape& sh, const Lattice3DGeometry& geo) {
+    CHECK(geo.box_x == sh.W * 1.0);
+    CHECK(std::fabs(geo.box_y - sh.B * std::sqrt(3.0L) / 2) < 1e-14);
+    for (std::size_t c = 0; c < geo.contact_count(); ++c) {
+      const int a = geo.ca[c], b = geo.cb[c];
+      INFO("contact " << c << ": " << a << " → " << b);
+      const ld dx = geo.d0x[c], dy = geo.d0y[c], dz = geo.d0z[c];
+      const ld len = std::sqrt(dx * dx + dy * dy + dz * dz), reach = std::sqrt(dx * dx + dy * dy);
+      // Positions: x, y within the box; the bond vector is their difference, folded, to round-off of
+      // coordinates ≤ 8 (x is exact: multiples of r_c/2), and in z to an ulp of the height.
+      CHECK(std::fabs(fold(geo.x0[b] - geo.x0[a], geo.box_x) - geo.d0x[c]) < 1e-14);
+      CHECK(std::fabs(fold(geo.y0[b] - geo.y0[a], geo.box_y) - geo.d0y[c]) < 1e-14);
+      CHECK(std::fabs((geo.z0[b] - geo.z0[a]) - geo.d0z[c]) <= 2.3e-16 * geo.z0[b]);
+      if (dz == 0) {
+        CHECK(std::fabs(len - 1) < 4e-16);  // exactly r_c, to the round-off of √3/2
+        CHECK(geo.delta0[c] == 0.0);
+        CHECK(geo.r0[c] == 1.0);
+      } else {
+        CHECK(std::fabs(reach - 1 / std::sqrt(3.0L)) < 4e-16);
+        CHECK(std::fabs(len - geo.r0[c]) < 4e-16);
+        CHECK(std::fabs(ld(geo.r0[c]) + geo.delta0[c] - 1) < 2.3e-16);
+        // The spacing of physics.md: h = sqrt((r_c − δ)² − r_c²/3).
+        const ld r = 1 - ld(geo.delta0[c]);
+        CHECK(std::fabs(dz - std::sqrt(r * r - kRho2)) < 1e-15);
       }
-      for (std::size_t i = 0; i < geo.grain_count(); ++i) {
-        CHECK((geo.x0[i] >= 0 && geo.x0[i] < geo.box_x));
-        CHECK((geo.y0[i] >= 0 && geo.y0[i] < geo.box_y));
-      }
-      // z0 is summed layer by layer in order: each layer is the one below plus its spacing, rounded once.
-      const int per_layer = sh.W * sh.B;
-      for (int layer = 0; layer + 1 < sh.H; ++layer)
-        for (int j = 0; j < per_layer; ++j)
-          CHECK(geo.z0[(layer + 1) * per_layer + j] == geo.z0[layer * per_layer] + geo.layer_h[layer]);
     }
+    for (std::size_t i = 0; i < geo.grain_count(); ++i) {
+      CHECK((geo.x0[i] >= 0 && geo.x0[i] < geo.box_x));
+      CHECK((geo.y0[i] >= 0 && geo.y0[i] < geo.box_y));
+    }
+    // z0 is summed layer by layer in order: each layer is the one below plus its spacing, rounded once.
+    const int per_layer = sh.W * sh.B;
+    for (int layer = 0; layer + 1 < sh.H; ++layer)
+      for (int j = 0; j < per_layer; ++j)
+        CHECK(geo.z0[(layer + 1) * per_layer + j] == geo.z0[layer * per_layer] + geo.layer_h[layer]);
+  });
 }
 
 namespace {
