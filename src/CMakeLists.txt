@@ -7,6 +7,7 @@ add_library(grainpulse_core STATIC
   kinds/registry.cpp
   kinds/chain_1d.cpp
   kinds/lattice_2d.cpp
+  kinds/lattice_3d.cpp
   builder/ground_state.cpp
   builder/defects.cpp
   builder/relaxation.cpp

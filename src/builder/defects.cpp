@@ -49,7 +49,7 @@ std::vector<std::vector<int>> neighbours(const ColumnModel& m) {
 void fill_row_index(ColumnModel& m) {
   m.contact_row_begin.assign(m.rows + 1, 0);
   std::vector<int> count(m.rows, 0);
-  for (auto a : m.ca) count[a / m.width]++;
+  for (auto a : m.ca) count[a / m.layer_size()]++;
   for (int r = 0; r < m.rows; ++r) m.contact_row_begin[r + 1] = m.contact_row_begin[r] + count[r];
 }
 

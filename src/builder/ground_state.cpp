@@ -16,7 +16,7 @@ namespace {
 void fill_row_index(ColumnModel& m) {
   m.contact_row_begin.assign(m.rows + 1, 0);
   std::vector<int> count(m.rows, 0);
-  for (auto a : m.ca) count[a / m.width]++;
+  for (auto a : m.ca) count[a / m.layer_size()]++;
   for (int r = 0; r < m.rows; ++r) m.contact_row_begin[r + 1] = m.contact_row_begin[r] + count[r];
 }
 
@@ -29,11 +29,16 @@ void fill_static_forces(ColumnModel& m) {
   m.f0.resize(nc);
   m.f0x.resize(nc);
   m.f0z.resize(nc);
+  const bool three_d = !m.d0y.empty();
+  if (three_d) m.f0y.resize(nc);
   dispatch_force_law(m.law, [&](const auto& law) {
     for (std::size_t c = 0; c < nc; ++c) {
       double f = law.contact_force(m.delta0[c]);
       m.f0[c] = f;
-      kernel::static_bond_force(law, m.d0x[c], m.d0z[c], m.r0[c], m.delta0[c], m.f0x[c], m.f0z[c]);
+      if (three_d)
+        kernel::static_bond_force_3d(law, m.d0x[c], m.d0y[c], m.d0z[c], m.r0[c], m.delta0[c], m.f0x[c], m.f0y[c], m.f0z[c]);
+      else
+        kernel::static_bond_force(law, m.d0x[c], m.d0z[c], m.r0[c], m.delta0[c], m.f0x[c], m.f0z[c]);
     }
     return 0;
   });
@@ -183,7 +188,7 @@ ColumnModel build_lattice_2d(const Scene& s) {
 
 double ground_state_residual(const ColumnModel& m) {
   const std::size_t N = m.grain_count();
-  std::vector<double> fx(N, 0.0), fz(N, 0.0);
+  std::vector<double> fx(N, 0.0), fy(N, 0.0), fz(N, 0.0);
   double fmax = 0.0;
   for (std::size_t c = 0; c < m.contact_count(); ++c) {
     fmax = std::max(fmax, std::fabs(m.f0[c]));
@@ -191,13 +196,14 @@ double ground_state_residual(const ColumnModel& m) {
     fz[m.cb[c]] += m.f0z[c];
     fx[m.ca[c]] -= m.f0x[c];
     fz[m.ca[c]] -= m.f0z[c];
+    if (!m.f0y.empty()) fy[m.cb[c]] += m.f0y[c], fy[m.ca[c]] -= m.f0y[c];
   }
   double worst = 0.0;
   for (std::size_t i = 0; i < N; ++i) {
     if (m.inv_mass[i] == 0.0 || !m.present[i]) continue;
-    double rx = fx[i];
+    double rx = fx[i], ry = fy[i];
     double rz = fz[i] - m.mass[i] * m.g;
-    worst = std::max(worst, std::hypot(rx, rz));
+    worst = std::max(worst, m.f0y.empty() ? std::hypot(rx, rz) : std::sqrt(rx * rx + ry * ry + rz * rz));
   }
   return fmax > 0 ? worst / fmax : worst;
 }

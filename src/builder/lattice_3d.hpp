@@ -21,11 +21,12 @@
 #include <vector>
 
 #include "model/force_law.hpp"
+#include "scene/scene.hpp"
 
 namespace gp {
 
-// ABC (each layer shifted by the same (r_c/2, r_c/(2√3)) as the last) or ABAB (shifted back and forth).
-enum class Stacking { Fcc, Hcp };
+// Stacking (scene/scene.hpp): Fcc = ABC (each layer shifted by the same (r_c/2, r_c/(2√3)) as the
+// last), Hcp = ABAB (shifted back and forth).
 
 struct Lattice3DGeometry {
   int width = 0;    // W grains along x (≥ 3)

@@ -15,7 +15,6 @@ extern const ColumnKind kChainKind = [] {
   k.name = "1D chain";
   k.layer = "grain";
   k.bonds_below = 1;
-  k.min_width = 1;
   k.moves_sideways = false;
   k.holds_voids = false;
   k.exact_with_mass_defects = true;

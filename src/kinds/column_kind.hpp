@@ -10,6 +10,7 @@
 // the weight of z grains when the caller passes m g z (c0_pristine does).
 #pragma once
 
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -21,13 +22,18 @@ namespace gp {
 struct ColumnDef;
 struct ColumnModel;
 struct Scene;
+enum class Method;  // scene/scene.hpp
+
+// A column shape the kind cannot build: the scene key to blame and why.
+struct ShapeProblem {
+  std::string key, reason;
+};
 
 struct ColumnKind {
   int dimension = 0;           // column.dimension that selects this kind
   const char* name = "";       // in messages: "1D chain", "2D triangular lattice"
   const char* layer = "";      // what a depth counts: "grain", "row", "layer"
   int bonds_below = 1;         // bonds that carry each grain from the layer below
-  int min_width = 1;           // smallest column.width the kind accepts (1: width ignored)
   bool moves_sideways = false; // grains move across the column: sideways noise, sideways kinetic energy
   bool holds_voids = false;    // a removed grain leaves the grains above it supported
   // Mass defects keep the ground state exact (1D sum rule); otherwise a guess is relaxed.
@@ -35,6 +41,11 @@ struct ColumnKind {
   // ω_max ≈ factor·sqrt(k/m) for the stiffest contact k: 2 for a chain, more in a denser lattice
   // (used to estimate a run's cost before its time step is chosen).
   double max_frequency_factor = 2.0;
+  bool drawn = true;           // the renderer draws it (render.movie, render.frames)
+  const char* methods = "any integrator.method";       // for the refusal below
+  bool (*steps_with)(Method method) = [](Method) { return true; };
+  // The column keys' constraints for this kind (column.width ≥ 3, …); nullopt when the shape is fine.
+  std::optional<ShapeProblem> (*check_shape)(const ColumnDef& c) = nullptr;
 
   // ---- closed forms of the pristine column (r_c = 1)
   // Overlap of the bonds below a grain whose lattice column weighs `load`.
@@ -49,6 +60,7 @@ struct ColumnKind {
   ColumnModel (*build_pristine)(const Scene& s) = nullptr;
   // The ground state with these per-grain masses and voids: exact where exact_with_mass_defects
   // and there are no voids, otherwise a layer-wise guess that the damped relaxation finishes.
+  // Null: the kind is built pristine only (scenes with defects are refused).
   ColumnModel (*build_with_defects)(const Scene& s, const std::vector<double>& masses,
                                     const std::vector<int>& void_sites) = nullptr;
 };

@@ -10,6 +10,7 @@
 #include "builder/defects.hpp"
 #include "builder/ground_state.hpp"
 #include "kinds/column_kind.hpp"
+#include "scene/scene.hpp"
 
 namespace gp {
 
@@ -42,7 +43,10 @@ extern const ColumnKind kLattice2DKind = [] {
   k.name = "2D triangular lattice";
   k.layer = "row";
   k.bonds_below = 2;
-  k.min_width = 3;
+  k.check_shape = [](const ColumnDef& c) -> std::optional<ShapeProblem> {
+    if (c.width >= 3) return std::nullopt;
+    return ShapeProblem{"column.width", "must be ≥ 3 for a 2D triangular lattice (got " + std::to_string(c.width) + ")"};
+  };
   k.moves_sideways = true;
   k.holds_voids = true;
   k.exact_with_mass_defects = false;

@@ -8,9 +8,10 @@ namespace gp {
 // Each kind's table lives in its own file; registering a kind is one line here.
 extern const ColumnKind kChainKind;      // kinds/chain_1d.cpp
 extern const ColumnKind kLattice2DKind;  // kinds/lattice_2d.cpp
+extern const ColumnKind kLattice3DKind;  // kinds/lattice_3d.cpp
 
 namespace {
-const ColumnKind* const kKinds[] = {&kChainKind, &kLattice2DKind};
+const ColumnKind* const kKinds[] = {&kChainKind, &kLattice2DKind, &kLattice3DKind};
 }  // namespace
 
 std::span<const ColumnKind* const> column_kinds() { return kKinds; }

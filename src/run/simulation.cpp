@@ -313,6 +313,9 @@ Simulation::Simulation(const Scene& scene) : impl_(std::make_unique<Impl>()) {
     std::uniform_real_distribution<double> u(-scene.impulse.sideways_noise, scene.impulse.sideways_noise);
     for (std::size_t i = 0; i < I.model.grain_count(); ++i)
       if (I.model.inv_mass[i] > 0) I.state.ux[i] = u(rng);
+    if (!I.state.uy.empty())  // 3D: y after x, so a 2D column draws the same numbers as before
+      for (std::size_t i = 0; i < I.model.grain_count(); ++i)
+        if (I.model.inv_mass[i] > 0) I.state.uy[i] = u(rng);
   }
   StepConfig cfg{scene.integrator.method, I.dt_choice.dt, scene.run.active_region, 32};
   cfg.tolerance = scene.integrator.tolerance;

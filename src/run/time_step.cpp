@@ -36,7 +36,7 @@ TimeStepChoice choose_time_step(const ColumnModel& m, const Scene& s) {
   const int surface_rows = 4;
   auto overlap = [&](std::size_t c) {
     const double d = std::max(m.delta0[c], 0.0);
-    const int row = std::max(m.ca[c], m.cb[c]) / m.width;
+    const int row = std::max(m.ca[c], m.cb[c]) / m.layer_size();
     if (row >= m.rows - surface_rows) {
       const double di = compressed(d);
       t.k_impulse_max = std::max(t.k_impulse_max, law.stiffness(di));

@@ -222,10 +222,15 @@ const std::vector<KeyDef>& registry() {
       k.push_back(integer("column.dimension", doc, column_kinds().front()->dimension, column_kinds().back()->dimension,
                           [](Scene& s) -> int& { return s.column.dimension; }));
     }
-    k.push_back(integer("column.grains", "1D: grains in the chain; 2D: rows H (both include the fixed bottom)",
+    k.push_back(integer("column.grains", "1D: grains in the chain; 2D: rows H; 3D: layers H (each includes the fixed bottom)",
                         3, 2000000, [](Scene& s) -> int& { return s.column.grains; }));
-    k.push_back(integer("column.width", "2D: grains per row W (≥ 3, periodic in x)", 1, 4096,
+    k.push_back(integer("column.width", "2D/3D: grains per row along x, W (≥ 3, periodic in x)", 1, 4096,
                         [](Scene& s) -> int& { return s.column.width; }));
+    k.push_back(integer("column.breadth", "3D: rows of grains along y per layer, B (even, ≥ 4, periodic in y)", 1, 4096,
+                        [](Scene& s) -> int& { return s.column.breadth; }));
+    k.push_back(choice<Stacking>("column.stacking", "3D: how the triangular layers stack (fcc = ABC, hcp = ABAB)",
+                                 {{"fcc", Stacking::Fcc}, {"hcp", Stacking::Hcp}},
+                                 [](Scene& s) -> Stacking& { return s.column.stacking; }));
     // physics
     k.push_back(num("physics.n", "exponent of V(δ) = a δ^n; n ≥ 2 (2.5 Hertz spheres, 3 cones)",
                     [](double x) { return (x >= 2 && x <= 64) ? "" : std::string("must be in [2, 64]"); },
@@ -494,9 +499,19 @@ void validate(Scene& s) {
     require(false, o, "column.dimension", fmt::format("{} is not a kind of column (known: {})", c.dimension, known_dimensions()));
   }
   const ColumnKind& kind = *kind_ptr;
-  if (kind.min_width > 1)
-    require(c.width >= kind.min_width, o, "column.width",
-            fmt::format("must be ≥ {} for a {} (got {})", kind.min_width, kind.name, c.width));
+  if (kind.check_shape)
+    if (auto problem = kind.check_shape(c)) require(false, o, problem->key, problem->reason);
+  if (!kind.build_with_defects && (s.defects.void_fraction > 0 || s.defects.void_every_rows > 0 || s.defects.mass_fraction > 0))
+    require(false, o, s.defects.mass_fraction > 0 ? "defects.mass_fraction" : "defects.void_fraction",
+            fmt::format("a {} is built pristine only so far: its defects need the damped relaxation, which "
+                        "handles 1D and 2D columns",
+                        kind.name));
+  if (!kind.steps_with(s.integrator.method))
+    require(false, o, "integrator.method",
+            fmt::format("a {} steps with {} (got {})", kind.name, kind.methods, method_name(s.integrator.method)));
+  if (!kind.drawn && (!s.render.movie.empty() || !s.render.frames.empty()))
+    require(false, o, s.render.movie.empty() ? "render.frames" : "render.movie",
+            fmt::format("a {} is not drawn yet; leave render.movie and render.frames empty (run.h5 holds its state)", kind.name));
   if (s.run.until_depth_auto) s.run.until_depth = std::floor(kAutoUntilDepthFraction * c.grains);
   require(s.run.until_depth <= c.grains - 1, o, "run.until_depth",
           fmt::format("is deeper than the column ({} > {} = column.grains − 1)", s.run.until_depth, c.grains - 1));

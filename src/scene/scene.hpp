@@ -23,10 +23,15 @@ enum class Method { Verlet, Gear3, Yoshida4, DormandPrince };
 
 const char* method_name(Method m);
 
+// How 3D triangular layers stack: ABC (each layer shifted the same way as the last) or ABAB.
+enum class Stacking { Fcc, Hcp };
+
 struct ColumnDef {
-  int dimension = 1;  // 1: vertical chain; 2: triangular lattice, periodic in x
-  int grains = 10000; // 1D: number of grains; 2D: number of rows H (incl. fixed bottom)
-  int width = 8;      // 2D: grains per row W (≥ 3); ignored in 1D
+  int dimension = 1;  // 1: vertical chain; 2: triangular lattice, periodic in x; 3: fcc/hcp layers, periodic in x and y
+  int grains = 10000; // 1D: number of grains; 2D: number of rows H; 3D: number of layers H (each incl. the fixed bottom)
+  int width = 8;      // 2D/3D: grains per row along x, W (≥ 3); ignored in 1D
+  int breadth = 8;    // 3D: rows along y per layer, B (even, ≥ 4); ignored below 3D
+  Stacking stacking = Stacking::Fcc;  // 3D: layer stacking
 };
 
 struct PhysicsDef {

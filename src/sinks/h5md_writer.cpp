@@ -17,6 +17,17 @@ namespace gp {
 
 namespace {
 
+// Positions and velocities per grain as H5MD stores them: the components x, [y,] z.
+void pack_components(const ColumnModel& m, const ColumnState& s, std::vector<double>& pos, std::vector<double>& vel) {
+  const std::size_t N = m.grain_count(), dim = std::size_t(m.dimension);
+  for (std::size_t i = 0; i < N; ++i) {
+    std::size_t k = dim * i;
+    if (dim >= 2) pos[k] = grain_x(m, s, i), vel[k] = s.vx[i], ++k;
+    if (dim >= 3) pos[k] = grain_y(m, s, i), vel[k] = s.vy[i], ++k;
+    pos[k] = grain_z(m, s, i), vel[k] = s.vz[i];
+  }
+}
+
 // Failures carry HDF5's reason (e.g. "No space left on device"); the public
 // methods prefix the file's path.
 void check(herr_t rc, const std::string& what) {
@@ -247,20 +258,22 @@ void H5mdWriter::write_static_impl(const Simulation& sim) {
   {
     Handle box = group(col, "box");
     attr_ints(box, "dimension", {m.dimension});
+    // Components x, [y,] z: periodic across the column, open along gravity.
     if (m.dimension == 1) {
       attr_strings(box, "boundary", {"none"});
-    } else {
+    } else if (m.dimension == 2) {
       attr_strings(box, "boundary", {"periodic", "none"});
       dataset(box, "edges", std::vector<double>{m.box_width, 0.0});
+    } else {
+      attr_strings(box, "boundary", {"periodic", "periodic", "none"});
+      dataset(box, "edges", std::vector<double>{m.box_width, m.box_breadth, 0.0});
     }
   }
   const std::size_t N = m.grain_count();
   const hsize_t dim = hsize_t(m.dimension);
-  std::vector<double> pos(N * dim);
-  for (std::size_t i = 0; i < N; ++i) {
-    if (dim == 2) pos[2 * i] = m.x0[i], pos[2 * i + 1] = m.z0[i];
-    else pos[i] = m.z0[i];
-  }
+  const ColumnState rest = make_rest_state(m);
+  std::vector<double> pos(N * dim), vel_unused(N * dim);
+  pack_components(m, rest, pos, vel_unused);
   {
     Handle gs = group(col, "ground_state");
     dataset(gs, "position", pos, {hsize_t(N), dim});
@@ -289,15 +302,7 @@ void H5mdWriter::append_snapshot(const Simulation& sim) {
   const auto& s = sim.state();
   const std::size_t N = m.grain_count(), dim = m.dimension;
   std::vector<double> pos(N * dim), vel(N * dim);
-  for (std::size_t i = 0; i < N; ++i) {
-    if (dim == 2) {
-      pos[2 * i] = m.x0[i] + s.ux[i], pos[2 * i + 1] = m.z0[i] + s.uz[i];
-      vel[2 * i] = s.vx[i], vel[2 * i + 1] = s.vz[i];
-    } else {
-      pos[i] = m.z0[i] + s.uz[i];
-      vel[i] = s.vz[i];
-    }
-  }
+  pack_components(m, s, pos, vel);
   append_snapshot_frame(s.step, s.time, pos, vel);
 }
 

@@ -31,6 +31,9 @@ nlohmann::json make_summary(const Simulation& sim, const std::string& status, do
   j["grains"] = m.grain_count();
   j["rows"] = m.rows;
   j["width"] = m.width;
+  if (m.breadth > 1) j["breadth"] = m.breadth;
+  j["kind"] = column_kind(m.dimension).name;
+  j["layer"] = column_kind(m.dimension).layer;  // what depths count: grain, row or layer
   j["n"] = sc.physics.n;
   j["a"] = sc.physics.a;
   j["force_law"] = law_kind_name(law_kind_for(sc.physics.n));
@@ -163,9 +166,12 @@ nlohmann::json make_summary(const Simulation& sim, const std::string& status, do
 std::string human_summary(const nlohmann::json& j) {
   std::string s;
   auto d = [&](const char* k) { return j.contains(k) && j[k].is_number() ? j[k].get<double>() : NAN; };
-  s += fmt::format("grainpulse: {} — {}D column, {} grains ({} rows), n = {}, a = {:g}, v_impact = {:g}\n",
-                   j["status"].get<std::string>(), j["dimension"].get<int>(), j["grains"].get<long>(), j["rows"].get<int>(),
-                   d("n"), d("a"), d("v_impact"));
+  const std::string layer = j.value("layer", std::string("row"));
+  const long grains = j["grains"].get<long>();
+  const int rows = j["rows"].get<int>();
+  const std::string size = grains == rows ? fmt::format("{} grains", grains) : fmt::format("{} grains ({} {}s)", grains, rows, layer);
+  s += fmt::format("grainpulse: {} — {}D column, {}, n = {}, a = {:g}, v_impact = {:g}\n", j["status"].get<std::string>(),
+                   j["dimension"].get<int>(), size, d("n"), d("a"), d("v_impact"));
   if (j.contains("failure")) s += fmt::format("  FAILED: {}\n", j["failure"].get<std::string>());
   s += fmt::format("  integrator {}  dt = {:.4g} ({})  steps = {}  t = {:.4g}  front depth = {:.1f} (leading edge {:.1f})\n",
                    j["integrator"].get<std::string>(), d("dt"), j["dt_auto"].get<bool>() ? "auto" : "given",
@@ -222,12 +228,12 @@ std::string human_summary(const nlohmann::json& j) {
                        "the pulse sideways\n",
                        j["symmetry_broken_time"].get<double>(), d("sideways_kinetic_max_rel"));
     else if (j["symmetry_broken_time"].is_number())
-      s += fmt::format("  SYMMETRY LOST: the rows moved sideways from t = {:.4g} (sideways kinetic energy > 1e-3 of the injected "
+      s += fmt::format("  SYMMETRY LOST: the {}s moved sideways from t = {:.4g} (sideways kinetic energy > 1e-3 of the injected "
                        "energy; max {:.2e} of it): results after that time mix in sideways motion\n",
-                       j["symmetry_broken_time"].get<double>(), d("sideways_kinetic_max_rel"));
+                       layer, j["symmetry_broken_time"].get<double>(), d("sideways_kinetic_max_rel"));
     else
-      s += fmt::format("  symmetry: rows stayed symmetric (sideways kinetic energy max {:.2e} of the injected energy)\n",
-                       d("sideways_kinetic_max_rel"));
+      s += fmt::format("  symmetry: {}s stayed symmetric (sideways kinetic energy max {:.2e} of the injected energy)\n",
+                       layer, d("sideways_kinetic_max_rel"));
   }
   if (j.contains("warnings"))
     for (const auto& w : j["warnings"]) s += fmt::format("  warning: {}\n", w.get<std::string>());

@@ -36,6 +36,28 @@ GP_INLINE void bond_force(const Law& law, C d0x, C d0z, C r0, C delta0, C f0x, C
   fz = f_over_r * bz - f0z;
 }
 
+// The same force in 3D: (d0x, d0y, d0z) the ground-state vector, (dx, dy, dz) = u_b − u_a.
+template <class Law, class T, class C>
+GP_INLINE void bond_force_3d(const Law& law, C d0x, C d0y, C d0z, C r0, C delta0, C f0x, C f0y, C f0z, T dx, T dy, T dz,
+                             T& fx, T& fy, T& fz) {
+  const T bx = d0x + dx, by = d0y + dy, bz = d0z + dz;
+  const T sq = 2.0 * (d0x * dx + d0y * dy + d0z * dz) + dx * dx + dy * dy + dz * dz;
+  const T r = sqrt_of(r0 * r0 + sq);
+  const T rr = r + r0;
+  const T inv = 1.0 / (r * rr);
+  const T d = delta0 - sq * (r * inv);
+  const T f_over_r = force_of(law, d) * (rr * inv);
+  fx = f_over_r * bx - f0x;
+  fy = f_over_r * by - f0y;
+  fz = f_over_r * bz - f0z;
+}
+
+template <class Law>
+inline void static_bond_force_3d(const Law& law, double d0x, double d0y, double d0z, double r0, double delta0, double& f0x,
+                                 double& f0y, double& f0z) {
+  bond_force_3d(law, d0x, d0y, d0z, r0, delta0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, f0x, f0y, f0z);
+}
+
 // (f0x, f0z) of a bond at rest: what bond_force() computes for du = 0 without the
 // static term, so that bond_force() at rest returns exactly zero.
 template <class Law>

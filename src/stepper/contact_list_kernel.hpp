@@ -2,7 +2,7 @@
 //
 // This is the reference the lattice kernel is checked against bit for bit, and
 // the fallback for 2D models whose contacts do not fit the lattice pattern
-// (lattice_bonds.hpp). It accumulates straight into the grains' accelerations
+// (lattice_bonds.hpp), and the 3D kernel (with the y components). It accumulates straight into the grains' accelerations
 // in contact order, so it runs on one thread.
 #pragma once
 

@@ -15,11 +15,13 @@ namespace gp {
 namespace {
 
 bool row_at_rest(const ColumnModel& m, const ColumnState& s, int row) {
-  const std::size_t b = std::size_t(row) * m.width, e = b + m.width;
+  const std::size_t b = std::size_t(row) * m.layer_size(), e = b + m.layer_size();
   for (std::size_t i = b; i < e; ++i) {
     if (s.uz[i] != 0.0 || s.vz[i] != 0.0 || s.az[i] != 0.0) return false;
-    if (m.dimension == 2 && (s.ux[i] != 0.0 || s.vx[i] != 0.0 || s.ax[i] != 0.0)) return false;
-    if (!s.bz.empty() && (s.bz[i] != 0.0 || (m.dimension == 2 && s.bx[i] != 0.0))) return false;
+    if (!s.ux.empty() && (s.ux[i] != 0.0 || s.vx[i] != 0.0 || s.ax[i] != 0.0)) return false;
+    if (!s.uy.empty() && (s.uy[i] != 0.0 || s.vy[i] != 0.0 || s.ay[i] != 0.0)) return false;
+    if (!s.bz.empty() && (s.bz[i] != 0.0 || (!s.bx.empty() && s.bx[i] != 0.0) || (!s.by.empty() && s.by[i] != 0.0)))
+      return false;
   }
   return true;
 }
@@ -77,6 +79,7 @@ Stepper::~Stepper() = default;
 
 std::string Stepper::kernel_name() const {
   if (m_.dimension == 1) return "chain";
+  if (m_.dimension == 3) return "contact list (3D)";
   if (use_lattice()) return "lattice rows";
   return "contact list: " + (cfg_.force_contact_list ? std::string("requested") : bonds_.why_not);
 }
@@ -84,8 +87,8 @@ std::string Stepper::kernel_name() const {
 // Threads worth starting for a step over rows [lo, rows).
 int Stepper::team_size(int lo) const {
   if (cfg_.threads <= 1) return 1;
-  if (m_.dimension == 2 && !use_lattice()) return 1;  // the contact-list kernel is serial
-  const long grains = long(m_.rows - lo) * m_.width;
+  if (uses_contact_list()) return 1;  // the contact-list kernel is serial
+  const long grains = long(m_.rows - lo) * m_.layer_size();
   return int(std::clamp<long>(grains / cfg_.min_grains_per_thread, 1, cfg_.threads));
 }
 
@@ -106,7 +109,7 @@ void Stepper::accelerations_part(ColumnState& s, int lo, int t, int T, bool kick
 
 void Stepper::compute_accelerations(ColumnState& s, int from_row) {
   const int lo = std::max(from_row, 1);
-  if (m_.dimension == 2 && !use_lattice()) {
+  if (uses_contact_list()) {
     kernel::contact_list_accelerations(m_, s, lo - 1);
     return;
   }
@@ -118,7 +121,8 @@ void Stepper::prepare(ColumnState& s) {
   const std::size_t N = m_.grain_count();
   if (cfg_.method == Method::Gear3) {
     s.bz.assign(N, 0.0);
-    if (m_.dimension == 2) s.bx.assign(N, 0.0);
+    if (!s.ux.empty()) s.bx.assign(N, 0.0);
+    if (!s.uy.empty()) s.by.assign(N, 0.0);
   }
   if (!cfg_.active_region) s.active_from = 1;
   compute_accelerations(s, 1);
@@ -158,7 +162,7 @@ void Stepper::step(ColumnState& s) {
   else
     verlet_step(s, lo);
   force_evals_ += 1;
-  last_integrated_ = long(m_.rows - lo) * m_.width;
+  last_integrated_ = long(m_.rows - lo) * m_.layer_size();
   s.time = double(s.step + 1) * cfg_.dt;
   s.step += 1;
 }
@@ -170,12 +174,19 @@ void Stepper::verlet_step(ColumnState& s, int lo) {
   const double dt = cfg_.dt, h = 0.5 * cfg_.dt;
   const int T = team_size(lo);
   last_team_ = T;
-  if (m_.dimension == 2 && !use_lattice()) {
-    kernel::lattice_drift(lattice_view(m_, bonds_, s), h, dt, first_grain_of_row(m_, lo), m_.grain_count());
-    kernel::contact_list_accelerations(m_, s, lo - 1);
+  if (uses_contact_list()) {
     const std::size_t b = first_grain_of_row(m_, lo), N = m_.grain_count();
+    kernel::lattice_drift(lattice_view(m_, bonds_, s), h, dt, b, N);
+    if (!s.uy.empty())
+      for (std::size_t i = b; i < N; ++i) {
+        s.vy[i] += h * s.ay[i];
+        s.uy[i] += dt * s.vy[i];
+      }
+    kernel::contact_list_accelerations(m_, s, lo - 1);
     for (std::size_t i = b; i < N; ++i) s.vz[i] += h * s.az[i];
     for (std::size_t i = b; i < N; ++i) s.vx[i] += h * s.ax[i];
+    if (!s.uy.empty())
+      for (std::size_t i = b; i < N; ++i) s.vy[i] += h * s.ay[i];
     return;
   }
   if (T == 1) {
@@ -249,20 +260,23 @@ void Stepper::gear3_step(ColumnState& s, int lo) {
     }
   };
   a_pred_z_.resize(N);
-  if (m_.dimension == 2) a_pred_x_.resize(N);
-  const bool two_d = m_.dimension == 2;
+  const bool two_d = !s.ux.empty(), three_d = !s.uy.empty();
+  if (two_d) a_pred_x_.resize(N);
+  if (three_d) a_pred_y_.resize(N);
   const long g_lo = long(first_grain_of_row(m_, lo)), g_end = long(N);
   auto predict_part = [&](int t, int nt) {
     auto [b, e] = kernel::team_part(g_lo, g_end, t, nt);
     predict(s.uz, s.vz, s.az, s.bz, a_pred_z_, b, e);
     if (two_d) predict(s.ux, s.vx, s.ax, s.bx, a_pred_x_, b, e);
+    if (three_d) predict(s.uy, s.vy, s.ay, s.by, a_pred_y_, b, e);
   };
   auto correct_part = [&](int t, int nt) {
     auto [b, e] = kernel::team_part(g_lo, g_end, t, nt);
     correct(s.uz, s.vz, s.az, s.bz, a_pred_z_, b, e);
     if (two_d) correct(s.ux, s.vx, s.ax, s.bx, a_pred_x_, b, e);
+    if (three_d) correct(s.uy, s.vy, s.ay, s.by, a_pred_y_, b, e);
   };
-  if (two_d && !use_lattice()) {
+  if (uses_contact_list()) {
     last_team_ = 1;
     predict_part(0, 1);
     kernel::contact_list_accelerations(m_, s, lo - 1);

@@ -70,6 +70,8 @@ class Stepper {
   void gear3_step(ColumnState& s, int lo);
   int team_size(int lo) const;
   bool use_lattice() const { return m_.dimension == 2 && bonds_.usable && !cfg_.force_contact_list; }
+  // 3D, and 2D columns off the lattice pattern: the general serial kernel.
+  bool uses_contact_list() const { return m_.dimension >= 2 && !use_lattice(); }
   // Accelerations of rows [max(lo−1, 1) …) on one thread of a team (t of T).
   void accelerations_part(ColumnState& s, int lo, int t, int T, bool kick);
 
@@ -77,7 +79,7 @@ class Stepper {
   StepConfig cfg_;
   kernel::LatticeBonds bonds_;                  // 2D: the contacts by lattice slot
   std::vector<kernel::LatticeScratch> scratch_;  // one per thread
-  std::vector<double> a_pred_z_, a_pred_x_;     // Gear: predicted accelerations
+  std::vector<double> a_pred_z_, a_pred_x_, a_pred_y_;  // Gear: predicted accelerations
   std::vector<double> ghosts_;                  // team: per thread, the drifted grains (1D) or rows (2D) just below and above its part
   long last_integrated_ = 0;
   int last_team_ = 1;
@@ -91,6 +93,6 @@ class Stepper {
 int first_row_in_motion(const ColumnModel& m, const ColumnState& s, int from_row);
 
 // Grains in rows [lo, rows): the index range a step touches.
-inline std::size_t first_grain_of_row(const ColumnModel& m, int row) { return std::size_t(row) * m.width; }
+inline std::size_t first_grain_of_row(const ColumnModel& m, int row) { return std::size_t(row) * m.layer_size(); }
 
 }  // namespace gp

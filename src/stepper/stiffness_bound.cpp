@@ -28,7 +28,7 @@ StiffnessBound bound(const ColumnModel& m, const Overlap& overlap, int from_row)
       if (k > b.k_max) {
         b.k_max = k;
         b.overlap_at_k_max = d;
-        b.row_at_k_max = m.cb[c] / m.width;
+        b.row_at_k_max = m.cb[c] / m.layer_size();
       }
       load[m.ca[c]] += kn;
       load[m.cb[c]] += kn;

@@ -1,6 +1,8 @@
 #include "stepper/yoshida4.hpp"
 
 #include <cmath>
+#include <tuple>
+#include <utility>
 
 #include "stepper/stepper.hpp"
 
@@ -17,15 +19,18 @@ void kick_drift_kick(Stepper& st, ColumnState& s, int lo, double h) {
     vz[i] += half * az[i];
     uz[i] += h * vz[i];
   }
-  if (m.dimension == 2)
-    for (std::size_t i = b; i < N; ++i) {
-      s.vx[i] += half * s.ax[i];
-      s.ux[i] += h * s.vx[i];
-    }
+  // The sideways components the state carries: x from 2D, y from 3D.
+  for (auto [u, v, a] : {std::tuple{&s.ux, &s.vx, &s.ax}, std::tuple{&s.uy, &s.vy, &s.ay}})
+    if (!u->empty())
+      for (std::size_t i = b; i < N; ++i) {
+        (*v)[i] += half * (*a)[i];
+        (*u)[i] += h * (*v)[i];
+      }
   st.compute_accelerations(s, lo);
   for (std::size_t i = b; i < N; ++i) vz[i] += half * az[i];
-  if (m.dimension == 2)
-    for (std::size_t i = b; i < N; ++i) s.vx[i] += half * s.ax[i];
+  for (auto [v, a] : {std::pair{&s.vx, &s.ax}, std::pair{&s.vy, &s.ay}})
+    if (!v->empty())
+      for (std::size_t i = b; i < N; ++i) (*v)[i] += half * (*a)[i];
 }
 
 int yoshida4_step(Stepper& st, ColumnState& s, int lo, double dt) {

@@ -7,6 +7,7 @@ add_executable(core_tests
   test_scene.cpp
   test_outputs.cpp
   test_column_kinds.cpp
+  test_column_3d.cpp
 )
 target_link_libraries(core_tests PRIVATE grainpulse_core gp_catch_main)
 target_compile_definitions(core_tests PRIVATE GP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GP_BINARY="$<TARGET_FILE:grainpulse>")

@@ -25,7 +25,7 @@ TEST_CASE("Every column kind is registered once, in dimension order, and an unkn
     CHECK(k->plane_wave_stiffness);
     CHECK(k->grains_per_layer);
     CHECK(k->build_pristine);
-    CHECK(k->build_with_defects);
+    // A kind without a defect builder must refuse defects by name (checked for 3D in test_column_3d.cpp).
   }
   CHECK_THROWS_WITH(column_kind(last + 1), Contains("no kind of column") && Contains(known_dimensions()));
   // The scene key's docs list every kind by name.

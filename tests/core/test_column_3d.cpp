@@ -1,0 +1,116 @@
+// 3D columns (fcc and hcp) through the whole run: the prepared column is an exact rest
+// state of the integrated equations, a weak pulse travels at the c0(z) of physics.md's 3D
+// plane-wave formula (written out again here), and what the kind cannot do yet is refused
+// by key.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "helpers.hpp"
+#include "model/column.hpp"
+#include "run/checkpoint.hpp"
+#include "run/simulation.hpp"
+
+using namespace gp;
+using Catch::Matchers::Contains;
+
+namespace {
+
+std::vector<std::string> column_3d(const char* stacking, int layers = 400) {
+  return {"column.dimension=3", "column.width=4", "column.breadth=4", "column.grains=" + std::to_string(layers),
+          std::string("column.stacking=\"") + stacking + "\"", "analysis.fit_from=30", "analysis.fit_to=300"};
+}
+
+// physics.md, 3D: per bond a n δ^(n−1) cos θ = g m z / 3 with sin θ = (1/√3)/(1 − δ) (r_c = 1);
+// K = 3 (k cos²θ − (f/r) sin²θ); c0 = sqrt(K/m) layers per unit time. δ by bisection.
+double c0_3d(double n, double a, double g, double m, double z) {
+  auto vertical = [&](double d) {
+    const double s = (1 / std::sqrt(3.0)) / (1 - d);
+    return a * n * std::pow(d, n - 1) * std::sqrt(1 - s * s);
+  };
+  double lo = 0, hi = 0.2;  // the capacity peaks far beyond the overlaps used here
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (vertical(mid) < g * m * z / 3 ? lo : hi) = mid;
+  }
+  const double d = 0.5 * (lo + hi), r = 1 - d, s2 = 1.0 / 3.0 / (r * r), c2 = 1 - s2;
+  const double k = a * n * (n - 1) * std::pow(d, n - 2), f = a * n * std::pow(d, n - 1);
+  return std::sqrt(3 * (k * c2 - f / r * s2) / m);
+}
+
+}  // namespace
+
+TEST_CASE("A 3D column at rest stays exactly at rest: every acceleration of the prepared state is zero, fcc and hcp") {
+  for (const char* st : {"fcc", "hcp"}) {
+    auto o = column_3d(st, 60);
+    o.push_back("impulse.velocity=1e-300");  // effectively no kick: the surface layer stays put to round-off
+    o.push_back("run.active_region=false");
+    Simulation sim(test::scene_with(o));
+    const ColumnState& s = sim.state();
+    const ColumnModel& m = sim.model();
+    REQUIRE(m.dimension == 3);
+    REQUIRE(s.uy.size() == m.grain_count());
+    const std::size_t top = std::size_t(m.rows - 1) * m.layer_size();
+    double worst = 0;
+    for (std::size_t i = 0; i < top; ++i) worst = std::max({worst, std::fabs(s.ax[i]), std::fabs(s.ay[i]), std::fabs(s.az[i])});
+    INFO(st);
+    CHECK(worst == 0.0);
+    CHECK(sim.stats().ground_state_residual < 1e-12);
+  }
+}
+
+TEST_CASE("3D weak pulse, n = 5/2, fcc and hcp: c/c0 within 0.5 percent at depths 100 and 300 and the slope within 0.01 of 1/6") {
+  for (const char* st : {"fcc", "hcp"}) {
+    Simulation sim(test::scene_with(column_3d(st)));
+    while (!sim.finished()) sim.advance(100000);
+    REQUIRE(sim.status() == RunStatus::Completed);
+    INFO(st);
+    for (double z : {100.0, 300.0}) {
+      const SpeedPoint p = sim.speed_at(z);
+      const double ref = c0_3d(2.5, 1e4, 0.01, 1.0, z);
+      INFO("z = " << z << ": c = " << p.c << ", c0 = " << ref);
+      CHECK(std::fabs(p.c / ref - 1) < 5e-3);
+    }
+    const PowerLawFit f = sim.fit();
+    INFO("slope " << f.slope << " ± " << f.slope_err);
+    CHECK(std::fabs(f.slope - 1.0 / 6.0) < 0.01);
+    // The pristine symmetric column keeps its symmetry exactly.
+    CHECK(sim.stats().sideways_ke_max == 0.0);
+  }
+}
+
+TEST_CASE("A 3D run resumed from its checkpoint ends bit-identical to the uninterrupted run") {
+  auto o = column_3d("fcc", 120);
+  o.push_back("analysis.fit_from=10");
+  o.push_back("analysis.fit_to=90");
+  o.push_back("impulse.sideways_noise=1e-9");  // y and x motion both in the state
+  Simulation a(test::scene_with(o));
+  a.advance(800);
+  const Checkpoint c = a.checkpoint();
+  while (!a.finished()) a.advance(100000);
+  Simulation b(test::scene_with(o));
+  b.restore(c);
+  while (!b.finished()) b.advance(100000);
+  CHECK(b.state().uy.size() == b.model().grain_count());
+  CHECK(state_hash(b.state()) == state_hash(a.state()));
+}
+
+TEST_CASE("What a 3D column cannot do yet is refused by key: odd breadth, dopri5, defects, pictures") {
+  auto refused = [](std::vector<std::string> extra) {
+    auto o = column_3d("fcc");
+    o.insert(o.end(), extra.begin(), extra.end());
+    try {
+      test::scene_with(o);
+    } catch (const SceneError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  CHECK_THAT(refused({"column.breadth=5"}), Contains("column.breadth") && Contains("even"));
+  CHECK_THAT(refused({"column.width=2"}), Contains("column.width") && Contains("≥ 3"));
+  CHECK_THAT(refused({"integrator.method=\"dopri5\""}), Contains("integrator.method"));
+  CHECK_THAT(refused({"defects.void_fraction=0.05"}), Contains("defects.void_fraction") && Contains("pristine only"));
+  CHECK_THAT(refused({"defects.mass_fraction=0.1", "defects.mass_ratio=2"}), Contains("defects.mass_fraction"));
+  CHECK_THAT(refused({"render.movie=\"a.mp4\""}), Contains("render.movie") && Contains("not drawn yet"));
+  CHECK_THAT(refused({"column.stacking=\"bcc\""}), Contains("column.stacking") && Contains("fcc|hcp"));
+}
