@@ -6,10 +6,12 @@
 #   draw_list, colour_map, scales, camera, layout ...  pure C++, no GL (unit tested)
 #   gl_context + osmesa_context / egl_context          the only platform-specific code
 #   gl_backend                                          legacy GL 2 rasteriser of a DrawList
-#   png_writer, mp4_encoder                             outputs (stb_image_write, libav*)
+#   png_writer, mp4_encoder                             outputs (libpng, libav*)
 #   frame_renderer, frame_sinks                         what the run driver uses
 
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET GLOBAL libavformat libavcodec libavutil)
+find_package(PNG REQUIRED)  # libpng-dev: frames (~2.5× faster than stb_image_write at the same size)
+set_target_properties(PNG::PNG PROPERTIES IMPORTED_GLOBAL TRUE)  # static library: its users link it too
 
 # Off-screen GL: OSMesa (Mesa < 25.1) and/or EGL surfaceless (any Mesa).
 # "auto" builds OSMesa when found, else EGL. Both libraries export the gl*
@@ -69,7 +71,7 @@ target_include_directories(grainpulse_render PUBLIC
 target_compile_definitions(grainpulse_render PRIVATE GL_GLEXT_PROTOTYPES ${gl_defs})
 find_package(Threads REQUIRED)
 target_link_libraries(grainpulse_render PUBLIC Threads::Threads)
-target_link_libraries(grainpulse_render PRIVATE ${gl_libs} PkgConfig::LIBAV stb)
+target_link_libraries(grainpulse_render PRIVATE ${gl_libs} PkgConfig::LIBAV PNG::PNG stb)
 
 # Google Benchmark target (bench/CMakeLists.txt belongs to the bench module).
 if(GRAINPULSE_BENCH)
@@ -80,6 +82,9 @@ if(GRAINPULSE_BENCH)
   else()
     message(STATUS "render: Google Benchmark not found, render_bench not built")
   endif()
+  # PNG encoder settings on real frames (stb vs libpng), to choose the frames' deflate.
+  add_executable(png_deflate ${PROJECT_SOURCE_DIR}/bench/png_deflate.cpp)
+  target_link_libraries(png_deflate PRIVATE PNG::PNG stb)
 endif()
 
 # Example frames of synthetic columns, to inspect the pictures by eye.

@@ -1,11 +1,15 @@
-// A thread that takes items from a small bounded queue and handles them in
-// order. The frame pipeline uses two in a row: the simulation hands snapshots
-// to the drawing thread, which hands images to the encoding thread, so on a
-// 2-core machine stepping, drawing and encoding overlap instead of waiting
-// for each other, and memory stays flat (at most `capacity` items in flight
-// per stage).
+// Threads that take items from a small bounded queue. The frame pipeline uses
+// two stages in a row: the simulation hands snapshots to the drawing thread,
+// which hands images to the encoding thread(s), so on a 2-core machine
+// stepping, drawing and encoding overlap instead of waiting for each other,
+// and memory stays flat (at most `capacity` items waiting per stage).
 //
-// Errors: an exception thrown on the worker stops it (queued items are
+// One thread handles the items in submission order (a movie's frames). With
+// `threads` > 1 the threads share the queue and each item is handled once,
+// concurrently and in no particular order (PNG frames, each its own file);
+// `start` and `stop` then run on every thread.
+//
+// Errors: an exception thrown on a worker stops them all (queued items are
 // dropped), still runs `stop`, and is rethrown to the producer by the next
 // submit() or by finish(). An exception from `start` is rethrown by the
 // constructor, so a stage that cannot start fails before any work is queued.
@@ -20,6 +24,7 @@
 #include <mutex>
 #include <thread>
 #include <utility>
+#include <vector>
 
 namespace gp::render {
 
@@ -32,14 +37,14 @@ class BoundedWorker {
     std::function<void()> stop;      // last, on the worker, also after an error (may be empty)
   };
 
-  BoundedWorker(Stage stage, std::size_t capacity) : capacity_(std::max<std::size_t>(1, capacity)) {
-    worker_ = std::thread([this, s = std::move(stage)]() mutable { run(std::move(s)); });
+  BoundedWorker(Stage stage, std::size_t capacity, int threads = 1)
+      : capacity_(std::max<std::size_t>(1, capacity)), threads_(static_cast<std::size_t>(std::max(1, threads))) {
+    for (std::size_t k = 0; k < threads_; ++k) workers_.emplace_back([this, stage] { run(stage); });
     std::unique_lock lock(mu_);
-    cv_.wait(lock, [&] { return started_; });
+    cv_.wait(lock, [&] { return started_ == threads_; });
     if (error_) {
       lock.unlock();
-      worker_.join();
-      joined_ = true;
+      join_all();
       std::rethrow_exception(error_);
     }
   }
@@ -73,14 +78,19 @@ class BoundedWorker {
         closing_ = true;
       }
       cv_.notify_all();
-      if (worker_.joinable()) worker_.join();
-      joined_ = true;
+      join_all();
     }
     std::lock_guard lock(mu_);
     if (error_) std::rethrow_exception(error_);
   }
 
  private:
+  void join_all() {
+    for (std::thread& t : workers_)
+      if (t.joinable()) t.join();
+    joined_ = true;
+  }
+
   void fail(std::exception_ptr e) {
     std::lock_guard lock(mu_);
     if (!error_) error_ = e;
@@ -88,19 +98,19 @@ class BoundedWorker {
     closing_ = true;
   }
 
-  void run(Stage s) {
+  void run(const Stage& s) {
     try {
       if (s.start) s.start();
     } catch (...) {
       fail(std::current_exception());
       std::lock_guard lock(mu_);
-      started_ = true;
+      ++started_;
       cv_.notify_all();
       return;
     }
     {
       std::lock_guard lock(mu_);
-      started_ = true;
+      ++started_;
     }
     cv_.notify_all();
     for (;;) {
@@ -132,10 +142,11 @@ class BoundedWorker {
   std::mutex mu_;
   std::condition_variable cv_;
   std::deque<T> queue_;
-  std::size_t capacity_;
-  bool started_ = false, closing_ = false, joined_ = false;
+  std::size_t capacity_, threads_;
+  std::size_t started_ = 0;  // workers past `start`
+  bool closing_ = false, joined_ = false;
   std::exception_ptr error_;
-  std::thread worker_;
+  std::vector<std::thread> workers_;
 };
 
 }  // namespace gp::render

@@ -1,7 +1,9 @@
 #include "frame_sinks.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <stdexcept>
+#include <thread>
 
 #include "png_writer.hpp"
 #include "run/wall_clock.hpp"
@@ -22,28 +24,75 @@ std::filesystem::path resolve(const std::filesystem::path& base, const std::stri
   return path.is_absolute() || base.empty() ? path : base / path;
 }
 
+// One encoding thread per core, at most 4 (measured: bench/movie-overhead.sh).
+int png_threads(int asked) {
+  if (asked > 0) return asked;
+  return static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 4u));
+}
+
 }  // namespace
 
-PngFrameSink::PngFrameSink(std::filesystem::path folder, std::shared_ptr<FrameRenderer> renderer)
+std::vector<std::uint8_t> SpareImages::copy_of(const std::vector<std::uint8_t>& pixels) {
+  std::vector<std::uint8_t> copy;
+  {
+    std::lock_guard lock(mu_);
+    if (!spare_.empty()) {
+      copy = std::move(spare_.back());
+      spare_.pop_back();
+    }
+  }
+  copy.assign(pixels.begin(), pixels.end());
+  return copy;
+}
+
+void SpareImages::give_back(std::vector<std::uint8_t> buffer) {
+  std::lock_guard lock(mu_);
+  spare_.push_back(std::move(buffer));
+}
+
+PngFrameSink::PngFrameSink(std::filesystem::path folder, std::shared_ptr<FrameRenderer> renderer, int threads)
     : folder_(std::move(folder)), renderer_(std::move(renderer)) {
   std::filesystem::create_directories(folder_);
   report_.kind = "png";
   report_.path = folder_.string();
+  BoundedWorker<Job>::Stage stage;
+  stage.handle = [this](Job& job) {
+    const auto t0 = WallClock::now();
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%06ld.png", job.number);
+    write_png(folder_ / name, job.image);
+    spare_.give_back(std::move(job.image.pixels));
+    std::lock_guard lock(mu_);
+    report_.encode_s += seconds_since(t0);  // summed over the threads
+    ++report_.frames;
+  };
+  // Two frames waiting per thread keep the pool busy; more only costs memory (3.7 MB a 720p frame).
+  encoding_ = std::make_unique<BoundedWorker<Job>>(std::move(stage), 2 * static_cast<std::size_t>(threads), threads);
+}
+
+PngFrameSink::~PngFrameSink() {
+  try {
+    finish();
+  } catch (...) {
+    // Destructors must not throw; the run driver calls finish() and reports errors.
+  }
 }
 
 void PngFrameSink::on_frame(const ColumnSnapshot& snap) {
   if (finished_) throw std::logic_error("PngFrameSink::on_frame after finish");
-  const RgbaImage& img = render_timed(*renderer_, snap, report_);
-  const auto t0 = WallClock::now();
-  char name[32];
-  std::snprintf(name, sizeof name, "frame_%06ld.png", report_.frames);
-  write_png(folder_ / name, img);
-  report_.encode_s += seconds_since(t0);
-  ++report_.frames;
+  const RgbaImage& img = render_timed(*renderer_, snap, report_);  // render_s: this thread's alone
+  encoding_->submit({submitted_++, {img.width, img.height, spare_.copy_of(img.pixels)}});
 }
 
-void PngFrameSink::finish() { finished_ = true; }  // every PNG is complete when written
-FrameSinkReport PngFrameSink::report() const { return report_; }
+void PngFrameSink::finish() {
+  finished_ = true;
+  encoding_->finish();  // every queued frame written (or the first error), threads joined
+}
+
+FrameSinkReport PngFrameSink::report() const {
+  std::lock_guard lock(mu_);
+  return report_;
+}
 
 Mp4FrameSink::Mp4FrameSink(std::filesystem::path file, std::shared_ptr<FrameRenderer> renderer, const Mp4Options& opt)
     : renderer_(std::move(renderer)), encoder_(file, renderer_->view().width, renderer_->view().height, opt) {
@@ -53,10 +102,10 @@ Mp4FrameSink::Mp4FrameSink(std::filesystem::path file, std::shared_ptr<FrameRend
   stage.handle = [this](Image& img) {
     const auto t0 = WallClock::now();
     encoder_.add_frame(img.data());
+    spare_.give_back(std::move(img));
     std::lock_guard lock(mu_);
     report_.encode_s += seconds_since(t0);
     report_.frames = encoder_.frames();
-    spare_.push_back(std::move(img));
   };
   // Two frames waiting is enough to keep the encoder busy; more only costs memory.
   encoding_ = std::make_unique<BoundedWorker<Image>>(std::move(stage), 2);
@@ -72,16 +121,7 @@ Mp4FrameSink::~Mp4FrameSink() {
 
 void Mp4FrameSink::on_frame(const ColumnSnapshot& snap) {
   const RgbaImage& img = render_timed(*renderer_, snap, report_);
-  Image copy;
-  {
-    std::lock_guard lock(mu_);
-    if (!spare_.empty()) {
-      copy = std::move(spare_.back());
-      spare_.pop_back();
-    }
-  }
-  copy.assign(img.pixels.begin(), img.pixels.end());
-  encoding_->submit(std::move(copy));
+  encoding_->submit(spare_.copy_of(img.pixels));
 }
 
 void Mp4FrameSink::finish() {
@@ -119,7 +159,8 @@ std::vector<std::unique_ptr<gp::FrameSink>> make_frame_sinks(const gp::RenderDef
   if (def.movie.empty() && def.frames.empty()) return sinks;
   auto renderer = std::make_shared<FrameRenderer>(view_options(def, opt.view));
   if (!def.frames.empty())
-    sinks.push_back(std::make_unique<PngFrameSink>(resolve(opt.base_dir, def.frames), renderer));
+    sinks.push_back(std::make_unique<PngFrameSink>(resolve(opt.base_dir, def.frames), renderer,
+                                                   png_threads(opt.png_threads)));
   if (!def.movie.empty()) {
     Mp4Options mp4 = opt.mp4;
     mp4.fps = def.fps;

@@ -22,19 +22,46 @@
 
 namespace gp::render {
 
-// Writes <folder>/frame_000000.png, frame_000001.png, … (each atomically).
+// Images handed from the drawing thread to an encoding thread and back, so a
+// run allocates a few buffers, not one per frame. Thread-safe.
+class SpareImages {
+ public:
+  // A buffer holding a copy of `pixels` (a recycled one when there is one).
+  std::vector<std::uint8_t> copy_of(const std::vector<std::uint8_t>& pixels);
+  void give_back(std::vector<std::uint8_t> buffer);
+
+ private:
+  std::mutex mu_;
+  std::vector<std::vector<std::uint8_t>> spare_;
+};
+
+// Writes <folder>/frame_000000.png, frame_000001.png, … (each atomically) on a
+// pool of encoding threads: on_frame draws the frame, copies the image into a
+// recycled buffer and queues it under its number, so drawing and deflating
+// (≈3× the drawing's cost) overlap and several frames deflate at once.
+// finish() waits for every queued frame; an encoding error (disk full, …)
+// surfaces from the next on_frame() or from finish().
 class PngFrameSink final : public gp::FrameSink {
  public:
-  PngFrameSink(std::filesystem::path folder, std::shared_ptr<FrameRenderer> renderer);
+  PngFrameSink(std::filesystem::path folder, std::shared_ptr<FrameRenderer> renderer, int threads);
+  ~PngFrameSink() override;
   void on_frame(const ColumnSnapshot& snap) override;
-  void finish() override;
+  void finish() override;  // idempotent
   FrameSinkReport report() const override;
 
  private:
+  struct Job {
+    long number = 0;
+    RgbaImage image;
+  };
   std::filesystem::path folder_;
   std::shared_ptr<FrameRenderer> renderer_;
-  FrameSinkReport report_;
+  long submitted_ = 0;        // drawing thread only
   bool finished_ = false;
+  mutable std::mutex mu_;     // guards the encoding threads' share of report_
+  FrameSinkReport report_;
+  SpareImages spare_;
+  std::unique_ptr<BoundedWorker<Job>> encoding_;  // last: stopped before the rest goes
 };
 
 // Encodes every frame into one H.264 MP4, on its own thread: on_frame draws
@@ -52,9 +79,9 @@ class Mp4FrameSink final : public gp::FrameSink {
   using Image = std::vector<std::uint8_t>;
   std::shared_ptr<FrameRenderer> renderer_;
   Mp4Encoder encoder_;
+  mutable std::mutex mu_;     // guards the encoding thread's share of report_
   FrameSinkReport report_;
-  mutable std::mutex mu_;     // guards spare_ and the encoding thread's share of report_
-  std::vector<Image> spare_;  // encoded buffers, reused for the next frames
+  SpareImages spare_;
   std::unique_ptr<BoundedWorker<Image>> encoding_;  // last: stopped before the encoder goes
 };
 
@@ -62,6 +89,7 @@ struct SinkOptions {
   std::filesystem::path base_dir;  // relative render.movie / render.frames resolve against it
   ViewOptions view;                // starting view; size, colouring and window_rows come from RenderDef
   Mp4Options mp4;                  // encoder settings; fps comes from RenderDef
+  int png_threads = 0;             // PNG encoding threads; 0 = one per core, at most 4
 };
 
 // The view a RenderDef asks for (size, colouring, window rows) on top of `base`.

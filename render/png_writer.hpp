@@ -1,6 +1,7 @@
-// PNG output via stb_image_write, atomically: the file is written as
-// "<name>.tmp" and renamed into place, so an interrupted run never leaves a
-// half-written PNG under the real name.
+// PNG output via libpng (fast deflate settings, see png_writer.cpp), atomically:
+// the file is written as "<name>.tmp" and renamed into place, so an interrupted
+// run never leaves a half-written PNG under the real name. Thread-safe: the
+// PNG frame sink writes on several threads at once.
 #pragma once
 
 #include <filesystem>

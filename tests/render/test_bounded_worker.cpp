@@ -1,8 +1,11 @@
-// The worker thread behind the frame pipeline and the MP4 sink.
+// The worker threads behind the frame pipeline, the MP4 sink and the PNG sink's pool.
 #include <catch2/catch.hpp>
 
 #include <atomic>
+#include <chrono>
+#include <mutex>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 #include "bounded_worker.hpp"
@@ -77,4 +80,51 @@ TEST_CASE("a worker whose start fails throws from its constructor, before any it
                                        2),
                     "no GL context");
   CHECK(handled == 0);
+}
+
+TEST_CASE("a pool of bounded workers handles every item exactly once, several at a time", "[worker]") {
+  // Each item waits (briefly) for a second one to be in hand at the same time,
+  // which one thread could never see.
+  std::mutex mu;
+  std::vector<int> count(400, 0);
+  std::atomic<int> in_hand{0}, most_in_hand{0};
+  BoundedWorker<int> pool({nullptr,
+                           [&](int& x) {
+                             const int now = in_hand.fetch_add(1) + 1;
+                             most_in_hand = std::max(most_in_hand.load(), now);
+                             for (int spin = 0; spin < 2000 && most_in_hand.load() < 2; ++spin)
+                               std::this_thread::sleep_for(std::chrono::microseconds(50));
+                             in_hand.fetch_sub(1);
+                             std::lock_guard lock(mu);
+                             ++count[static_cast<std::size_t>(x)];
+                           },
+                           nullptr},
+                          4, 3);
+  for (int i = 0; i < 400; ++i) pool.submit(i);
+  pool.finish();
+  for (int i = 0; i < 400; ++i) CHECK(count[static_cast<std::size_t>(i)] == 1);
+  CHECK(most_in_hand >= 2);
+}
+
+TEST_CASE("an error on one thread of a pool reaches the producer and stops the others", "[worker]") {
+  std::atomic<int> handled{0}, stops{0};
+  BoundedWorker<int> pool({nullptr,
+                           [&](int& x) {
+                             if (x == 7) throw std::runtime_error("disk full at frame 7");
+                             handled.fetch_add(1);
+                           },
+                           [&] { stops.fetch_add(1); }},
+                          2, 3);
+  bool thrown = false;
+  try {
+    for (int i = 0; i < 10000; ++i) pool.submit(i);
+    pool.finish();
+  } catch (const std::runtime_error& e) {
+    thrown = true;
+    CHECK(std::string(e.what()) == "disk full at frame 7");
+  }
+  CHECK(thrown);
+  CHECK_THROWS_WITH(pool.finish(), "disk full at frame 7");
+  CHECK(stops == 3);          // every thread ran stop
+  CHECK(handled < 10000 - 1);  // the rest was dropped, not handled
 }

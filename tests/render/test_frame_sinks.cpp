@@ -1,7 +1,10 @@
 // The FrameSink implementations as the run driver uses them.
 #include <catch2/catch.hpp>
 
+#include <cstdio>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "frame_sinks.hpp"
 #include "png_writer.hpp"
@@ -66,4 +69,91 @@ TEST_CASE("make_frame_sinks rejects an odd movie size before any frame", "[sinks
   SinkOptions opt;
   opt.base_dir = dir;
   CHECK_THROWS_AS(make_frame_sinks(def, opt), Mp4Error);
+}
+
+namespace {
+std::vector<gp::ColumnSnapshot> moving_pulse(int frames) {
+  std::vector<gp::ColumnSnapshot> out;
+  SyntheticColumn spec;
+  spec.rows = 300;
+  for (int k = 0; k < frames; ++k) {
+    spec.pulse_depth = 20 + 9 * k;
+    spec.time = 10.0 * k;
+    out.push_back(synthetic_snapshot(spec));
+  }
+  return out;
+}
+
+std::string frame_name(int k) {
+  char name[32];
+  std::snprintf(name, sizeof name, "frame_%06d.png", k);
+  return name;
+}
+}  // namespace
+
+TEST_CASE("PNG frames encoded on a pool decode equal to the same frames written one by one, numbered alike",
+          "[sinks]") {
+  const auto dir = test::scratch_dir("sinks_pool");
+  gp::RenderDef def;
+  def.frames = "pool";
+  def.width = 320;
+  def.height = 180;
+  def.window_rows = 40;
+  SinkOptions opt;
+  opt.base_dir = dir;
+  opt.png_threads = 3;
+  const std::vector<gp::ColumnSnapshot> snaps = moving_pulse(24);
+  {
+    auto sinks = make_frame_sinks(def, opt);
+    REQUIRE(sinks.size() == 1);
+    for (const auto& s : snaps) sinks[0]->on_frame(s);
+    sinks[0]->finish();
+    CHECK(sinks[0]->report().frames == 24);
+  }
+  // The sequential reference: the same renderer settings, each image written as soon as it is drawn.
+  FrameRenderer one_by_one(view_options(def));
+  fs::create_directories(dir / "sequential");
+  for (std::size_t k = 0; k < snaps.size(); ++k)
+    write_png(dir / "sequential" / frame_name(static_cast<int>(k)), one_by_one.render(snaps[k]));
+
+  long files = 0;
+  for (const auto& e : fs::directory_iterator(dir / "pool")) {
+    ++files;
+    CHECK(e.path().extension() == ".png");  // no .tmp left behind
+  }
+  CHECK(files == 24);
+  for (int k = 0; k < 24; ++k) {
+    INFO("frame " << k);
+    const RgbaImage pooled = read_png(dir / "pool" / frame_name(k));
+    const RgbaImage sequential = read_png(dir / "sequential" / frame_name(k));
+    CHECK(pooled.width == sequential.width);
+    CHECK(pooled.pixels == sequential.pixels);
+  }
+  // Consecutive frames differ (the pulse moves), so equal files can't come from a mix-up of numbers.
+  CHECK(read_png(dir / "pool" / frame_name(3)).pixels != read_png(dir / "pool" / frame_name(4)).pixels);
+}
+
+TEST_CASE("a PNG that cannot be written on the pool surfaces as an error of the run, not lost in a thread",
+          "[sinks]") {
+  const auto dir = test::scratch_dir("sinks_pool_error");
+  gp::RenderDef def;
+  def.frames = "gone";
+  def.width = 160;
+  def.height = 90;
+  SinkOptions opt;
+  opt.base_dir = dir;
+  opt.png_threads = 2;
+  auto sinks = make_frame_sinks(def, opt);
+  REQUIRE(sinks.size() == 1);
+  fs::remove_all(dir / "gone");  // every write from now on fails
+  bool thrown = false;
+  try {
+    for (const auto& s : moving_pulse(12)) sinks[0]->on_frame(s);
+    sinks[0]->finish();
+  } catch (const PngError& e) {
+    thrown = true;
+    CHECK_THAT(e.what(), Catch::Contains("could not write PNG") && Catch::Contains("gone"));
+  }
+  CHECK(thrown);
+  CHECK_THROWS_AS(sinks[0]->finish(), PngError);  // and finish() keeps saying so
 }
