@@ -62,8 +62,11 @@ void draw_colour_bar(const ViewOptions& opt, const FrameScales& sc, const Layout
     out.overlay.texts.push_back({{R.x1 + 6 * u, y - 0.5f * text_height(u)}, t.label, kText, u, Align::Left});
     label_right = std::max(label_right, R.x1 + 6 * u + text_width(t.label, u));
   }
-  // Title rotated along the bar, right of the labels (matplotlib's colorbar look).
-  std::string title = fit_text({m.title, m.brief}, R.height(), u);
+  // Title rotated along the bar, right of the labels (matplotlib's colorbar look). The range's
+  // name outlasts the title when the bar is short: without it, colours can't be compared.
+  const std::string range = opt.colour_range.empty() ? "" : "range: " + opt.colour_range;
+  auto with_range = [&](const char* t) { return range.empty() ? std::string(t) : std::string(t) + "; " + range; };
+  std::string title = fit_text({with_range(m.title), with_range(m.brief), range.empty() ? m.brief : range}, R.height(), u);
   if (!title.empty())
     out.overlay.texts.push_back({{label_right + 2 * u, 0.5f * (R.y0 + R.y1)}, std::move(title), kTextDim, u,
                                  Align::Centre, true});

@@ -138,6 +138,8 @@ struct ViewOptions {
   double force_max = std::numeric_limits<double>::quiet_NaN();    // total force at full width/colour; auto: max in window
   double dynamic_max = std::numeric_limits<double>::quiet_NaN();  // |dynamic force| at full scale; auto: max in window
 
+  std::string colour_range;  // named on the colour bar ("whole run", "each frame", "fixed"); "" = not named
+
   bool show_overview = true;
   bool show_colour_bar = true;
   bool show_text = true;

@@ -1,6 +1,7 @@
 #include "frame_sinks.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 #include <thread>
@@ -146,18 +147,69 @@ FrameSinkReport Mp4FrameSink::report() const {
   return report_;
 }
 
-ViewOptions view_options(const gp::RenderDef& def, ViewOptions base) {
+void RunScales::include(const SceneScales& frame) {
+  max.ke_max = std::max(max.ke_max, frame.ke_max);
+  max.row_ke_max = std::max(max.row_ke_max, frame.row_ke_max);
+  max.force_max = std::max(max.force_max, frame.force_max);
+  max.dynamic_max = std::max(max.dynamic_max, frame.dynamic_max);
+}
+
+RunScales run_scales_from_impact(const gp::Scene& scene) {
+  const int top_row = scene.column.dimension == 2 ? scene.column.width : 1;
+  // A mass defect may sit in the top row: bound with the heavier mass.
+  const double ratio = scene.defects.mass_fraction > 0 ? std::max(1.0, scene.defects.mass_ratio) : 1.0;
+  const double v = scene.impulse.velocity;
+  RunScales run;
+  run.max.ke_max = run.max.row_ke_max = top_row * 0.5 * scene.physics.mass * ratio * v * v;
+  run.extra_decades = 2;
+  return run;
+}
+
+namespace {
+
+// The scales of a colour range, and its name for the colour bar.
+void apply_colour_range(const gp::ColourRange& range, gp::Colouring colouring, const RunScales& run,
+                        ViewOptions& v) {
+  auto log_top = [&](double max, double decades) { return Range{std::log10(max) - decades, std::log10(max)}; };
+  // The overview's per-row energies follow the run whenever its bound is known, so they compare too.
+  if (range.kind != gp::ColourRangeKind::Frame && run.max.row_ke_max > 0)
+    v.profile_log10 = log_top(run.max.row_ke_max, v.profile_decades + run.extra_decades);
+  v.colour_range = "each frame";
+  switch (range.kind) {
+    case gp::ColourRangeKind::Frame: return;
+    case gp::ColourRangeKind::Fixed:
+      v.colour_range = "fixed";
+      if (colouring == gp::Colouring::Kinetic) v.ke_log10 = {std::log10(range.lo), std::log10(range.hi)};
+      if (colouring == gp::Colouring::ForceTotal) v.force_max = range.hi;  // [0, hi], checked by the scene
+      if (colouring == gp::Colouring::ForceDynamic) v.dynamic_max = range.hi;  // [-hi, hi]
+      return;
+    case gp::ColourRangeKind::Run: break;
+  }
+  const double known = colouring == gp::Colouring::Kinetic      ? run.max.ke_max
+                       : colouring == gp::Colouring::ForceTotal ? run.max.force_max
+                                                                : run.max.dynamic_max;
+  if (!(known > 0)) return;  // nothing known in advance: each frame's, and the bar says so
+  v.colour_range = "whole run";
+  if (colouring == gp::Colouring::Kinetic) v.ke_log10 = log_top(known, v.ke_decades + run.extra_decades);
+  if (colouring == gp::Colouring::ForceTotal) v.force_max = known;
+  if (colouring == gp::Colouring::ForceDynamic) v.dynamic_max = known;
+}
+
+}  // namespace
+
+ViewOptions view_options(const gp::RenderDef& def, ViewOptions base, const RunScales& run) {
   base.width = def.width;
   base.height = def.height;
   base.colouring = def.colour;
   base.window_rows = def.window_rows;
+  apply_colour_range(def.colour_range, def.colour, run, base);
   return base;
 }
 
 std::vector<std::unique_ptr<gp::FrameSink>> make_frame_sinks(const gp::RenderDef& def, const SinkOptions& opt) {
   std::vector<std::unique_ptr<gp::FrameSink>> sinks;
   if (def.movie.empty() && def.frames.empty()) return sinks;
-  auto renderer = std::make_shared<FrameRenderer>(view_options(def, opt.view));
+  auto renderer = std::make_shared<FrameRenderer>(view_options(def, opt.view, opt.run));
   if (!def.frames.empty())
     sinks.push_back(std::make_unique<PngFrameSink>(resolve(opt.base_dir, def.frames), renderer,
                                                    png_threads(opt.png_threads)));

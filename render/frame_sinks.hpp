@@ -85,15 +85,39 @@ class Mp4FrameSink final : public gp::FrameSink {
   std::unique_ptr<BoundedWorker<Image>> encoding_;  // last: stopped before the encoder goes
 };
 
+// render.colour_range = "run": the largest values of the run, known before its
+// first frame. A value ≤ 0 is not known; its scale then follows each frame (and
+// the colour bar says so).
+struct RunScales {
+  SceneScales max;
+  // Log scales reach this many decades below the usual span: a bound known in
+  // advance sits above what any grain reaches (see run_scales_from_impact).
+  double extra_decades = 0;
+  void include(const SceneScales& frame);  // a first pass over stored snapshots: the largest of each
+};
+
+// The bound a run knows from its scene: no grain, and no row, can ever hold
+// more kinetic energy than the impact injected (Σ ½ m v² over the top row),
+// since the ground state is the minimum of the potential and the motion
+// conserves energy. Once the pulse has spread over a row's W grains and its
+// few rows of width, the brightest grain sits about two decades below that,
+// so the scale reaches 2 decades further down than a frame's (8 in all by
+// default) and the pulse keeps the map's detail. Forces have no such bound:
+// under "run" they follow each frame. (impulse.sideways_noise adds energy the
+// bound leaves out; colours above it clamp to the top.)
+RunScales run_scales_from_impact(const gp::Scene& scene);
+
 struct SinkOptions {
   std::filesystem::path base_dir;  // relative render.movie / render.frames resolve against it
   ViewOptions view;                // starting view; size, colouring and window_rows come from RenderDef
   Mp4Options mp4;                  // encoder settings; fps comes from RenderDef
   int png_threads = 0;             // PNG encoding threads; 0 = one per core, at most 4
+  RunScales run;                   // render.colour_range = "run": the run's known maxima
 };
 
-// The view a RenderDef asks for (size, colouring, window rows) on top of `base`.
-ViewOptions view_options(const gp::RenderDef& def, ViewOptions base = {});
+// The view a RenderDef asks for (size, colouring, window rows, colour range) on
+// top of `base`; "run" takes its ranges from `run`.
+ViewOptions view_options(const gp::RenderDef& def, ViewOptions base = {}, const RunScales& run = {});
 
 // One sink per requested output (none when render.movie and render.frames are
 // both empty); they share one FrameRenderer, so each frame is drawn once.

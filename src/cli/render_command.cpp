@@ -58,15 +58,12 @@ int render_command(const RenderOptions& opt) {
   const ColumnModel& m = sim.model();
   if (m.grain_count() != run.grains() || m.dimension != run.dimension())
     throw RunFileError(fmt::format("{}: stored snapshots do not match the column its scene builds", opt.run_file));
-  auto sinks = render::make_frame_sinks(scene.render, {.base_dir = std::filesystem::current_path(), .view = {}, .mp4 = {}});
   std::vector<double> ft, fd;
   run.read_front(ft, fd);
   ColumnState st = make_rest_state(m);
   std::vector<double> pos, vel;
   const std::size_t N = m.grain_count();
-  std::vector<double> prev_t, prev_d;
-  for (std::size_t k = 0; k < run.snapshot_count(); ++k) {
-    if (stop_requested()) break;
+  auto stored_snapshot = [&](std::size_t k) {
     run.read_snapshot(k, st.time, st.step, pos, vel);
     for (std::size_t i = 0; i < N; ++i) {
       if (m.dimension == 2) {
@@ -86,6 +83,20 @@ int render_command(const RenderOptions& opt) {
     // Local speed from the stored track over the last ~2 % of the run time.
     const double dt_win = std::max(0.02 * (ft.empty() ? 1.0 : ft.back()), 1e-9);
     if (st.time > dt_win) snap.c = (snap.front_depth - interpolate(ft, fd, st.time - dt_win)) / dt_win;
+    return snap;
+  };
+  // render.colour_range = "run": a first pass over the stored snapshots finds the run's largest values.
+  render::RunScales run_max;
+  if (scene.render.colour_range.kind == ColourRangeKind::Run) {
+    const render::ViewOptions view = render::view_options(scene.render);
+    for (std::size_t k = 0; k < run.snapshot_count() && !stop_requested(); ++k)
+      run_max.include(render::measure_scales(stored_snapshot(k), view));
+  }
+  auto sinks = render::make_frame_sinks(
+      scene.render, {.base_dir = std::filesystem::current_path(), .view = {}, .mp4 = {}, .png_threads = 0, .run = run_max});
+  for (std::size_t k = 0; k < run.snapshot_count(); ++k) {
+    if (stop_requested()) break;
+    const ColumnSnapshot snap = stored_snapshot(k);
     for (auto& s : sinks) s->on_frame(snap);
   }
   for (auto& s : sinks) {

@@ -167,9 +167,10 @@ std::unique_ptr<render::FramePipeline> frame_pipeline(const RunStart& r) {
   if (r.scene.render.movie.empty() && r.scene.render.frames.empty()) return nullptr;
   const RenderDef render = scene_for_frame_sinks(r.scene, r.resumed_from()).render;
   return std::make_unique<render::FramePipeline>(
-      [render, out = r.out] {
+      [render, out = r.out, run = render::run_scales_from_impact(r.scene)] {
         render::SinkOptions o;
         o.base_dir = out;  // scene paths are relative to --out
+        o.run = run;       // render.colour_range = "run"
         return render::make_frame_sinks(render, o);
       },
       frame_queue_capacity(r.scene));

@@ -343,6 +343,34 @@ const std::vector<KeyDef>& registry() {
       k.push_back(choice<Colouring>("render.colour", "what colours the picture",
                                     colourings, [](Scene& s) -> Colouring& { return s.render.colour; }));
     }
+    {
+      KeyDef d{{"render.colour_range", "string (frame|run) or [lo, hi]", "",
+                "colour scale: \"run\" one for the whole run (kinetic: topped by the injected energy), \"frame\" "
+                "each frame its own, [lo, hi] fixed"},
+               nullptr, nullptr};
+      d.get = [](const Scene& s) {
+        const ColourRange& r = s.render.colour_range;
+        if (r.kind == ColourRangeKind::Fixed) return list_literal({r.lo, r.hi});
+        return toml_string(r.kind == ColourRangeKind::Run ? "run" : "frame");
+      };
+      d.set = [](Scene& s, const toml::value& v, const Origin& o) {
+        const std::string key = "render.colour_range";
+        ColourRange& r = s.render.colour_range;
+        if (v.is_string()) {
+          const std::string x = v.as_string().str;
+          require(x == "run" || x == "frame", o, key, fmt::format("must be \"run\", \"frame\" or [lo, hi] (got '{}')", x));
+          r = {x == "run" ? ColourRangeKind::Run : ColourRangeKind::Frame, 0, 0};
+          return;
+        }
+        if (!v.is_array())
+          fail(o, key, fmt::format("must be \"run\", \"frame\" or [lo, hi] (got {} '{}')", toml::stringize(v.type()), show(v)));
+        const auto xs = as_number_array(v, o, key);
+        require(xs.size() == 2, o, key, fmt::format("must be [lo, hi] (got '{}')", show(v)));
+        require(xs[0] < xs[1], o, key, fmt::format("needs lo < hi (got '{}')", show(v)));
+        r = {ColourRangeKind::Fixed, xs[0], xs[1]};
+      };
+      k.push_back(d);
+    }
     k.push_back(num("render.every", "simulation time between frames (0 = auto, 300 frames per run)", non_negative(),
                     [](Scene& s) -> double& { return s.render.every; }));
     k.push_back(integer("render.window_rows", "rows shown by the camera that follows the front", 4, 100000,
@@ -539,6 +567,20 @@ void validate(Scene& s) {
   if (!s.render.movie.empty())
     require(s.render.width % 2 == 0 && s.render.height % 2 == 0, o, "render.size",
             fmt::format("MP4 (yuv420p) needs even width and height (got {}x{})", s.render.width, s.render.height));
+  if (s.render.colour_range.kind == ColourRangeKind::Fixed) {
+    // What [lo, hi] can mean depends on the colouring's scale (render/draw_list.cpp's resolve_scales).
+    const ColourRange& r = s.render.colour_range;
+    const std::string range = fmt::format("[{}, {}]", r.lo, r.hi);
+    if (s.render.colour == Colouring::Kinetic)
+      require(r.lo > 0, o, "render.colour_range",
+              fmt::format("kinetic energy has a log scale: lo must be > 0 (got {})", range));
+    if (s.render.colour == Colouring::ForceTotal)
+      require(r.lo == 0, o, "render.colour_range",
+              fmt::format("the total force's scale starts at 0: give [0, hi] (got {})", range));
+    if (s.render.colour == Colouring::ForceDynamic)
+      require(r.lo == -r.hi, o, "render.colour_range",
+              fmt::format("the dynamic force's scale is symmetric about 0: give [-hi, hi] (got {})", range));
+  }
   if (s.integrator.dt)
     require(*s.integrator.dt < 1.0, o, "integrator.dt", fmt::format("is implausibly large ({})", *s.integrator.dt));
 }

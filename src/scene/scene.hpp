@@ -76,12 +76,20 @@ struct AnalysisDef {
   std::vector<double> ke_profile_times;   // kinetic energy vs depth profiles at these times
 };
 
+// render.colour_range: which values the colour scale spans.
+enum class ColourRangeKind { Frame, Run, Fixed };
+struct ColourRange {
+  ColourRangeKind kind = ColourRangeKind::Run;  // "frame": each frame its own; "run": one for the run; [lo, hi]
+  double lo = 0, hi = 0;                        // Fixed: in the colouring's unit (energy, force)
+};
+
 struct RenderDef {
   std::string movie;            // MP4 path ("" = no movie)
   std::string frames;           // folder for PNG frames ("" = none)
   double fps = 30;              // movie frame rate
   int width = 1280, height = 720;  // render.size = [width, height] (pixels, even for MP4)
   Colouring colour = Colouring::Kinetic;
+  ColourRange colour_range;     // default "run": a movie's frames share one scale
   double every = 0.0;           // simulation time between frames (0 = auto: 300 frames per run)
   int window_rows = 120;        // rows shown by the camera following the front
   bool snapshots = false;       // store position/velocity snapshots in run.h5 at the frame interval
