@@ -37,7 +37,7 @@ std::size_t stb_encode(const Frame& f, int level, int filter) {
   return size;
 }
 
-std::size_t png_encode(const Frame& f, int level, int strategy, int filters) {
+std::size_t png_encode(const Frame& f, int level, int strategy, int filters, int window_bits = 15) {
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png_create_info_struct(png);
   std::size_t size = 0;
@@ -53,6 +53,7 @@ std::size_t png_encode(const Frame& f, int level, int strategy, int filters) {
   png_set_compression_level(png, level);
   png_set_compression_strategy(png, strategy);
   png_set_filter(png, 0, filters);
+  png_set_compression_window_bits(png, window_bits);
   png_write_info(png, info);
   for (int y = 0; y < f.h; ++y) png_write_row(png, f.rgb.data() + static_cast<std::size_t>(y) * f.w * 3);
   png_write_end(png, nullptr);
@@ -101,7 +102,7 @@ int main(int argc, char** argv) {
       cases.push_back({"stb level " + std::to_string(level) + " filter " + std::to_string(filter),
                        [=](const Frame& f) { return stb_encode(f, level, filter); }});
   const std::pair<int, const char*> strategies[] = {{Z_DEFAULT_STRATEGY, "default"}, {Z_RLE, "rle"},
-                                                    {Z_FILTERED, "filtered"}};
+                                                    {Z_FILTERED, "filtered"}, {Z_HUFFMAN_ONLY, "huffman"}};
   const std::pair<int, const char*> filters[] = {
       {PNG_FILTER_NONE, "none"}, {PNG_FILTER_SUB, "sub"}, {PNG_FILTER_UP, "up"}, {PNG_ALL_FILTERS, "all"}};
   for (int level : {1, 3, 6})
@@ -109,6 +110,10 @@ int main(int argc, char** argv) {
       for (auto [fl, fname] : filters)
         cases.push_back({"libpng level " + std::to_string(level) + " " + sname + " filter " + fname,
                          [=](const Frame& f) { return png_encode(f, level, s, fl); }});
+
+  for (int bits : {9, 11, 13})
+    cases.push_back({"libpng level 1 default filter none window " + std::to_string(bits),
+                     [=](const Frame& f) { return png_encode(f, 1, Z_DEFAULT_STRATEGY, PNG_FILTER_NONE, bits); }});
 
   struct Result {
     std::string name;

@@ -115,15 +115,11 @@ TEST_CASE("an error on one thread of a pool reaches the producer and stops the o
                            },
                            [&] { stops.fetch_add(1); }},
                           2, 3);
-  bool thrown = false;
-  try {
+  auto feed = [&] {
     for (int i = 0; i < 10000; ++i) pool.submit(i);
     pool.finish();
-  } catch (const std::runtime_error& e) {
-    thrown = true;
-    CHECK(std::string(e.what()) == "disk full at frame 7");
-  }
-  CHECK(thrown);
+  };
+  CHECK_THROWS_WITH(feed(), "disk full at frame 7");
   CHECK_THROWS_WITH(pool.finish(), "disk full at frame 7");
   CHECK(stops == 3);          // every thread ran stop
   CHECK(handled < 10000 - 1);  // the rest was dropped, not handled

@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -84,6 +85,19 @@ std::vector<gp::ColumnSnapshot> moving_pulse(int frames) {
   return out;
 }
 
+// PNG frames only, into `folder` under `dir`, on `threads` encoding threads.
+std::vector<std::unique_ptr<gp::FrameSink>> png_sinks(const fs::path& dir, const std::string& folder, int w, int h,
+                                                      int threads, gp::RenderDef& def) {
+  def.frames = folder;
+  def.width = w;
+  def.height = h;
+  def.window_rows = 40;
+  SinkOptions opt;
+  opt.base_dir = dir;
+  opt.png_threads = threads;
+  return make_frame_sinks(def, opt);
+}
+
 std::string frame_name(int k) {
   char name[32];
   std::snprintf(name, sizeof name, "frame_%06d.png", k);
@@ -95,16 +109,9 @@ TEST_CASE("PNG frames encoded on a pool decode equal to the same frames written 
           "[sinks]") {
   const auto dir = test::scratch_dir("sinks_pool");
   gp::RenderDef def;
-  def.frames = "pool";
-  def.width = 320;
-  def.height = 180;
-  def.window_rows = 40;
-  SinkOptions opt;
-  opt.base_dir = dir;
-  opt.png_threads = 3;
   const std::vector<gp::ColumnSnapshot> snaps = moving_pulse(24);
   {
-    auto sinks = make_frame_sinks(def, opt);
+    auto sinks = png_sinks(dir, "pool", 320, 180, 3, def);
     REQUIRE(sinks.size() == 1);
     for (const auto& s : snaps) sinks[0]->on_frame(s);
     sinks[0]->finish();
@@ -137,13 +144,7 @@ TEST_CASE("a PNG that cannot be written on the pool surfaces as an error of the 
           "[sinks]") {
   const auto dir = test::scratch_dir("sinks_pool_error");
   gp::RenderDef def;
-  def.frames = "gone";
-  def.width = 160;
-  def.height = 90;
-  SinkOptions opt;
-  opt.base_dir = dir;
-  opt.png_threads = 2;
-  auto sinks = make_frame_sinks(def, opt);
+  auto sinks = png_sinks(dir, "gone", 160, 90, 2, def);
   REQUIRE(sinks.size() == 1);
   fs::remove_all(dir / "gone");  // every write from now on fails
   bool thrown = false;
