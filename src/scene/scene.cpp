@@ -365,8 +365,8 @@ const std::vector<KeyDef>& registry() {
         if (!v.is_array())
           fail(o, key, fmt::format("must be \"run\", \"frame\" or [lo, hi] (got {} '{}')", toml::stringize(v.type()), show(v)));
         const auto xs = as_number_array(v, o, key);
-        require(xs.size() == 2, o, key, fmt::format("must be [lo, hi] (got '{}')", show(v)));
-        require(xs[0] < xs[1], o, key, fmt::format("needs lo < hi (got '{}')", show(v)));
+        require(xs.size() == 2, o, key, fmt::format("must be [lo, hi] (got {})", list_literal(xs)));
+        require(xs[0] < xs[1], o, key, fmt::format("needs lo < hi (got {})", list_literal(xs)));
         r = {ColourRangeKind::Fixed, xs[0], xs[1]};
       };
       k.push_back(d);
