@@ -24,6 +24,6 @@ catch_discover_tests(render_tests TEST_PREFIX "render: " PROPERTIES TIMEOUT 120)
 
 # End-to-end: the grainpulse program with movies, frames and re-rendering.
 add_executable(render_cli_tests test_cli_movie.cpp test_colour_range_key.cpp)
-target_link_libraries(render_cli_tests PRIVATE grainpulse_core gp_catch_main PkgConfig::TEST_LIBAV)
+target_link_libraries(render_cli_tests PRIVATE grainpulse_core gp_catch_main PkgConfig::TEST_LIBAV stb)
 target_compile_definitions(render_cli_tests PRIVATE GP_BINARY="$<TARGET_FILE:grainpulse>")
 catch_discover_tests(render_cli_tests TEST_PREFIX "render-cli: " PROPERTIES TIMEOUT 300)

@@ -5,9 +5,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 #include <sys/wait.h>
 
 #include <nlohmann/json.hpp>
+#include <stb/stb_image.h>
 
 extern "C" {
 #include <libavformat/avformat.h>
@@ -39,6 +42,16 @@ std::size_t png_count(const fs::path& dir) {
   for (auto& e : fs::directory_iterator(dir)) n += e.path().extension() == ".png";
   return n;
 }
+// The colour bar's part of a frame (bar, tick labels, title): right of x0, below the header.
+std::vector<unsigned char> colour_bar_pixels(const fs::path& png, int x0, int y0) {
+  int w = 0, h = 0, comp = 0;
+  unsigned char* data = stbi_load(png.c_str(), &w, &h, &comp, 3);
+  REQUIRE(data);
+  std::vector<unsigned char> out;
+  for (int y = y0; y < h; ++y) out.insert(out.end(), data + (y * w + x0) * 3, data + (y * w + w) * 3);
+  stbi_image_free(data);
+  return out;
+}
 const std::string kSmall2D =
     "--set column.dimension=2 --set column.grains=200 --set run.until_depth=150 --set analysis.fit_from=20 "
     "--set analysis.fit_to=100 --set render.size=[320,180] --set render.every=0.25";
@@ -63,6 +76,18 @@ TEST_CASE("run --movie writes a playable MP4 with one frame per render.every, an
     REQUIRE(run("render " + (out / "run.h5").string() + " --frames " + fr.string() +
                 " --set render.colour=force_dynamic --quiet") == 0);
     CHECK(long(png_count(fr)) == frames);
+  }
+  SECTION("render with the run's range (a first pass over the snapshots) keeps one colour bar in every frame") {
+    auto bar_of = [&](const std::string& range, const char* frame) {
+      const fs::path fr = out / ("range_" + range);
+      REQUIRE(run("render " + (out / "run.h5").string() + " --frames " + fr.string() +
+                  " --set 'render.colour_range=\"" + range + "\"' --quiet") == 0);
+      return colour_bar_pixels(fr / frame, 248, 50);  // 320×180: the close-up ends at x = 243, the bar starts at 253
+    };
+    const std::string second = "frame_000002.png", last = "frame_" + std::string(6 - std::to_string(frames - 1).size(), '0') +
+                                                           std::to_string(frames - 1) + ".png";
+    CHECK(bar_of("run", second.c_str()) == bar_of("run", last.c_str()));
+    CHECK(bar_of("frame", second.c_str()) != bar_of("frame", last.c_str()));  // the pulse's peak did change
   }
   SECTION("render refuses to change physics keys") {
     CHECK(run("render " + (out / "run.h5").string() + " --frames " + (out / "x").string() +
