@@ -94,13 +94,13 @@ int void_count(const Scene& s) {
   const int free_rows = std::max(0, s.column.grains - 1 - kVoidFreeSurfaceRows);
   if (!column_kind(s.column.dimension).holds_voids) return 0;
   if (s.defects.void_every_rows > 0) return free_rows / s.defects.void_every_rows;
-  return int(std::lround(s.defects.void_fraction * s.column.width * free_rows));
+  return int(std::lround(s.defects.void_fraction * column_kind(s.column.dimension).grains_per_layer(s.column) * free_rows));
 }
 
 std::vector<int> choose_void_sites(const ColumnModel& p, int count, std::uint64_t seed) {
   std::vector<int> removed;
   if (count <= 0) return removed;
-  const int W = p.width, free_rows = p.rows - 1 - kVoidFreeSurfaceRows;  // rows that may hold voids
+  const int W = p.layer_size(), free_rows = p.rows - 1 - kVoidFreeSurfaceRows;  // rows that may hold voids
   if (free_rows < 1 || count > W * free_rows)
     throw SceneError(fmt::format("key 'defects.void_fraction': {} voids do not fit in the {} rows below the top {}",
                                  count, free_rows, kVoidFreeSurfaceRows));
@@ -143,9 +143,10 @@ std::vector<double> bimodal_masses(const ColumnModel& p, double fraction, double
   return mass;
 }
 
-ColumnModel build_lattice_rowwise(const Scene& s, const std::vector<double>& masses, const std::vector<int>& removed) {
-  ColumnModel m = build_lattice_2d(s);
-  const int W = m.width, H = m.rows;
+ColumnModel build_layerwise(const Scene& s, const std::vector<double>& masses, const std::vector<int>& removed) {
+  const ColumnKind& kind = column_kind(s.column.dimension);
+  ColumnModel m = kind.build_pristine(s);
+  const int W = m.layer_size(), H = m.rows;
   m.mass = masses;
   for (int v : removed) m.present[v] = 0;
   for (std::size_t i = 0; i < m.grain_count(); ++i)
@@ -153,19 +154,21 @@ ColumnModel build_lattice_rowwise(const Scene& s, const std::vector<double>& mas
 
   // Keep only bonds between present grains (order, sorted by the row of a, is preserved).
   ColumnModel k = m;
-  k.ca.clear(), k.cb.clear(), k.d0x.clear(), k.d0z.clear(), k.r0.clear(), k.delta0.clear();
+  k.ca.clear(), k.cb.clear(), k.d0x.clear(), k.d0y.clear(), k.d0z.clear(), k.r0.clear(), k.delta0.clear();
   for (std::size_t c = 0; c < m.contact_count(); ++c) {
     if (!m.present[m.ca[c]] || !m.present[m.cb[c]]) continue;
     k.ca.push_back(m.ca[c]);
     k.cb.push_back(m.cb[c]);
     k.d0x.push_back(m.d0x[c]);
+    if (!m.d0y.empty()) k.d0y.push_back(m.d0y[c]);
     k.d0z.push_back(m.d0z[c]);
     k.r0.push_back(m.r0[c]);
     k.delta0.push_back(m.delta0[c]);
   }
   m = std::move(k);
 
-  // Row r's bonds up to row r+1 share the weight of rows r+1..H−1 equally.
+  // Row r's bonds up to row r+1 share the weight of rows r+1..H−1 equally: a bond's vertical load
+  // times the kind's bonds per grain is the load of a lattice column carrying as much.
   std::vector<double> row_mass(H, 0.0);
   std::vector<int> bonds_up(H, 0);
   for (std::size_t i = 0; i < m.grain_count(); ++i)
@@ -177,9 +180,9 @@ ColumnModel build_lattice_rowwise(const Scene& s, const std::vector<double>& mas
   double above = 0.0;
   for (int r = H - 2; r >= 0; --r) {
     above += row_mass[r + 1];
-    delta[r] = lattice_overlap_for_load(law, m.g * above / bonds_up[r], m.r_c);
-    const double len = m.r_c - delta[r];
-    h[r] = std::sqrt(len * len - 0.25 * m.r_c * m.r_c);
+    delta[r] = kind.overlap_for_load(law, kind.bonds_below * (m.g * above / bonds_up[r]));
+    const double len = m.r_c - delta[r], reach = kind.bond_reach * m.r_c;
+    h[r] = std::sqrt(len * len - reach * reach);
   }
   double z = 0.0;
   for (int r = 0; r < H; ++r) {

@@ -71,11 +71,10 @@ std::vector<int> choose_void_sites(const ColumnModel& pristine, int count, std::
 std::vector<double> bimodal_masses(const ColumnModel& pristine, double fraction, double ratio, double m,
                                    std::uint64_t seed);
 
-// The triangular lattice with the given masses and removed sites, compacted
-// row by row: each row's bonds share the weight above equally. Rows balance
-// as a whole; single grains do not (that is what relaxation fixes). The net
-// static force on each grain is stored in residual_fx/fz.
-ColumnModel build_lattice_rowwise(const Scene& s, const std::vector<double>& masses,
-                                  const std::vector<int>& removed);
+// A lattice (2D or 3D, the scene's kind) with the given masses and removed sites,
+// compacted row by row: each row's bonds share the weight above equally. Rows
+// balance as a whole; single grains do not (that is what relaxation fixes). The
+// net static force on each grain is stored in residual_fx/fy/fz.
+ColumnModel build_layerwise(const Scene& s, const std::vector<double>& masses, const std::vector<int>& removed);
 
 }  // namespace gp

@@ -20,9 +20,7 @@ double kinetic_energy(const ColumnModel& m, const ColumnState& s) {
   double ke = 0.0;
   for (std::size_t i = 0; i < m.grain_count(); ++i) {
     if (!m.present[i]) continue;
-    double v2 = s.vz[i] * s.vz[i];
-    if (m.dimension == 2) v2 += s.vx[i] * s.vx[i];
-    ke += 0.5 * m.mass[i] * v2;
+    ke += 0.5 * m.mass[i] * speed2(s, i);
   }
   return ke;
 }
@@ -40,7 +38,8 @@ double net_force(const ColumnModel& m, const ColumnState& s, double fmax) {
   for (std::size_t i = 0; i < m.grain_count(); ++i) {
     if (m.inv_mass[i] == 0.0) continue;
     double a2 = s.az[i] * s.az[i];
-    if (m.dimension == 2) a2 += s.ax[i] * s.ax[i];
+    if (!s.ax.empty()) a2 += s.ax[i] * s.ax[i];
+    if (!s.ay.empty()) a2 += s.ay[i] * s.ay[i];
     worst = std::max(worst, m.mass[i] * std::sqrt(a2));
   }
   return fmax > 0 ? worst / fmax : worst;
@@ -53,14 +52,20 @@ double max_bond_change(const ColumnModel& m, const ColumnState& s) {
   return worst;
 }
 
-// Smallest centre distance − r_c over the watched pairs (periodic in x).
+// Smallest centre distance − r_c over the watched pairs (periodic in x, and in y in 3D).
 double min_gap(const ColumnModel& m, const ColumnState& s, const GrainPairs& pairs) {
   double gap = 1e300;
   for (auto [a, b] : pairs) {
     double dx = grain_x(m, s, b) - grain_x(m, s, a);
     dx -= m.box_width * std::round(dx / m.box_width);
     const double dz = grain_z(m, s, b) - grain_z(m, s, a);
-    gap = std::min(gap, std::hypot(dx, dz) - m.r_c);
+    if (s.uy.empty()) {
+      gap = std::min(gap, std::hypot(dx, dz) - m.r_c);
+      continue;
+    }
+    double dy = grain_y(m, s, b) - grain_y(m, s, a);
+    dy -= m.box_breadth * std::round(dy / m.box_breadth);
+    gap = std::min(gap, std::sqrt(dx * dx + dy * dy + dz * dz) - m.r_c);
   }
   return gap;
 }
@@ -70,7 +75,7 @@ double min_gap(const ColumnModel& m, const ColumnState& s, const GrainPairs& pai
 void damped_step(const ColumnModel& m, ColumnState& s, Stepper& st, double dt, double b) {
   const double h = 0.5 * dt, keep = 1.0 - h * b, shrink = 1.0 / (1.0 + h * b);
   const std::size_t N = m.grain_count();
-  const bool two_d = m.dimension == 2;
+  const bool two_d = !s.ux.empty(), three_d = !s.uy.empty();
   for (std::size_t i = 0; i < N; ++i) {
     s.vz[i] = keep * s.vz[i] + h * s.az[i];
     s.uz[i] += dt * s.vz[i];
@@ -78,11 +83,16 @@ void damped_step(const ColumnModel& m, ColumnState& s, Stepper& st, double dt, d
       s.vx[i] = keep * s.vx[i] + h * s.ax[i];
       s.ux[i] += dt * s.vx[i];
     }
+    if (three_d) {
+      s.vy[i] = keep * s.vy[i] + h * s.ay[i];
+      s.uy[i] += dt * s.vy[i];
+    }
   }
   st.compute_accelerations(s, 1);
   for (std::size_t i = 0; i < N; ++i) {
     s.vz[i] = (s.vz[i] + h * s.az[i]) * shrink;
     if (two_d) s.vx[i] = (s.vx[i] + h * s.ax[i]) * shrink;
+    if (three_d) s.vy[i] = (s.vy[i] + h * s.ay[i]) * shrink;
   }
   s.step += 1;
   s.time = double(s.step) * dt;
@@ -112,13 +122,15 @@ double static_stability_dt(const ColumnModel& m) {
 // column (the whole column compacting, or shearing sideways, ω ≈ π c / 2H);
 // inside a row nothing changes, so the floppy in-row contacts never enter.
 void row_rigid_correction(const ColumnModel& m, ColumnState& s, Stepper& st) {
-  const int W = m.width, H = m.rows, dim = m.dimension == 2 ? 2 : 1;
+  // Components per row: x, [y,] z — as many as the column has dimensions, z last.
+  const int W = m.layer_size(), H = m.rows, dim = m.dimension;
   const int n = dim * (H - 1);  // rows 1..H−1; row 0 is fixed
   Eigen::VectorXd F = Eigen::VectorXd::Zero(n);
   for (std::size_t i = 0; i < m.grain_count(); ++i) {
     const int r = int(i) / W;
     if (m.inv_mass[i] == 0.0 || r == 0) continue;
-    if (dim == 2) F[2 * (r - 1)] += m.mass[i] * s.ax[i];
+    if (dim >= 2) F[dim * (r - 1)] += m.mass[i] * s.ax[i];
+    if (dim == 3) F[dim * (r - 1) + 1] += m.mass[i] * s.ay[i];
     F[dim * (r - 1) + dim - 1] += m.mass[i] * s.az[i];
   }
   const ContactLaw& law = m.law;
@@ -129,12 +141,18 @@ void row_rigid_correction(const ColumnModel& m, ColumnState& s, Stepper& st) {
     const double d = contact_overlap(m, s, c);
     if (!(d > 0)) continue;
     const double k = law.stiffness(d), f = law.force(d);
-    double B[2][2] = {{k, 0}, {0, 0}};
+    double B[3][3] = {{k, 0, 0}, {0, 0, 0}, {0, 0, 0}};
     if (dim == 2) {
       const double bx = m.d0x[c] + s.ux[b] - s.ux[a], bz = m.d0z[c] + s.uz[b] - s.uz[a];
       const double r = std::hypot(bx, bz), nn[2] = {bx / r, bz / r};
       for (int p = 0; p < 2; ++p)
         for (int q = 0; q < 2; ++q) B[p][q] = k * nn[p] * nn[q] - (f / r) * ((p == q ? 1.0 : 0.0) - nn[p] * nn[q]);
+    } else if (dim == 3) {
+      const double bx = m.d0x[c] + s.ux[b] - s.ux[a], by = m.d0y[c] + s.uy[b] - s.uy[a],
+                   bz = m.d0z[c] + s.uz[b] - s.uz[a];
+      const double r = std::sqrt(bx * bx + by * by + bz * bz), nn[3] = {bx / r, by / r, bz / r};
+      for (int p = 0; p < 3; ++p)
+        for (int q = 0; q < 3; ++q) B[p][q] = k * nn[p] * nn[q] - (f / r) * ((p == q ? 1.0 : 0.0) - nn[p] * nn[q]);
     }
     const int ka = ra > 0 ? dim * (ra - 1) : -1, kb = dim * (rb - 1);
     for (int p = 0; p < dim; ++p)
@@ -156,11 +174,13 @@ void row_rigid_correction(const ColumnModel& m, ColumnState& s, Stepper& st) {
   for (std::size_t i = 0; i < m.grain_count(); ++i) {
     const int r = int(i) / W;
     if (m.inv_mass[i] == 0.0 || r == 0) continue;
-    if (dim == 2) s.ux[i] += D[2 * (r - 1)];
+    if (dim >= 2) s.ux[i] += D[dim * (r - 1)];
+    if (dim == 3) s.uy[i] += D[dim * (r - 1) + 1];
     s.uz[i] += D[dim * (r - 1) + dim - 1];
   }
   std::fill(s.vz.begin(), s.vz.end(), 0.0);
   std::fill(s.vx.begin(), s.vx.end(), 0.0);
+  std::fill(s.vy.begin(), s.vy.end(), 0.0);
   st.compute_accelerations(s, 1);
 }
 
@@ -168,17 +188,21 @@ void row_rigid_correction(const ColumnModel& m, ColumnState& s, Stepper& st) {
 
 void store_static_imbalance(ColumnModel& m) {
   const std::size_t N = m.grain_count();
+  const bool three_d = !m.f0y.empty();
   m.residual_fx.assign(N, 0.0);
   m.residual_fz.assign(N, 0.0);
+  if (three_d) m.residual_fy.assign(N, 0.0);
   for (std::size_t c = 0; c < m.contact_count(); ++c) {
     m.residual_fx[m.cb[c]] += m.f0x[c];
     m.residual_fz[m.cb[c]] += m.f0z[c];
     m.residual_fx[m.ca[c]] -= m.f0x[c];
     m.residual_fz[m.ca[c]] -= m.f0z[c];
+    if (three_d) m.residual_fy[m.cb[c]] += m.f0y[c], m.residual_fy[m.ca[c]] -= m.f0y[c];
   }
   for (std::size_t i = 0; i < N; ++i) {
     if (m.inv_mass[i] == 0.0) {
       m.residual_fx[i] = m.residual_fz[i] = 0.0;
+      if (three_d) m.residual_fy[i] = 0.0;
       continue;
     }
     m.residual_fz[i] -= m.mass[i] * m.g;
@@ -188,8 +212,11 @@ void store_static_imbalance(ColumnModel& m) {
 
 double relative_imbalance(const ColumnModel& m) {
   double worst = 0.0;
-  for (std::size_t i = 0; i < m.residual_fz.size(); ++i)
-    worst = std::max(worst, std::hypot(m.residual_fx.empty() ? 0.0 : m.residual_fx[i], m.residual_fz[i]));
+  for (std::size_t i = 0; i < m.residual_fz.size(); ++i) {
+    const double fx = m.residual_fx.empty() ? 0.0 : m.residual_fx[i], fz = m.residual_fz[i];
+    const double fy = m.residual_fy.empty() ? 0.0 : m.residual_fy[i];
+    worst = std::max(worst, fy == 0.0 ? std::hypot(fx, fz) : std::sqrt(fx * fx + fy * fy + fz * fz));
+  }
   const double fmax = max_contact_force(m);
   return fmax > 0 ? worst / fmax : worst;
 }
@@ -200,27 +227,32 @@ void rebase_on_state(ColumnModel& m, const ColumnState& s) {
     const int a = m.ca[c], b = m.cb[c];
     const double d = contact_overlap(m, s, c);  // before the bond vector changes
     m.d0z[c] += s.uz[b] - s.uz[a];
-    if (m.dimension == 2) m.d0x[c] += s.ux[b] - s.ux[a];
+    if (!s.ux.empty()) m.d0x[c] += s.ux[b] - s.ux[a];
+    if (!s.uy.empty()) m.d0y[c] += s.uy[b] - s.uy[a];
     m.delta0[c] = d;
     m.r0[c] = m.r_c - d;
   }
   for (std::size_t i = 0; i < N; ++i) {
     m.z0[i] += s.uz[i];
-    if (m.dimension == 2) m.x0[i] += s.ux[i];
+    if (!s.ux.empty()) m.x0[i] += s.ux[i];
+    if (!s.uy.empty()) m.y0[i] += s.uy[i];
   }
   // Voids have no mass and no contacts, so the relaxation never moves them, while the rows
   // around them settle (by ~0.4 r_c near the top of a 1000-row column at ε = 12.5 %). Move each
   // void with its row's mean shift, so pictures and run.h5 show it where its hole is.
-  if (m.dimension == 2)
+  if (!s.ux.empty())
     for (int r = 0; r < m.rows; ++r) {
-      const std::size_t b = std::size_t(r) * m.width, e = b + m.width;
-      double ux = 0, uz = 0;
+      const std::size_t b = std::size_t(r) * m.layer_size(), e = b + m.layer_size();
+      double ux = 0, uy = 0, uz = 0;
       int n = 0;
       for (std::size_t i = b; i < e; ++i)
-        if (m.present[i]) ux += s.ux[i], uz += s.uz[i], ++n;
-      if (n == 0 || n == m.width) continue;
+        if (m.present[i]) ux += s.ux[i], uz += s.uz[i], uy += s.uy.empty() ? 0.0 : s.uy[i], ++n;
+      if (n == 0 || n == m.layer_size()) continue;
       for (std::size_t i = b; i < e; ++i)
-        if (!m.present[i]) m.x0[i] += ux / n, m.z0[i] += uz / n;
+        if (!m.present[i]) {
+          m.x0[i] += ux / n, m.z0[i] += uz / n;
+          if (!s.uy.empty()) m.y0[i] += uy / n;
+        }
     }
   fill_static_forces(m);
   store_static_imbalance(m);

@@ -52,6 +52,8 @@ struct ColumnKind {
   double (*overlap_for_load)(const ContactLaw& law, double load) = nullptr;
   // Largest load the bonds below a grain can carry (+inf: no geometric limit).
   double (*max_load)(const ContactLaw& law) = nullptr;
+  // Horizontal reach of a bond to the layer below, in r_c: 0 (chain), 1/2 (2D), 1/√3 (3D).
+  double bond_reach = 0.0;
   // Stiffness per grain against a plane wave (whole layers moving vertically) at bond overlap δ.
   double (*plane_wave_stiffness)(const ContactLaw& law, double delta) = nullptr;
 

@@ -60,7 +60,8 @@ extern const ColumnKind kLattice2DKind = [] {
   };
   k.grains_per_layer = [](const ColumnDef& c) { return c.width; };
   k.build_pristine = [](const Scene& s) { return build_lattice_2d(s); };
-  k.build_with_defects = build_lattice_rowwise;
+  k.bond_reach = 0.5;
+  k.build_with_defects = build_layerwise;
   return k;
 }();
 

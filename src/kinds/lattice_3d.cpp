@@ -3,10 +3,12 @@
 // from the vertical with sin θ = (r_c/√3)/(r_c − δ), and touches its six in-layer
 // neighbours at zero force (builder/lattice_3d.hpp builds the exact ground state).
 //
-// So far the kind is built pristine, stepped by the contact-list kernel with the
+// Voids and mass defects are prepared as in 2D: a layer-wise guess, then the damped
+// relaxation. So far the kind is stepped by the contact-list kernel with the
 // fixed-step integrators, and not drawn; the scene parser refuses the rest by name.
 #include <cmath>
 
+#include "builder/defects.hpp"
 #include "builder/ground_state.hpp"
 #include "builder/lattice_3d.hpp"
 #include "kinds/column_kind.hpp"
@@ -82,7 +84,8 @@ extern const ColumnKind kLattice3DKind = [] {
   };
   k.grains_per_layer = [](const ColumnDef& c) { return c.width * c.breadth; };
   k.build_pristine = build_pristine_3d;
-  k.build_with_defects = nullptr;
+  k.bond_reach = 1.0 / std::sqrt(3.0);
+  k.build_with_defects = build_layerwise;
   return k;
 }();
 

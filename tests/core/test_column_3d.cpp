@@ -10,6 +10,7 @@
 #include "model/column.hpp"
 #include "run/checkpoint.hpp"
 #include "run/simulation.hpp"
+#include "builder/defects.hpp"
 
 using namespace gp;
 using Catch::Matchers::Contains;
@@ -95,7 +96,7 @@ TEST_CASE("A 3D run resumed from its checkpoint ends bit-identical to the uninte
   CHECK(state_hash(b.state()) == state_hash(a.state()));
 }
 
-TEST_CASE("What a 3D column cannot do yet is refused by key: odd breadth, dopri5, defects, pictures") {
+TEST_CASE("What a 3D column cannot do is refused by key: odd breadth, narrow width, dopri5, too many voids, pictures, an unknown stacking") {
   auto refused = [](std::vector<std::string> extra) {
     auto o = column_3d("fcc");
     o.insert(o.end(), extra.begin(), extra.end());
@@ -109,8 +110,44 @@ TEST_CASE("What a 3D column cannot do yet is refused by key: odd breadth, dopri5
   CHECK_THAT(refused({"column.breadth=5"}), Contains("column.breadth") && Contains("even"));
   CHECK_THAT(refused({"column.width=2"}), Contains("column.width") && Contains("≥ 3"));
   CHECK_THAT(refused({"integrator.method=\"dopri5\""}), Contains("integrator.method"));
-  CHECK_THAT(refused({"defects.void_fraction=0.05"}), Contains("defects.void_fraction") && Contains("pristine only"));
-  CHECK_THAT(refused({"defects.mass_fraction=0.1", "defects.mass_ratio=2"}), Contains("defects.mass_fraction"));
+  CHECK_THAT(refused({"defects.void_fraction=0.2"}), Contains("defects.void_fraction") && Contains("0.125"));
   CHECK_THAT(refused({"render.movie=\"a.mp4\""}), Contains("render.movie") && Contains("not drawn yet"));
   CHECK_THAT(refused({"column.stacking=\"bcc\""}), Contains("column.stacking") && Contains("fcc|hcp"));
+}
+
+TEST_CASE("3D voids and mass defects: the damped relaxation settles the column to a rest state balanced to 1e-12, and the pulse still runs") {
+  for (const char* defects : {"defects.void_fraction=0.05", "defects.mass_fraction=0.3"}) {
+    auto o = column_3d("fcc", 120);
+    o.push_back(defects);
+    o.push_back("defects.mass_ratio=2");
+    o.push_back("analysis.fit_from=10");
+    o.push_back("analysis.fit_to=90");
+    Simulation sim(test::scene_with(o));
+    const DefectReport& d = sim.defects();
+    INFO(defects << ": " << d.relaxation.summary());
+    REQUIRE(d.relaxed);
+    CHECK(d.relaxation.converged);
+    CHECK_FALSE(d.relaxation.void_closed);
+    CHECK(d.relaxation.force_residual < 1e-12);
+    CHECK(sim.stats().ground_state_residual < 1e-12);
+    // Independent check of the rest state: every present free grain's net static force,
+    // summed here from the stored bonds and gravity (the residual the stepper adds included).
+    const ColumnModel& m = sim.model();
+    std::vector<double> fx(m.grain_count()), fy(m.grain_count()), fz(m.grain_count());
+    double fmax = 0;
+    for (std::size_t c = 0; c < m.contact_count(); ++c) {
+      fmax = std::max(fmax, m.f0[c]);
+      fx[m.cb[c]] += m.f0x[c], fy[m.cb[c]] += m.f0y[c], fz[m.cb[c]] += m.f0z[c];
+      fx[m.ca[c]] -= m.f0x[c], fy[m.ca[c]] -= m.f0y[c], fz[m.ca[c]] -= m.f0z[c];
+    }
+    double worst = 0;
+    for (std::size_t i = 0; i < m.grain_count(); ++i)
+      if (m.inv_mass[i] > 0 && m.present[i])
+        worst = std::max(worst, std::sqrt(fx[i] * fx[i] + fy[i] * fy[i] + std::pow(fz[i] - m.mass[i] * m.g, 2)));
+    CHECK(worst / fmax < 1e-12);
+    if (std::string(defects).find("void") != std::string::npos) CHECK(d.voids > 0);
+    else CHECK(d.mass_defects > 0);
+    while (!sim.finished()) sim.advance(100000);
+    CHECK(sim.status() == RunStatus::Completed);
+  }
 }
