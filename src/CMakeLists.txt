@@ -14,6 +14,7 @@ add_library(grainpulse_core STATIC
   stepper/mode_analysis.cpp
   stepper/stiffness_bound.cpp
   stepper/chain_kernel.cpp
+  stepper/chain_blocked.cpp
   stepper/lattice_bonds.cpp
   stepper/lattice_kernel.cpp
   stepper/contact_list_kernel.cpp

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "stepper/chain_kernel.hpp"
 #include "stepper/contact_list_kernel.hpp"
@@ -56,6 +57,16 @@ kernel::LatticeView lattice_view(const ColumnModel& m, const kernel::LatticeBond
 
 }  // namespace
 
+std::int64_t steps_until_time(const ColumnState& s, double dt, double t) {
+  const double n = std::ceil(t / dt);
+  if (!(n < 4e18)) return std::numeric_limits<std::int64_t>::max();  // never (run.max_time unbounded)
+  std::int64_t k = std::max<std::int64_t>(1, std::int64_t(n) - s.step);
+  // t/dt is rounded: settle on the first k at which step()'s own time, (step + k)·dt, reaches t.
+  while (k > 1 && double(s.step + k - 1) * dt >= t) --k;
+  while (double(s.step + k) * dt < t) ++k;
+  return k;
+}
+
 int first_row_in_motion(const ColumnModel& m, const ColumnState& s, int from_row) {
   int r = std::max(from_row, 0);
   while (r < m.rows && row_at_rest(m, s, r)) ++r;
@@ -65,6 +76,8 @@ int first_row_in_motion(const ColumnModel& m, const ColumnState& s, int from_row
 Stepper::Stepper(const ColumnModel& m, StepConfig cfg) : m_(m), cfg_(cfg) {
   cfg_.threads = std::clamp(cfg_.threads, 1, 256);
   cfg_.min_grains_per_thread = std::max(1, cfg_.min_grains_per_thread);
+  cfg_.chain_pass_steps = std::clamp(cfg_.chain_pass_steps, 1, 1024);
+  cfg_.chain_tile_grains = std::max(2, cfg_.chain_tile_grains);
   if (m_.dimension == 2) {
     bonds_ = kernel::build_lattice_bonds(m_);
     scratch_.assign(cfg_.threads, kernel::LatticeScratch(m_.width));
@@ -161,6 +174,67 @@ void Stepper::step(ColumnState& s) {
   last_integrated_ = long(m_.rows - lo) * m_.width;
   s.time = double(s.step + 1) * cfg_.dt;
   s.step += 1;
+}
+
+long long Stepper::step_many(ColumnState& s, std::int64_t k) {
+  long long grain_steps = 0;
+  while (k > 0) {
+    const int steps = chain_pass_length(s, k);
+    if (steps < 2) {
+      step(s);
+      last_pass_ = 1;
+      grain_steps += last_integrated_;
+      --k;
+      continue;
+    }
+    const int lo = cfg_.active_region ? s.active_from : 1;
+    chain_verlet_pass(s, lo, steps);
+    force_evals_ += steps;
+    last_pass_ = steps;
+    last_integrated_ = m_.rows - lo;
+    grain_steps += (long long)steps * last_integrated_;
+    s.step += steps;
+    s.time = double(s.step) * cfg_.dt;
+    k -= steps;
+  }
+  return grain_steps;
+}
+
+// Steps the next pass of step_many() takes at once (after growing the active region as
+// step() would): 1 unless 1D Verlet.
+int Stepper::chain_pass_length(ColumnState& s, std::int64_t k) {
+  if (m_.dimension != 1 || cfg_.method != Method::Verlet || cfg_.chain_pass_steps < 2 || k < 2) return 1;
+  grow_active_region(s);
+  const int lo = cfg_.active_region ? s.active_from : 1;
+  // Passes of equal length: 20 steps at up to 16 a pass run as 10 + 10, not 16 + 4
+  // (each pass streams the chain through memory once, however few its steps).
+  const std::int64_t passes = (k + cfg_.chain_pass_steps - 1) / cfg_.chain_pass_steps;
+  int steps = int((k + passes - 1) / passes);
+  if (cfg_.active_region && lo > 1) {
+    // The region may grow only between passes. Rows [lo, d) are at rest and the disturbance
+    // spreads one row a step, so for d − lo − 3 steps the four rows at the edge stay at rest
+    // and step() would not grow it either.
+    const int d = first_row_in_motion(m_, s, lo);
+    steps = int(std::min<long>(steps, long(d) - lo - 3));
+  }
+  return kernel::chain_pass_steps_fit(lo, m_.rows, team_size(lo), steps, cfg_.chain_tile_grains);
+}
+
+// One pass of `steps` Verlet steps over grains [lo, n), each thread of the team on its
+// contiguous part (stepper/chain_blocked.hpp).
+void Stepper::chain_verlet_pass(ColumnState& s, int lo, int steps) {
+  const int T = team_size(lo);
+  last_team_ = T;
+  if (int(chain_tiles_.size()) < T) {
+    chain_tiles_.resize(T);
+    for (auto& t : chain_tiles_) kernel::size_chain_scratch(t, cfg_.chain_tile_grains, cfg_.chain_pass_steps);
+  }
+  const kernel::ChainView c = chain_view(m_, s);
+  const kernel::ChainPass pass{lo, steps, cfg_.chain_tile_grains};
+  kernel::run_team(T, [&](int t, int nt) {
+    auto [b, e] = kernel::team_part(lo, m_.rows, t, nt);
+    kernel::chain_verlet_pass_part(c, m_.law, 0.5 * cfg_.dt, cfg_.dt, pass, b, e, chain_tiles_[t]);
+  });
 }
 
 // Velocity Verlet: v += (dt/2) a; u += dt v; a = a(u); v += (dt/2) a.

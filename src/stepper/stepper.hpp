@@ -14,11 +14,13 @@
 // the number of threads.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <vector>
 
 #include "model/column.hpp"
 #include "scene/scene.hpp"
+#include "stepper/chain_blocked.hpp"
 #include "stepper/lattice_bonds.hpp"
 #include "stepper/lattice_kernel.hpp"
 
@@ -40,6 +42,10 @@ struct StepConfig {
   // Adaptive methods (dopri5): local error target and its scales (see stepper/dopri5.hpp).
   double tolerance = 1e-3, velocity_scale = 1.0, omega_ref = 1.0;
   bool gear_zero_start = false;  // gear3: jerk b = 0 at the start instead of da/dt (stepper/gear_start.hpp)
+  // 1D Verlet in step_many(): up to chain_pass_steps steps per pass over tiles of about
+  // chain_tile_grains grains (stepper/chain_blocked.hpp; docs/performance.md); 1 steps one at a time.
+  int chain_pass_steps = 16;
+  int chain_tile_grains = 2048;
 };
 
 class Stepper {
@@ -50,6 +56,10 @@ class Stepper {
   void prepare(ColumnState& s);
   // Advances one time step.
   void step(ColumnState& s);
+  // Advances k steps, the same bits as k calls of step(). 1D Verlet takes them in passes
+  // of several steps over cache-sized tiles (stepper/chain_blocked.hpp); the active region
+  // grows only between passes, as step() would grow it. Returns the grain-steps integrated.
+  long long step_many(ColumnState& s, std::int64_t k);
   // Accelerations of the current displacements (rows >= from_row; all when from_row <= 1).
   void compute_accelerations(ColumnState& s, int from_row);
   const StepConfig& config() const { return cfg_; }
@@ -61,12 +71,16 @@ class Stepper {
   long integrated_grains() const { return last_integrated_; }
   // Threads the last step ran on (≤ config().threads).
   int last_team_size() const { return last_team_; }
+  // Steps the last pass of step_many() took at once (1: a plain step()).
+  int last_pass_steps() const { return last_pass_; }
   // Which 2D kernel runs ("lattice rows" or "contact list: <reason>"); "chain" in 1D.
   std::string kernel_name() const;
 
  private:
   void grow_active_region(ColumnState& s);
   void verlet_step(ColumnState& s, int lo);
+  int chain_pass_length(ColumnState& s, std::int64_t k);
+  void chain_verlet_pass(ColumnState& s, int lo, int steps);
   void gear3_step(ColumnState& s, int lo);
   int team_size(int lo) const;
   bool use_lattice() const { return m_.dimension == 2 && bonds_.usable && !cfg_.force_contact_list; }
@@ -79,8 +93,10 @@ class Stepper {
   std::vector<kernel::LatticeScratch> scratch_;  // one per thread
   std::vector<double> a_pred_z_, a_pred_x_;     // Gear: predicted accelerations
   std::vector<double> ghosts_;                  // team: per thread, the drifted grains (1D) or rows (2D) just below and above its part
+  std::vector<kernel::ChainTileScratch> chain_tiles_;  // step_many, 1D: per thread, sized at the first pass
   long last_integrated_ = 0;
   int last_team_ = 1;
+  int last_pass_ = 1;
   long long force_evals_ = 0;
   std::unique_ptr<Dopri5Integrator> dopri_;
 };
@@ -89,6 +105,9 @@ class Stepper {
 // acceleration all zero); every row in [from_row, result) is. m.rows if none moves.
 // Observers sum only from there: the rows below contribute exact zeros.
 int first_row_in_motion(const ColumnModel& m, const ColumnState& s, int from_row);
+
+// Steps from s until s.time first reaches t, as step() computes time (step · dt); at least 1.
+std::int64_t steps_until_time(const ColumnState& s, double dt, double t);
 
 // Grains in rows [lo, rows): the index range a step touches.
 inline std::size_t first_grain_of_row(const ColumnModel& m, int row) { return std::size_t(row) * m.width; }
