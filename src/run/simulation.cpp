@@ -360,10 +360,14 @@ std::int64_t Simulation::advance(std::int64_t max_steps) {
   std::int64_t taken = 0;
   const std::int64_t effective = I.model.free_grain_count();
   while (taken < max_steps && !I.done()) {
-    I.stepper->step(I.state);
-    ++taken;
-    I.stats.grain_steps += I.stepper->integrated_grains();
-    I.stats.grain_steps_effective += effective;
+    // The steps no observer looks at go in one multi-step pass (Stepper::step_many).
+    const bool each_step = I.step_observer || I.velocities || I.ke_profiles;
+    const std::int64_t k = each_step ? 1 : std::min({max_steps - taken, I.sample_every - I.state.step % I.sample_every,
+                                                     I.energy_every - I.state.step % I.energy_every,
+                                                     steps_until_time(I.state, I.dt_choice.dt, I.scene.run.max_time)});
+    I.stats.grain_steps += I.stepper->step_many(I.state, k);
+    taken += k;
+    I.stats.grain_steps_effective += effective * k;
     if (I.step_observer) I.step_observer(I.state);
     if (I.state.step % I.sample_every == 0) I.check_sample(I.tracker->sample(I.state));
     if (I.velocities) I.velocities->sample(I.state);
