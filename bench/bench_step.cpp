@@ -11,6 +11,7 @@
 // step does not depend on where the pulse is when every grain is integrated.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -53,17 +54,22 @@ struct FlushDenormals {
 #endif
 };
 
-void run_steps(benchmark::State& st, Column& c, StepConfig cfg) {
+// pass_steps = 0: one step() per iteration; else one step_many(pass_steps) (temporal blocking in 1D).
+void run_steps(benchmark::State& st, Column& c, StepConfig cfg, int pass_steps = 0) {
   FlushDenormals ftz;
   Stepper stepper(c.model, cfg);
   stepper.prepare(c.state);
   for (auto _ : st) {
-    stepper.step(c.state);
+    if (pass_steps == 0)
+      stepper.step(c.state);
+    else
+      stepper.step_many(c.state, pass_steps);
     benchmark::DoNotOptimize(c.state.uz.data());
   }
-  const double grains = double(c.model.free_grain_count());
+  const double grains = double(c.model.free_grain_count()) * std::max(1, pass_steps);
   st.counters["grain_steps/s"] = benchmark::Counter(grains * double(st.iterations()), benchmark::Counter::kIsRate);
   st.counters["threads_used"] = stepper.last_team_size();
+  st.counters["pass_steps"] = stepper.last_pass_steps();
   st.SetLabel(stepper.kernel_name());
 }
 
@@ -84,7 +90,39 @@ void BM_ChainThreads(benchmark::State& st) {
   Column c = make_column(chain_keys(st.range(0)));
   run_steps(st, c, {Method::Verlet, 1e-3, false, 32, int(st.range(1))});
 }
-BENCHMARK(BM_ChainThreads)->Args({100000, 1})->Args({100000, 2})->Args({1000000, 1})->Args({1000000, 2})->UseRealTime()->MeasureProcessCPUTime();
+BENCHMARK(BM_ChainThreads)->Args({10000, 1})->Args({10000, 2})->Args({100000, 1})->Args({100000, 2})->Args({1000000, 1})->Args({1000000, 2})->UseRealTime()->MeasureProcessCPUTime();
+
+// 1D chain in multi-step passes (Stepper::step_many, stepper/chain_blocked.hpp), the
+// default pass depth and tile; one iteration is one pass: /grains
+StepConfig blocked_config(int threads) {
+  StepConfig cfg{Method::Verlet, 1e-3, false, 32, threads};
+  return cfg;
+}
+void BM_ChainBlocked(benchmark::State& st) {
+  Column c = make_column(chain_keys(st.range(0)));
+  const StepConfig cfg = blocked_config(1);
+  run_steps(st, c, cfg, cfg.chain_pass_steps);
+}
+BENCHMARK(BM_ChainBlocked)->Arg(1000)->Arg(10000)->Arg(100000)->Arg(1000000);
+
+// The same on a team (per wall second, as BM_ChainThreads): /grains/threads
+void BM_ChainBlockedThreads(benchmark::State& st) {
+  Column c = make_column(chain_keys(st.range(0)));
+  const StepConfig cfg = blocked_config(int(st.range(1)));
+  run_steps(st, c, cfg, cfg.chain_pass_steps);
+}
+BENCHMARK(BM_ChainBlockedThreads)->Args({10000, 1})->Args({10000, 2})->Args({100000, 1})->Args({100000, 2})
+    ->Args({1000000, 1})->Args({1000000, 2})->UseRealTime()->MeasureProcessCPUTime();
+
+// Choosing the pass depth and tile at N = 1e6: /grains/pass_steps/tile_grains
+void BM_ChainBlockedTiles(benchmark::State& st) {
+  Column c = make_column(chain_keys(st.range(0)));
+  StepConfig cfg = blocked_config(1);
+  cfg.chain_pass_steps = int(st.range(1));
+  cfg.chain_tile_grains = int(st.range(2));
+  run_steps(st, c, cfg, cfg.chain_pass_steps);
+}
+BENCHMARK(BM_ChainBlockedTiles)->ArgsProduct({{1000000}, {8, 16, 32, 64}, {256, 512, 1024, 2048}});
 
 // 2D lattice, row kernel: /width/rows/threads
 void BM_Lattice(benchmark::State& st) {

@@ -14,19 +14,29 @@
 #      Sizes above --max-front are taken only part of the way, to depth --partial-depth (a row marked
 #      "to depth D"), once.
 #
-#   bench/scaling.sh [--reps R] [--out DIR] [--max-front N] [--partial-depth D]
+#      --sections picks tables (e.g. AC; default ABC), --sizes the 1D sizes of A and C (default
+#      "1000 10000 100000 1000000"), --front-threads the run.threads of the C runs (default 1).
+#
+#   bench/scaling.sh [--reps R] [--out DIR] [--max-front N] [--partial-depth D] [--sections ABC]
+#                    [--sizes "N ..."] [--front-threads T]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-REPS=3 OUT=out/scaling MAXFRONT=100000 PARTIAL=100000
+REPS=3 OUT=out/scaling MAXFRONT=100000 PARTIAL=100000 SECTIONS=ABC SIZES="1000 10000 100000 1000000" FRONT_THREADS=1
+usage="usage: $0 [--reps R] [--out DIR] [--max-front N] [--partial-depth D] [--sections ABC] [--sizes \"N ...\"] [--front-threads T]"
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --reps) REPS=$2; shift 2 ;;
     --out) OUT=$2; shift 2 ;;
     --max-front) MAXFRONT=$2; shift 2 ;;
     --partial-depth) PARTIAL=$2; shift 2 ;;
-    *) echo "usage: $0 [--reps R] [--out DIR] [--max-front N] [--partial-depth D]" >&2; exit 2 ;;
+    --sections) SECTIONS=$2; shift 2 ;;
+    --sizes) SIZES=$2; shift 2 ;;
+    --front-threads) FRONT_THREADS=$2; shift 2 ;;
+    *) echo "$usage" >&2; exit 2 ;;
   esac
 done
+[[ $SECTIONS =~ ^[ABC]+$ ]] || { echo "scaling: --sections takes letters of ABC, not '$SECTIONS'" >&2; exit 2; }
+[[ $SIZES =~ ^[0-9\ ]+$ ]] || { echo "scaling: --sizes takes grain counts, not '$SIZES'" >&2; exit 2; }
 GP=${GRAINPULSE:-$PWD/build/grainpulse}
 [[ -x $GP ]] || { echo "scaling: $GP not built" >&2; exit 2; }
 mkdir -p "$OUT"
@@ -55,29 +65,35 @@ a_for() { [[ $1 -gt 100000 ]] && echo 1e5 || echo 1e4; }
 
 for ((r = 1; r <= REPS; ++r)); do
   # A. 1D per-step cost: about 3e8 grain-steps per run (at least 200 steps)
-  for N in 1000 10000 100000 1000000; do
-    steps=$(( 300000000 / N )); [[ $steps -lt 200 ]] && steps=200
-    run 1d-N$N "$r" column.dimension=1 column.grains=$N physics.a=$(a_for $N) integrator.dt=1e-3 \
-      run.active_region=false run.energy_every=1e6 run.until_depth=$((N - 10)) run.max_time=$(awk "BEGIN{print $steps * 0.001}") \
-      analysis.fit_from=2 analysis.fit_to=8
-  done
+  if [[ $SECTIONS == *A* ]]; then
+    for N in $SIZES; do
+      steps=$(( 300000000 / N )); [[ $steps -lt 200 ]] && steps=200
+      run 1d-N$N "$r" column.dimension=1 column.grains=$N physics.a=$(a_for $N) integrator.dt=1e-3 \
+        run.active_region=false run.energy_every=1e6 run.until_depth=$((N - 10)) run.max_time=$(awk "BEGIN{print $steps * 0.001}") \
+        analysis.fit_from=2 analysis.fit_to=8
+    done
+  fi
   # B. 2D per-step cost vs W (H = 2000) and vs H (W = 8)
-  for WH in 8x2000 16x2000 32x2000 64x2000 128x2000 8x500 8x10000 8x50000; do
-    W=${WH%x*} H=${WH#*x}
-    steps=$(( 200000000 / (W * H) )); [[ $steps -lt 200 ]] && steps=200
-    a=1e4
-    run 2d-W${W}-H$H "$r" column.dimension=2 column.width=$W column.grains=$H physics.a=$a integrator.dt=1e-3 \
-      run.active_region=false run.energy_every=1e6 run.until_depth=$((H - 10)) run.max_time=$(awk "BEGIN{print $steps * 0.001}") \
-      analysis.fit_from=2 analysis.fit_to=8
-  done
+  if [[ $SECTIONS == *B* ]]; then
+    for WH in 8x2000 16x2000 32x2000 64x2000 128x2000 8x500 8x10000 8x50000; do
+      W=${WH%x*} H=${WH#*x}
+      steps=$(( 200000000 / (W * H) )); [[ $steps -lt 200 ]] && steps=200
+      a=1e4
+      run 2d-W${W}-H$H "$r" column.dimension=2 column.width=$W column.grains=$H physics.a=$a integrator.dt=1e-3 \
+        run.active_region=false run.energy_every=1e6 run.until_depth=$((H - 10)) run.max_time=$(awk "BEGIN{print $steps * 0.001}") \
+        analysis.fit_from=2 analysis.fit_to=8
+    done
+  fi
   # C. front to the bottom, default settings (active region on, auto dt)
-  for N in 1000 10000 100000 1000000; do
-    [[ $N -ge 100000 && $r -gt 1 ]] && continue  # the long ones once
-    D=$((N - 10)); [[ $N -le $MAXFRONT ]] || D=$PARTIAL
-    [[ $D -lt $N ]] || continue
-    run front-N$N-D$D "$r" column.dimension=1 column.grains=$N physics.a=$(a_for $N) run.until_depth=$D \
-      analysis.fit_from=10 analysis.fit_to=$((D * 8 / 10))
-  done
+  if [[ $SECTIONS == *C* ]]; then
+    for N in $SIZES; do
+      [[ $N -ge 100000 && $r -gt 1 ]] && continue  # the long ones once
+      D=$((N - 10)); [[ $N -le $MAXFRONT ]] || D=$PARTIAL
+      [[ $D -lt $N ]] || continue
+      run front-N$N-D$D "$r" column.dimension=1 column.grains=$N physics.a=$(a_for $N) run.until_depth=$D \
+        analysis.fit_from=10 analysis.fit_to=$((D * 8 / 10)) run.threads=$FRONT_THREADS
+    done
+  fi
 done
 echo "load after: $(uptime)" | tee -a "$OUT/load.txt"
 
@@ -90,15 +106,17 @@ for l in open(sys.argv[1]):
     R[lab].append(dict(steps=int(steps), wall=float(wall), wstep=float(wstep), gs=float(gs), gse=float(gse),
                        free=int(free), dt=float(dt), t=float(t)))
 med = lambda lab, k: statistics.median(x[k] for x in R[lab])
-print("\nA. 1D chain, every grain integrated, dt = 1e-3 (median of", len(next(iter(R.values()))), "runs)\n")
-print("| N | steps | µs per step | ns per grain-step | grain-steps/s |")
-print("|---:|---:|---:|---:|---:|")
+if any(l.startswith("1d-") for l in R):
+    print("\nA. 1D chain, every grain integrated, dt = 1e-3 (median of", len(next(iter(R.values()))), "runs)\n")
+    print("| N | steps | µs per step | ns per grain-step | grain-steps/s |")
+    print("|---:|---:|---:|---:|---:|")
 for lab in [l for l in R if l.startswith("1d-")]:
     N = int(lab[4:]); us = 1e6 * med(lab, "wstep") / R[lab][0]["steps"]
     print(f"| {N:.0e} | {R[lab][0]['steps']} | {us:.2f} | {1e3 * us / R[lab][0]['free']:.3f} | {med(lab, 'gs'):.3g} |")
-print("\nB. 2D triangular column, every grain integrated, dt = 1e-3\n")
-print("| W | H | grains | µs per step | ns per grain-step | grain-steps/s |")
-print("|---:|---:|---:|---:|---:|---:|")
+if any(l.startswith("2d-") for l in R):
+    print("\nB. 2D triangular column, every grain integrated, dt = 1e-3\n")
+    print("| W | H | grains | µs per step | ns per grain-step | grain-steps/s |")
+    print("|---:|---:|---:|---:|---:|---:|")
 for lab in [l for l in R if l.startswith("2d-")]:
     W, H = lab[4:].split("-H"); us = 1e6 * med(lab, "wstep") / R[lab][0]["steps"]
     print(f"| {W} | {H} | {int(W) * int(H)} | {us:.2f} | {1e3 * us / R[lab][0]['free']:.3f} | {med(lab, 'gs'):.3g} |")

@@ -36,7 +36,7 @@ struct ChainTileScratch {
 struct ChainPass {
   int lo = 1;              // first integrated grain (≥ 1; grain lo − 1 does not move during the pass)
   int steps = 1;           // Verlet steps in the pass
-  int tile_grains = 2048;  // a part's tiles hold at least this many grains (all of it if fewer) and fewer than twice
+  int tile_grains = 1024;  // a part's tiles hold at least this many grains (all of it if fewer) and fewer than twice
 };
 
 // Sizes a thread's scratch for passes of up to max_steps steps over tiles of tile_grains.

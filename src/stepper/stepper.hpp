@@ -43,9 +43,10 @@ struct StepConfig {
   double tolerance = 1e-3, velocity_scale = 1.0, omega_ref = 1.0;
   bool gear_zero_start = false;  // gear3: jerk b = 0 at the start instead of da/dt (stepper/gear_start.hpp)
   // 1D Verlet in step_many(): up to chain_pass_steps steps per pass over tiles of about
-  // chain_tile_grains grains (stepper/chain_blocked.hpp; docs/performance.md); 1 steps one at a time.
-  int chain_pass_steps = 16;
-  int chain_tile_grains = 2048;
+  // chain_tile_grains grains (stepper/chain_blocked.hpp); 1 steps one at a time. The defaults
+  // were the fastest at N = 1e6 (bench/chain-blocking.sh, docs/performance.md).
+  int chain_pass_steps = 32;
+  int chain_tile_grains = 1024;
 };
 
 class Stepper {
