@@ -89,6 +89,22 @@ void check_same(const Trajectory& a, const Trajectory& b) {
   CHECK(a.grain_steps == b.grain_steps);
 }
 
+// 300 steps by step() and by one step_many(300): the two hashes, and the last pass's steps.
+void check_step_many_is_steps(const ColumnModel& m, Method method) {
+  StepConfig cfg{method, 2e-3, true, 32, 1};
+  Stepper a(m, cfg), b(m, cfg);
+  ColumnState sa = make_rest_state(m), sb = make_rest_state(m);
+  test::asymmetric_kick(m, sa, 0.05);
+  test::asymmetric_kick(m, sb, 0.05);
+  test::FlushDenormals ftz;
+  a.prepare(sa);
+  b.prepare(sb);
+  for (int k = 0; k < 300; ++k) a.step(sa);
+  b.step_many(sb, 300);
+  CHECK(state_hash(sa) == state_hash(sb));
+  CHECK(b.last_pass_steps() == 1);
+}
+
 }  // namespace
 
 TEST_CASE("Blocked Verlet passes give the step-by-step chain bit for bit") {
@@ -130,34 +146,11 @@ TEST_CASE("The active region reaches the same rows stepped in passes as stepped 
 
 TEST_CASE("step_many on other methods and 2D columns is step() repeated") {
   for (Method method : {Method::Gear3, Method::Yoshida4}) {
-    const ColumnModel m = chain(Chain::Pristine);
-    StepConfig cfg{method, 2e-3, true, 32, 1};
-    Stepper a(m, cfg), b(m, cfg);
-    ColumnState sa = make_rest_state(m), sb = make_rest_state(m);
-    test::asymmetric_kick(m, sa, 0.05);
-    test::asymmetric_kick(m, sb, 0.05);
-    test::FlushDenormals ftz;
-    a.prepare(sa);
-    b.prepare(sb);
-    for (int k = 0; k < 300; ++k) a.step(sa);
-    b.step_many(sb, 300);
     INFO(method_name(method));
-    CHECK(state_hash(sa) == state_hash(sb));
-    CHECK(b.last_pass_steps() == 1);
+    check_step_many_is_steps(chain(Chain::Pristine), method);
   }
-  const ColumnModel m2 = test::column_model({"column.dimension=2", "column.width=8", "column.grains=200"});
-  StepConfig cfg{Method::Verlet, 2e-3, true, 32, 1};
-  Stepper a(m2, cfg), b(m2, cfg);
-  ColumnState sa = make_rest_state(m2), sb = make_rest_state(m2);
-  test::asymmetric_kick(m2, sa, 0.05);
-  test::asymmetric_kick(m2, sb, 0.05);
-  test::FlushDenormals ftz;
-  a.prepare(sa);
-  b.prepare(sb);
-  for (int k = 0; k < 300; ++k) a.step(sa);
-  b.step_many(sb, 300);
-  CHECK(state_hash(sa) == state_hash(sb));
-  CHECK(b.last_pass_steps() == 1);
+  check_step_many_is_steps(test::column_model({"column.dimension=2", "column.width=8", "column.grains=200"}),
+                           Method::Verlet);
 }
 
 TEST_CASE("steps_until_time finds the first step whose time reaches t") {
