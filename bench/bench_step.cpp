@@ -122,7 +122,7 @@ void BM_ChainBlockedTiles(benchmark::State& st) {
   cfg.chain_tile_grains = int(st.range(2));
   run_steps(st, c, cfg, cfg.chain_pass_steps);
 }
-BENCHMARK(BM_ChainBlockedTiles)->ArgsProduct({{1000000}, {8, 16, 32, 64}, {256, 512, 1024, 2048}});
+BENCHMARK(BM_ChainBlockedTiles)->ArgsProduct({{1000000}, {2, 3, 4, 8, 32}, {512, 1024, 4096}});
 
 // 2D lattice, row kernel: /width/rows/threads
 void BM_Lattice(benchmark::State& st) {

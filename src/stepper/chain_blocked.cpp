@@ -73,6 +73,21 @@ int chain_pass_steps_fit(int lo, int n, int parts, int steps, int tile_grains) {
   return int(std::min<long>(steps, std::min<long>(smallest_part, tile_grains) - 1));
 }
 
+void chain_verlet_pass_sweep(const ChainView& c, const ContactLaw& law, double h, double dt, int lo, int steps,
+                             int block) {
+  // Grains below which step τ (0-based) has drifted and kicked when the sweep is at P.
+  const long n = c.n;
+  auto drifted = [&](long P, int tau) { return std::clamp<long>(P - 2L * tau, lo, n); };
+  auto kicked = [&](long P, int tau) { return std::clamp<long>(P - 2L * tau - 1, lo, n); };
+  for (long prev = lo, P = lo + block;; prev = P, P += block) {
+    for (int tau = 0; tau < steps; ++tau) {
+      chain_drift(c, h, dt, int(drifted(prev, tau)), int(drifted(P, tau)));
+      chain_accelerations(c, law, int(kicked(prev, tau)), int(kicked(P, tau)), true, h);
+    }
+    if (kicked(P, steps - 1) == n) break;
+  }
+}
+
 void chain_verlet_pass_part(const ChainView& c, const ContactLaw& law, double h, double dt, const ChainPass& pass,
                             long begin, long end, ChainTileScratch& scratch) {
   const long cap = scratch.capacity;

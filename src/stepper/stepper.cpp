@@ -225,11 +225,15 @@ int Stepper::chain_pass_length(ColumnState& s, std::int64_t k) {
 void Stepper::chain_verlet_pass(ColumnState& s, int lo, int steps) {
   const int T = team_size(lo);
   last_team_ = T;
-  if (int(chain_tiles_.size()) < T) {
+  if (T > 1 && int(chain_tiles_.size()) < T) {
     chain_tiles_.resize(T);
     for (auto& t : chain_tiles_) kernel::size_chain_scratch(t, cfg_.chain_tile_grains, cfg_.chain_pass_steps);
   }
   const kernel::ChainView c = chain_view(m_, s);
+  if (T == 1) {
+    kernel::chain_verlet_pass_sweep(c, m_.law, 0.5 * cfg_.dt, cfg_.dt, lo, steps, kernel::kChainSweepBlock);
+    return;
+  }
   const kernel::ChainPass pass{lo, steps, cfg_.chain_tile_grains};
   kernel::run_team(T, [&](int t, int nt) {
     auto [b, e] = kernel::team_part(lo, m_.rows, t, nt);
