@@ -5,22 +5,72 @@
 # and the ratio step-by-step / blocked at the same N and threads.
 #
 #   bench/chain-blocking.sh [--reps R] [--filter REGEX] [--min-time S]
+#   bench/chain-blocking.sh --program PAIRS [--grains N]
+#
+# --program times `grainpulse run` instead (wall_step_s): the whole chain (run.active_region=false,
+# dt = 2e-4, about the auto dt at N = 1e6, 600 steps) in passes (the default) against one step at a
+# time, PAIRS alternating pairs, each with the tracker's auto interval and with run.sample_every=32.
+# A run that records velocities (analysis.spectra_depths) steps singly (Simulation::advance), so that
+# key makes the step-by-step run from the same binary; render.every is pushed out so that frame
+# boundaries do not cut the passes.
 #
 # --filter replaces the benchmark selection (e.g. 'BM_ChainBlockedTiles' to choose the pass depth and
 # tile; its rows print without a ratio). Single-thread rates are per CPU second, team rates per wall
 # second (bench_step.cpp).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-REPS=5 MIN=0.5
+REPS=5 MIN=0.5 PROGRAM=0 GRAINS=1000000
 FILTER='BM_Chain/(10000|100000|1000000)$|BM_ChainBlocked/(10000|100000|1000000)$|BM_ChainThreads/|BM_ChainBlockedThreads/'
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --reps) REPS=$2; shift 2 ;;
     --filter) FILTER=$2; shift 2 ;;
     --min-time) MIN=$2; shift 2 ;;
-    *) echo "usage: $0 [--reps R] [--filter REGEX] [--min-time S]" >&2; exit 2 ;;
+    --program) PROGRAM=$2; shift 2 ;;
+    --grains) GRAINS=$2; shift 2 ;;
+    *) echo "usage: $0 [--reps R] [--filter REGEX] [--min-time S] | --program PAIRS [--grains N]" >&2; exit 2 ;;
   esac
 done
+if [[ $PROGRAM -gt 0 ]]; then
+  GP=${GRAINPULSE:-$PWD/build/grainpulse}
+  [[ -x $GP ]] || { echo "chain-blocking: $GP not built" >&2; exit 2; }
+  D=$(mktemp -d)
+  trap 'rm -rf "$D"' EXIT
+  echo "load before: $(uptime)"
+  a=$([[ $GRAINS -gt 100000 ]] && echo 1e5 || echo 1e4)
+  for ((r = 1; r <= PROGRAM; ++r)); do
+    for se in 0 32; do
+      for mode in passes single; do
+        extra=(); [[ $mode == single ]] && extra=(--set "analysis.spectra_depths=[$((GRAINS / 2))]")
+        "$GP" run --set physics.n=2.5 --set physics.g=0.01 --set impulse.velocity=0.01 --set run.threads=1 \
+          --set column.dimension=1 --set column.grains="$GRAINS" --set physics.a="$a" --set run.active_region=false \
+          --set integrator.dt=2e-4 --set run.max_time=0.12 --set run.energy_every=1e6 \
+          --set run.until_depth=$((GRAINS - 10)) --set analysis.fit_from=2 --set analysis.fit_to=8 \
+          --set render.every=1e9 --set run.sample_every=$se "${extra[@]}" --out "$D/run" --quiet >"$D/log" 2>&1 ||
+          { cat "$D/log" >&2; exit 3; }
+        /usr/bin/python3 -c 'import json, sys; j = json.load(open(sys.argv[1])); print(sys.argv[2], sys.argv[3], j["steps"], j["wall_step_s"], j["grains"] - 1)' \
+          "$D/run/summary.json" "$se" "$mode" >>"$D/rows"
+      done
+    done
+  done
+  echo "load after: $(uptime)"
+  /usr/bin/python3 - "$D/rows" <<'EOF'
+import statistics, sys
+from collections import defaultdict
+ns = defaultdict(list)
+for l in open(sys.argv[1]):
+    se, mode, steps, wall, free = l.split()
+    ns[(se, mode)].append(1e9 * float(wall) / (int(steps) * int(free)))
+print("\n| run.sample_every | in passes, ns per grain-step | step by step | per-pair ratios | median ratio |")
+print("|---|---:|---:|---|---:|")
+for se in ("0", "32"):
+    p, s = ns[(se, "passes")], ns[(se, "single")]
+    ratios = [b / a for a, b in zip(p, s)]
+    print(f"| {'auto (2 steps here)' if se == '0' else se} | {statistics.median(p):.3f} | {statistics.median(s):.3f} | "
+          f"{', '.join(f'{x:.2f}' for x in ratios)} | {statistics.median(ratios):.2f} |")
+EOF
+  exit 0
+fi
 B=${BENCH_STEP:-$PWD/build/bench/bench_step}
 [[ -x $B ]] || { echo "chain-blocking: $B not built (cmake --build build --target bench_step)" >&2; exit 2; }
 OUT=$(mktemp)
