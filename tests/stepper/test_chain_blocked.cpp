@@ -18,7 +18,6 @@ const char* chain_name(Chain c) {
 }
 
 ColumnModel chain(Chain kind) {
-  const std::vector<std::string> keys{"column.grains=3000"};
   if (kind == Chain::MassDefects) {
     // Every 7th grain three times as heavy, every 11th a fifth as heavy.
     Scene sc = parse_scene(default_scene_text(), "<test>",
@@ -27,7 +26,7 @@ ColumnModel chain(Chain kind) {
     for (int i = 1; i < 3000; ++i) masses[i] *= i % 7 == 0 ? 3.0 : i % 11 == 0 ? 0.2 : 1.0;
     return build_chain_1d(sc, masses);
   }
-  ColumnModel m = test::column_model(keys);
+  ColumnModel m = test::column_model({"column.grains=3000"});
   if (kind == Chain::Residual) {
     // A static imbalance on the upper half only: the lower half starts exactly at rest, so
     // the active region starts at mid-column and must still grow.
