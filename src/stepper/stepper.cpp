@@ -217,7 +217,11 @@ int Stepper::chain_pass_length(ColumnState& s, std::int64_t k) {
     const int d = first_row_in_motion(m_, s, lo);
     steps = int(std::min<long>(steps, long(d) - lo - 3));
   }
-  return kernel::chain_pass_steps_fit(lo, m_.rows, team_size(lo), steps, cfg_.chain_tile_grains);
+  const int T = team_size(lo);
+  // A team copies tiles, which pays from 3 steps a pass (N = 1e6: 2 steps 4.35 ns per grain-step
+  // against 4.45 step by step, 3 steps 3.7; docs/performance.md).
+  if (T > 1 && steps < 3) return 1;
+  return kernel::chain_pass_steps_fit(lo, m_.rows, T, steps, cfg_.chain_tile_grains);
 }
 
 // One pass of `steps` Verlet steps over grains [lo, n), each thread of the team on its
