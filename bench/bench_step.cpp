@@ -114,15 +114,15 @@ void BM_ChainBlockedThreads(benchmark::State& st) {
 BENCHMARK(BM_ChainBlockedThreads)->Args({10000, 1})->Args({10000, 2})->Args({100000, 1})->Args({100000, 2})
     ->Args({1000000, 1})->Args({1000000, 2})->UseRealTime()->MeasureProcessCPUTime();
 
-// Choosing the pass depth and tile at N = 1e6: /grains/pass_steps/tile_grains
-void BM_ChainBlockedTiles(benchmark::State& st) {
+// Choosing the pass depth: /grains/pass_steps/threads
+void BM_ChainBlockedDepth(benchmark::State& st) {
   Column c = make_column(chain_keys(st.range(0)));
-  StepConfig cfg = blocked_config(1);
+  StepConfig cfg = blocked_config(int(st.range(2)));
   cfg.chain_pass_steps = int(st.range(1));
-  cfg.chain_tile_grains = int(st.range(2));
   run_steps(st, c, cfg, cfg.chain_pass_steps);
 }
-BENCHMARK(BM_ChainBlockedTiles)->ArgsProduct({{1000000}, {2, 3, 4, 8, 32}, {512, 1024, 4096}});
+BENCHMARK(BM_ChainBlockedDepth)->ArgsProduct({{1000000}, {2, 3, 4, 8, 16, 32, 64}, {1}});
+BENCHMARK(BM_ChainBlockedDepth)->ArgsProduct({{1000000}, {2, 8, 32}, {2}})->UseRealTime()->MeasureProcessCPUTime();
 
 // 2D lattice, row kernel: /width/rows/threads
 void BM_Lattice(benchmark::State& st) {

@@ -89,6 +89,18 @@ void chain_verlet_fused_part(const ChainView& c, const ContactLaw& p, double h, 
   });
 }
 
+GP_SIMD_CLONES
+void chain_kick_part(const ChainView& c, const ContactLaw& p, double h, int begin, int end, const double* below,
+                     const double* above) {
+  if (begin >= end) return;
+  dispatch_kernel_law(p, [&](const auto& law) GP_INLINE_LAMBDA {
+    for (int b = begin; b < end; b += kChainBlock) {
+      const int e = std::min(end, b + kChainBlock);
+      block_accelerations(c, law, b, e, true, h, b == begin ? below : nullptr, e == end ? above : nullptr);
+    }
+  });
+}
+
 double chain_drifted_u(const ChainView& c, double h, double dt, int i) {
   // drift()'s arithmetic for one grain, without storing it.
   const double v = c.v[i] + h * c.a[i];

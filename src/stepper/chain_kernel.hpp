@@ -43,6 +43,11 @@ void chain_verlet_fused(const ChainView& c, const ContactLaw& law, double h, dou
 void chain_verlet_fused_part(const ChainView& c, const ContactLaw& law, double h, double dt, int begin, int end,
                              const double* below, const double* above);
 
+// Accelerations and kick (v += h·a) of grains [begin, end), begin ≥ 1: chain_accelerations with
+// kick, where below / above, when not null, stand for u of grains begin − 1 and end.
+void chain_kick_part(const ChainView& c, const ContactLaw& law, double h, int begin, int end, const double* below,
+                     const double* above);
+
 // u of grain i after drift (v += h·a, u += dt·v), with drift's arithmetic, not stored.
 double chain_drifted_u(const ChainView& c, double h, double dt, int i);
 

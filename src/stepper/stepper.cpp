@@ -77,7 +77,6 @@ Stepper::Stepper(const ColumnModel& m, StepConfig cfg) : m_(m), cfg_(cfg) {
   cfg_.threads = std::clamp(cfg_.threads, 1, 256);
   cfg_.min_grains_per_thread = std::max(1, cfg_.min_grains_per_thread);
   cfg_.chain_pass_steps = std::clamp(cfg_.chain_pass_steps, 1, 1024);
-  cfg_.chain_tile_grains = std::max(2, cfg_.chain_tile_grains);
   if (m_.dimension == 2) {
     bonds_ = kernel::build_lattice_bonds(m_);
     scratch_.assign(cfg_.threads, kernel::LatticeScratch(m_.width));
@@ -217,31 +216,30 @@ int Stepper::chain_pass_length(ColumnState& s, std::int64_t k) {
     const int d = first_row_in_motion(m_, s, lo);
     steps = int(std::min<long>(steps, long(d) - lo - 3));
   }
-  const int T = team_size(lo);
-  // A team copies tiles, which pays from 3 steps a pass (N = 1e6: 2 steps 4.35 ns per grain-step
-  // against 4.45 step by step, 3 steps 3.7; docs/performance.md).
-  if (T > 1 && steps < 3) return 1;
-  return kernel::chain_pass_steps_fit(lo, m_.rows, T, steps, cfg_.chain_tile_grains);
+  return kernel::chain_pass_steps_fit(lo, m_.rows, team_size(lo), steps);
 }
 
-// One pass of `steps` Verlet steps over grains [lo, n), each thread of the team on its
-// contiguous part (stepper/chain_blocked.hpp).
+// One pass of `steps` Verlet steps over grains [lo, n), each thread of the team sweeping
+// its contiguous part, with its borders' ghosts computed first (stepper/chain_blocked.hpp).
 void Stepper::chain_verlet_pass(ColumnState& s, int lo, int steps) {
   const int T = team_size(lo);
   last_team_ = T;
-  if (T > 1 && int(chain_tiles_.size()) < T) {
-    chain_tiles_.resize(T);
-    for (auto& t : chain_tiles_) kernel::size_chain_scratch(t, cfg_.chain_tile_grains, cfg_.chain_pass_steps);
-  }
   const kernel::ChainView c = chain_view(m_, s);
+  const double h = 0.5 * cfg_.dt, dt = cfg_.dt;
   if (T == 1) {
-    kernel::chain_verlet_pass_sweep(c, m_.law, 0.5 * cfg_.dt, cfg_.dt, lo, steps, kernel::kChainSweepBlock);
+    kernel::chain_verlet_pass_sweep(c, m_.law, h, dt, lo, m_.rows, steps, nullptr, nullptr);
     return;
   }
-  const kernel::ChainPass pass{lo, steps, cfg_.chain_tile_grains};
+  // Border t (t ≥ 1) sits at the first grain of part t: u of grains b − 1 and b for each step.
+  ghosts_.resize(std::size_t(T) * 2 * steps);
+  for (int t = 1; t < T; ++t)
+    kernel::chain_border_ghosts(c, m_.law, h, dt, lo, steps, int(kernel::team_part(lo, m_.rows, t, T).first),
+                                &ghosts_[std::size_t(t) * 2 * steps], ghost_copy_);
   kernel::run_team(T, [&](int t, int nt) {
     auto [b, e] = kernel::team_part(lo, m_.rows, t, nt);
-    kernel::chain_verlet_pass_part(c, m_.law, 0.5 * cfg_.dt, cfg_.dt, pass, b, e, chain_tiles_[t]);
+    const double* below = t > 0 ? &ghosts_[std::size_t(t) * 2 * steps] : nullptr;
+    const double* above = t + 1 < nt ? &ghosts_[std::size_t(t + 1) * 2 * steps + steps] : nullptr;
+    kernel::chain_verlet_pass_sweep(c, m_.law, h, dt, int(b), int(e), steps, below, above);
   });
 }
 

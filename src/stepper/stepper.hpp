@@ -42,11 +42,10 @@ struct StepConfig {
   // Adaptive methods (dopri5): local error target and its scales (see stepper/dopri5.hpp).
   double tolerance = 1e-3, velocity_scale = 1.0, omega_ref = 1.0;
   bool gear_zero_start = false;  // gear3: jerk b = 0 at the start instead of da/dt (stepper/gear_start.hpp)
-  // 1D Verlet in step_many(): up to chain_pass_steps steps per pass over tiles of about
-  // chain_tile_grains grains (stepper/chain_blocked.hpp); 1 steps one at a time. The defaults
-  // were the fastest at N = 1e6 (bench/chain-blocking.sh, docs/performance.md).
+  // 1D Verlet in step_many(): up to this many steps per pass over the chain
+  // (stepper/chain_blocked.hpp); 1 steps one at a time. 32 was the fastest at N = 1e6
+  // (bench/chain-blocking.sh, docs/performance.md).
   int chain_pass_steps = 32;
-  int chain_tile_grains = 1024;
 };
 
 class Stepper {
@@ -93,8 +92,8 @@ class Stepper {
   kernel::LatticeBonds bonds_;                  // 2D: the contacts by lattice slot
   std::vector<kernel::LatticeScratch> scratch_;  // one per thread
   std::vector<double> a_pred_z_, a_pred_x_;     // Gear: predicted accelerations
-  std::vector<double> ghosts_;                  // team: per thread, the drifted grains (1D) or rows (2D) just below and above its part
-  std::vector<kernel::ChainTileScratch> chain_tiles_;  // step_many, 1D: per thread, sized at the first pass
+  std::vector<double> ghosts_;                  // team: per thread, the drifted grains (1D) or rows (2D) just below and above its part (1D passes: per step)
+  std::vector<double> ghost_copy_;              // step_many, 1D team: the grains around a border (chain_border_ghosts)
   long last_integrated_ = 0;
   int last_team_ = 1;
   int last_pass_ = 1;

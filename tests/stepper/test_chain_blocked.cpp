@@ -45,15 +45,17 @@ struct Trajectory {
 };
 
 // `steps` steps of a kicked chain: one step() each (chunks empty), or step_many over the chunks in turn.
-Trajectory run(const ColumnModel& m, int threads, bool active, int steps, const std::vector<int>& chunks, int pass_steps,
-               int tile_grains) {
+// shaken: every grain starts moving too, so the borders between the team's parts lie in moving grains.
+Trajectory run(const ColumnModel& m, int threads, bool active, int steps, const std::vector<int>& chunks,
+               int pass_steps, bool shaken = false) {
   StepConfig cfg{Method::Verlet, 2e-3, active, 32, threads};
   cfg.min_grains_per_thread = 1;
   cfg.chain_pass_steps = pass_steps;
-  cfg.chain_tile_grains = tile_grains;
   Stepper st(m, cfg);
   Trajectory r{make_rest_state(m)};
   test::asymmetric_kick(m, r.state, 0.05);
+  if (shaken)
+    for (int i = 1; i < m.rows; ++i) r.state.vz[i] += 1e-3 * std::sin(1.3 * i);
   test::FlushDenormals ftz;
   st.prepare(r.state);
   if (chunks.empty()) {
@@ -112,13 +114,12 @@ TEST_CASE("Blocked Verlet passes give the step-by-step chain bit for bit") {
   for (Chain kind : {Chain::Pristine, Chain::MassDefects, Chain::Residual}) {
     const ColumnModel m = chain(kind);
     for (bool active : {true, false}) {
-      const Trajectory stepped = run(m, 1, active, 1237, {}, 16, 2048);
+      const Trajectory stepped = run(m, 1, active, 1237, {}, 16);
       for (int threads : {1, 2, 3})
-        // Tiles of 40 grains: dozens of tiles and halos crossing the parts; 2048: one tile per part.
-        for (auto [depth, tile] : {std::pair{16, 40}, std::pair{7, 2048}, std::pair{32, 100}}) {
+        for (int depth : {7, 16, 32}) {
           INFO(chain_name(kind) << (active ? ", active region" : ", whole chain") << ", " << threads
-                                << " threads, passes of up to " << depth << " steps over tiles of " << tile);
-          const Trajectory blocked = run(m, threads, active, 1237, chunks, depth, tile);
+                                << " threads, passes of up to " << depth << " steps");
+          const Trajectory blocked = run(m, threads, active, 1237, chunks, depth);
           check_same(blocked, stepped);
           CHECK(blocked.longest_pass > 1);  // the passes really took several steps
           CHECK(blocked.longest_pass <= depth);
@@ -131,16 +132,38 @@ TEST_CASE("Blocked Verlet passes give the step-by-step chain bit for bit") {
   }
 }
 
+TEST_CASE("Blocked Verlet passes give the step-by-step chain bit for bit where every grain moves") {
+  // The ghosts at the team's borders are exact only if computed from enough grains around them:
+  // here the grains there move, so a ghost one grain short shows.
+  const std::vector<int> chunks{37, 1, 16, 100, 5, 250};
+  for (Chain kind : {Chain::Pristine, Chain::MassDefects, Chain::Residual})
+    for (bool active : {true, false}) {
+      const ColumnModel m = chain(kind);
+      const Trajectory stepped = run(m, 1, active, 600, {}, 16, true);
+      for (int threads : {1, 2, 3})
+        for (int depth : {7, 32}) {
+          INFO(chain_name(kind) << (active ? ", active region" : ", whole chain") << ", " << threads
+                                << " threads, passes of up to " << depth << " steps");
+          const Trajectory blocked = run(m, threads, active, 600, chunks, depth, true);
+          check_same(blocked, stepped);
+          CHECK(blocked.longest_pass > 1);
+        }
+    }
+}
+
 TEST_CASE("The active region reaches the same rows stepped in passes as stepped singly") {
   // The growth rule runs only between passes; a pass is cut short before the edge rows
   // could move. Chunks of 64 would otherwise let the disturbance run past the region.
   const ColumnModel m = chain(Chain::Pristine);
-  const Trajectory stepped = run(m, 1, true, 5000, {}, 16, 2048);
-  const Trajectory blocked = run(m, 1, true, 5000, {64}, 64, 256);
-  check_same(blocked, stepped);
+  const Trajectory stepped = run(m, 1, true, 5000, {}, 16);
+  for (int threads : {1, 2}) {
+    INFO(threads << " threads");
+    const Trajectory blocked = run(m, threads, true, 5000, {64}, 64);
+    check_same(blocked, stepped);
+    CHECK(blocked.passed_in_region);
+  }
   CHECK(stepped.state.active_from > 1);  // still partial: this compares growing regions
   CHECK(stepped.state.active_from < m.rows - 300);
-  CHECK(blocked.passed_in_region);
 }
 
 TEST_CASE("step_many on other methods and 2D columns is step() repeated") {
