@@ -93,7 +93,7 @@ void BM_ChainThreads(benchmark::State& st) {
 BENCHMARK(BM_ChainThreads)->Args({10000, 1})->Args({10000, 2})->Args({100000, 1})->Args({100000, 2})->Args({1000000, 1})->Args({1000000, 2})->UseRealTime()->MeasureProcessCPUTime();
 
 // 1D chain in multi-step passes (Stepper::step_many, stepper/chain_blocked.hpp), the
-// default pass depth and tile; one iteration is one pass: /grains
+// default pass depth; one iteration is one pass: /grains
 StepConfig blocked_config(int threads) {
   StepConfig cfg{Method::Verlet, 1e-3, false, 32, threads};
   return cfg;
