@@ -92,11 +92,13 @@ class Stepper {
   kernel::LatticeBonds bonds_;                  // 2D: the contacts by lattice slot
   std::vector<kernel::LatticeScratch> scratch_;  // one per thread
   std::vector<double> a_pred_z_, a_pred_x_;     // Gear: predicted accelerations
-  std::vector<double> ghosts_;                  // team: per thread, the drifted grains (1D) or rows (2D) just below and above its part (1D passes: per step)
-  std::vector<double> ghost_copy_;              // step_many, 1D team: the grains around a border (chain_border_ghosts)
+  std::vector<double> ghosts_;                  // team: per thread, the drifted grains (1D) or rows (2D) just below and above its part
   long last_integrated_ = 0;
   int last_team_ = 1;
   int last_pass_ = 1;
+  // step_many, 1D team: ghosts_ holds each border's u per step of the pass, computed on this
+  // copy of the grains around the border (chain_border_ghosts).
+  std::vector<double> ghost_copy_;
   long long force_evals_ = 0;
   std::unique_ptr<Dopri5Integrator> dopri_;
 };
