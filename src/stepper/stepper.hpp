@@ -57,8 +57,8 @@ class Stepper {
   // Advances one time step.
   void step(ColumnState& s);
   // Advances k steps, the same bits as k calls of step(). 1D Verlet takes them in passes
-  // of several steps over cache-sized tiles (stepper/chain_blocked.hpp); the active region
-  // grows only between passes, as step() would grow it. Returns the grain-steps integrated.
+  // of several steps, one sweep up the chain each (stepper/chain_blocked.hpp); the active
+  // region grows only between passes, as step() would grow it. Returns the grain-steps integrated.
   long long step_many(ColumnState& s, std::int64_t k);
   // Accelerations of the current displacements (rows >= from_row; all when from_row <= 1).
   void compute_accelerations(ColumnState& s, int from_row);
