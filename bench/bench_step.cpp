@@ -122,6 +122,7 @@ void BM_ChainBlockedDepth(benchmark::State& st) {
   run_steps(st, c, cfg, cfg.chain_pass_steps);
 }
 BENCHMARK(BM_ChainBlockedDepth)->ArgsProduct({{1000000}, {2, 3, 4, 8, 16, 32, 64}, {1}});
+BENCHMARK(BM_ChainBlockedDepth)->ArgsProduct({{10000, 100000}, {2}, {1}});
 BENCHMARK(BM_ChainBlockedDepth)->ArgsProduct({{1000000}, {2, 8, 32}, {2}})->UseRealTime()->MeasureProcessCPUTime();
 
 // 2D lattice, row kernel: /width/rows/threads
