@@ -369,3 +369,43 @@ TEST_CASE("Matrix 2D: sideways noise of 1e-6 (whole column moving) does not capt
   INFO("largest lead of the edge over the fastest row: " << quiet << " rows without noise, " << noisy << " with");
   CHECK(noisy <= quiet + 5);  // noise would put the edge at the bottom, 270 rows ahead at the start
 }
+
+// 3D (4 × 4 layers): the stiff, strong, heavy and voided cases of the 1D/2D matrix. Each ends completed with a
+// bounded error, or with a stop that names its cause — never silent garbage or a run to max_time.
+TEST_CASE("Matrix 3D: stiff (n = 10), strong (v = 1), heavy defects (×100) and 12.5 % voids end bounded or named") {
+  const std::vector<std::string> col = {"column.dimension=3", "column.width=4", "column.breadth=4", "column.grains=100",
+                                        "run.until_depth=80", "analysis.fit_from=10", "analysis.fit_to=70"};
+  struct Case {
+    const char* what;
+    std::vector<std::string> keys;
+    bool may_stop;  // heavy kicked surface grains may leave the fastest row behind (named stop)
+  };
+  const std::vector<Case> cases = {
+      {"n = 10, weak", {"physics.n=10", "physics.a=1e20"}, false},
+      {"n = 10, strong", {"physics.n=10", "physics.a=1e20", "impulse.velocity=1"}, false},
+      {"n = 5/2, strong", {"impulse.velocity=1"}, false},
+      {"voids 12.5 %, weak", {"defects.void_fraction=0.125"}, false},
+      {"voids 12.5 %, strong", {"defects.void_fraction=0.125", "impulse.velocity=1"}, false},
+      {"30 % ×100 heavy, strong", {"defects.mass_fraction=0.3", "defects.mass_ratio=100", "impulse.velocity=1"}, true},
+      {"30 % ×0.01 light, strong", {"defects.mass_fraction=0.3", "defects.mass_ratio=0.01", "impulse.velocity=1"}, true},
+  };
+  for (const Case& c : cases) {
+    auto ov = col;
+    ov.insert(ov.end(), c.keys.begin(), c.keys.end());
+    Simulation sim(test::scene_with(ov));
+    const std::string why = test::run_to_end(sim);
+    INFO("3D " << c.what << ": " << (why.empty() ? "completed" : why) << ", energy error " << sim.stats().energy_drift_max);
+    if (!why.empty()) {
+      CHECK(c.may_stop);
+      CHECK_THAT(why, Contains("fastest row") || Contains("stalled"));
+      CHECK(sim.state().time < 0.1 * sim.scene().run.max_time);
+      continue;
+    }
+    CHECK(sim.stats().energy_drift_max < kEnergyBound);
+    CHECK(std::isfinite(sim.stats().energy_drift_max));
+  }
+  // A load the flattening layers cannot carry has no ground state: refused by the scene, naming physics.a.
+  auto soft = col;
+  soft.push_back("physics.a=1");
+  CHECK_THAT(scene_error(soft), Contains("physics.a") && Contains("no ground state"));
+}
