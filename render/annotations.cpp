@@ -78,8 +78,12 @@ void draw_header(const ColumnSnapshot& s, const ViewOptions& opt, const Layout& 
   std::string title = opt.title;
   if (title.empty()) {
     title = "grainpulse  " + std::to_string(s.dimension) + "D column";
-    title += s.width > 1 ? "  " + std::to_string(s.width) + " x " + std::to_string(s.rows) + " grains"
-                         : "  " + std::to_string(s.rows) + " grains";
+    if (cut_open(s))
+      title += "  " + std::to_string(s.width) + " x " + std::to_string(s.breadth) + " x " + std::to_string(s.rows) +
+               " grains, cut open at y = B/2";
+    else
+      title += s.width > 1 ? "  " + std::to_string(s.width) + " x " + std::to_string(s.rows) + " grains"
+                           : "  " + std::to_string(s.rows) + " grains";
   }
   out.overlay.texts.push_back({{H.x0, H.y0}, title, kText, u, Align::Left});
   const char* mode = colouring_info(opt.colouring).legend;
@@ -91,8 +95,9 @@ void draw_header(const ColumnSnapshot& s, const ViewOptions& opt, const Layout& 
   const std::string t = fixed(s.time, 2), z = fixed(s.front_depth, 1);
   const std::string c = std::isfinite(s.c) ? format_number(s.c, 4) : std::string("n/a");
   const std::string r = std::isfinite(ratio) ? fixed(ratio, 3) : std::string("n/a");
-  const std::string line = fit_text({"t = " + t + "     front depth = " + z + " rows     c = " + c +
-                                         " rows/t     c/c0 = " + r,
+  const std::string row = cut_open(s) ? "layer" : "row";
+  const std::string line = fit_text({"t = " + t + "     front depth = " + z + " " + row + "s     c = " + c + " " + row +
+                                         "s/t     c/c0 = " + r,
                                      "t = " + t + "   front depth = " + z + "   c = " + c + "   c/c0 = " + r,
                                      "t=" + t + " front=" + z + " c=" + c + " c/c0=" + r},
                                     H.width(), u);

@@ -82,41 +82,61 @@ bool contact_style(const ColumnSnapshot& s, const ViewOptions& opt, const FrameS
   return true;
 }
 
+// Grain i's disk, and its periodic images that reach into the view from beyond the x boundary.
+void push_grain(const ColumnSnapshot& s, const ViewOptions& opt, const ColumnFrame& f, const FrameScales& sc, int i,
+                float radius, bool sphere, DrawLayer& layer) {
+  Disk d = grain_disk(s, opt, sc, i, f.to_px(s.x[i], s.z[i]), radius);
+  d.sphere = sphere;
+  layer.disks.push_back(d);
+  if (!f.periodic) return;
+  const double view_lo = f.x_centre - f.half_width, view_hi = f.x_centre + f.half_width;
+  const double r_world = 0.5 * s.r_c;
+  for (double shift : {-s.box_width, s.box_width}) {
+    const double x = s.x[i] + shift;
+    if (x + r_world < view_lo || x - r_world > view_hi) continue;
+    Disk g = d;
+    g.centre = f.to_px(x, s.z[i]);
+    g.ghost = true;
+    g.fill.a = static_cast<std::uint8_t>(g.fill.a / 2);
+    g.outline.a = static_cast<std::uint8_t>(g.outline.a / 2);
+    layer.disks.push_back(g);
+  }
+}
+
 void draw_grains(const ColumnSnapshot& s, const ViewOptions& opt, const ColumnFrame& f,
                  const FrameScales& sc, DrawLayer& layer) {
   const float radius = static_cast<float>(0.5 * s.r_c * f.scale);
-  const double view_lo = f.x_centre - f.half_width, view_hi = f.x_centre + f.half_width;
-  const double r_world = 0.5 * s.r_c;
-  for (int r = f.rows.row_lo; r <= f.rows.row_hi; ++r) {
-    for (int c = 0; c < s.width; ++c) {
-      const int i = r * s.width + c;
-      Disk d = grain_disk(s, opt, sc, i, f.to_px(s.x[i], s.z[i]), radius);
-      layer.disks.push_back(d);
-      if (!f.periodic) continue;
-      // Periodic images that reach into the view from beyond the x boundary.
-      for (double shift : {-s.box_width, s.box_width}) {
-        const double x = s.x[i] + shift;
-        if (x + r_world < view_lo || x - r_world > view_hi) continue;
-        Disk g = d;
-        g.centre = f.to_px(x, s.z[i]);
-        g.ghost = true;
-        g.fill.a = static_cast<std::uint8_t>(g.fill.a / 2);
-        g.outline.a = static_cast<std::uint8_t>(g.outline.a / 2);
-        layer.disks.push_back(g);
-      }
-    }
+  if (!cut_open(s)) {
+    for (int r = f.rows.row_lo; r <= f.rows.row_hi; ++r)
+      for (int c = 0; c < s.width; ++c) push_grain(s, opt, f, sc, r * s.width + c, radius, false, layer);
+    return;
   }
+  // 3D: the slab's two rows of every layer as shaded spheres, farthest first so nearer
+  // spheres cover them (the slab's rows interleave in x and adjacent layers overlap in z,
+  // so a sphere can hide parts of spheres one layer up or down too: sort over the window).
+  const std::size_t first = layer.disks.size();
+  const int per = layer_size(s), row0 = s.breadth / 2 - 1;
+  for (int r = f.rows.row_lo; r <= f.rows.row_hi; ++r)
+    for (int row = row0; row <= row0 + 1; ++row)
+      for (int c = 0; c < s.width; ++c) push_grain(s, opt, f, sc, r * per + row * s.width + c, radius, true, layer);
+  std::stable_sort(layer.disks.begin() + first, layer.disks.end(), [&](const Disk& a, const Disk& b) {
+    return view_distance(s, a.grain) > view_distance(s, b.grain);
+  });
 }
 
 void draw_contacts(const ColumnSnapshot& s, const ViewOptions& opt, const ColumnFrame& f,
                    const FrameScales& sc, DrawLayer& layer) {
   // Full-scale force: a third of a grain diameter, so the grains still show between links.
   const float max_width = static_cast<float>(0.33 * s.r_c * f.scale);
-  const std::int32_t first = f.rows.row_lo * s.width, last = (f.rows.row_hi + 1) * s.width;
+  const std::int32_t first = f.rows.row_lo * layer_size(s), last = (f.rows.row_hi + 1) * layer_size(s);
   const bool have_bonds = s.bond_dx.size() == s.ca.size() && s.bond_dz.size() == s.ca.size();
+  const bool cut = cut_open(s);
   for (std::size_t k = 0; k < s.ca.size(); ++k) {
     const std::int32_t a = s.ca[k], b = s.cb[k];
     if ((a < first || a >= last) && (b < first || b >= last)) continue;
+    // 3D: bonds between drawn grains only, projected like them (a link to a grain cut
+    // away would end in empty space). The slab never wraps in y, so only x needs images.
+    if (cut && !(in_cut(s, a) && in_cut(s, b))) continue;
     Rgba colour;
     float width;
     if (!contact_style(s, opt, sc, k, max_width, colour, width)) continue;

@@ -62,9 +62,10 @@ WindowRows detail_window(const ColumnSnapshot& s, const WindowRows& main, int ro
 
 namespace {
 double row_mean_z(const ColumnSnapshot& s, int r) {
+  const int per = layer_size(s);
   double sum = 0;
-  for (int c = 0; c < s.width; ++c) sum += s.z[static_cast<std::size_t>(r) * s.width + c];
-  return sum / s.width;
+  for (int c = 0; c < per; ++c) sum += s.z[static_cast<std::size_t>(r) * per + c];
+  return sum / per;
 }
 }  // namespace
 
@@ -89,11 +90,11 @@ ColumnFrame column_frame(const ColumnSnapshot& s, const WindowRows& rows) {
   f.z_centre = z0 + (rc - r0) * (r1 > r0 ? z1 - z0 : f.row_spacing);
 
   double xsum = 0;
-  const std::size_t first = static_cast<std::size_t>(lo) * s.width;
-  const std::size_t last = static_cast<std::size_t>(hi + 1) * s.width;
+  const std::size_t first = static_cast<std::size_t>(lo) * layer_size(s);
+  const std::size_t last = static_cast<std::size_t>(hi + 1) * layer_size(s);
   for (std::size_t i = first; i < last; ++i) xsum += s.x[i];
   f.x_centre = xsum / static_cast<double>(last - first);
-  // 2D: one periodic cell plus half a grain each side; 1D: the grain and a margin.
+  // 2D and 3D: one periodic cell plus half a grain each side; 1D: the grain and a margin.
   f.half_width = two_d ? 0.5 * s.box_width + 0.5 * s.r_c : 0.75 * s.r_c;
   return f;
 }
@@ -127,12 +128,13 @@ FrameScales resolve_scales(const ColumnSnapshot& s, const ViewOptions& opt) {
 
 SceneScales measure_scales(const ColumnSnapshot& s, const ViewOptions& opt) {
   SceneScales m;
-  const std::size_t n = static_cast<std::size_t>(s.rows) * s.width;
+  const int per = detail::layer_size(s);
+  const std::size_t n = static_cast<std::size_t>(s.rows) * per;
   if (s.rows <= 0 || s.vz.size() < n) return m;
   for (int r = 0; r < s.rows; ++r) {
     double row = 0;
-    for (int c = 0; c < s.width; ++c) {
-      const int i = r * s.width + c;
+    for (int c = 0; c < per; ++c) {
+      const int i = r * per + c;
       if (!s.present.empty() && !s.present[i]) continue;
       const double ke = kinetic_energy(s, i);
       m.ke_max = std::max(m.ke_max, ke);
@@ -141,10 +143,12 @@ SceneScales measure_scales(const ColumnSnapshot& s, const ViewOptions& opt) {
     m.row_ke_max = std::max(m.row_ke_max, row);
   }
   const detail::WindowRows w = detail::main_window(s, opt);
-  const std::int32_t first = w.row_lo * s.width, last = (w.row_hi + 1) * s.width;
+  const std::int32_t first = w.row_lo * per, last = (w.row_hi + 1) * per;
+  const bool cut = detail::cut_open(s);
   for (std::size_t k = 0; k < s.ca.size(); ++k) {
     const std::int32_t a = s.ca[k];
     if (a < first || a >= last) continue;
+    if (cut && !(detail::in_cut(s, a) && detail::in_cut(s, s.cb[k]))) continue;  // only drawn contacts set the scale
     if (k < s.force_total.size()) m.force_max = std::max(m.force_max, s.force_total[k]);
     if (k < s.force_dynamic.size()) m.dynamic_max = std::max(m.dynamic_max, std::fabs(s.force_dynamic[k]));
   }

@@ -44,6 +44,7 @@ struct Disk {
   float outline_width = 0;  // pixels, drawn inside the radius; 0 = none
   int grain = -1;           // grain index in the snapshot (-1: not a grain)
   bool ghost = false;       // periodic image of a grain beyond the x boundary
+  bool sphere = false;      // fill shaded as a lit sphere (3D grains); flat otherwise
 };
 
 // A contact (force-chain link) or any line.
@@ -161,11 +162,12 @@ SceneScales measure_scales(const ColumnSnapshot& snap, const ViewOptions& opt);
 DrawList build_draw_list(const ColumnSnapshot& snap, const ViewOptions& opt);
 void build_draw_list(const ColumnSnapshot& snap, const ViewOptions& opt, DrawList& out);
 
-// Kinetic energy ½ m v² of grain i.
+// Kinetic energy ½ m v² of grain i (vy only in 3D; adding its 0 leaves 1D/2D values bit-identical).
 inline double kinetic_energy(const ColumnSnapshot& s, int i) {
   const double vx = s.vx.empty() ? 0.0 : s.vx[i];
+  const double vy = s.vy.empty() ? 0.0 : s.vy[i];
   const double m = s.mass.empty() ? s.pristine_mass : s.mass[i];
-  return 0.5 * m * (vx * vx + s.vz[i] * s.vz[i]);
+  return 0.5 * m * (vx * vx + vy * vy + s.vz[i] * s.vz[i]);
 }
 
 }  // namespace gp::render

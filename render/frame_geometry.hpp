@@ -2,11 +2,31 @@
 // and how world coordinates map to its pixels, plus the resolved colour scales.
 #pragma once
 
+#include <algorithm>
+
 #include "draw_list.hpp"
 #include "layout.hpp"
 #include "scales.hpp"
 
 namespace gp::render::detail {
+
+// Grains per row (2D: W) or layer (3D: W·B); 1 in 1D.
+inline int layer_size(const ColumnSnapshot& s) { return s.width * std::max(1, s.breadth); }
+
+// A 3D column is drawn cut open along the vertical plane y = box_breadth/2, seen from −y:
+// only the slab of the two in-layer rows B/2 − 1 and B/2, which straddle that plane, projected
+// orthographically onto x–z. Orthographic keeps z exact, so depth ticks, the zoom bands and the
+// overview line up as in 2D. The slab is chosen by row index, not by current y, so a grain
+// moving sideways never pops in or out of the picture.
+inline bool cut_open(const ColumnSnapshot& s) { return s.breadth > 1; }
+inline bool in_cut(const ColumnSnapshot& s, std::size_t i) {
+  const int row = static_cast<int>(i % static_cast<std::size_t>(layer_size(s))) / s.width;
+  return row == s.breadth / 2 - 1 || row == s.breadth / 2;
+}
+// Distance from the viewer along the line of sight (larger = farther): current y in 3D.
+inline double view_distance(const ColumnSnapshot& s, std::size_t i) {
+  return s.y.size() > i ? s.y[i] : static_cast<double>((i % static_cast<std::size_t>(layer_size(s))) / s.width);
+}
 
 // The rows of the main view's window.
 struct WindowRows {

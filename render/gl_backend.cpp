@@ -24,17 +24,24 @@ using Vertex = GlRasteriser::Vertex;
 //   shape.xy  offset from the centre (pixels); x is 0 across a segment
 //   shape.z   outer radius: coverage falls from 1 to 0 across z ± 0.5
 //   shape.w   inner radius: fill turns into outline across w ± 0.5
+//   sphere    1: the fill is shaded as a sphere (3D grains), 0: flat
+// A sphere is an impostor: the same one quad, its normal taken from the disk
+// coordinates (x, −y, √(1 − x² − y²)) / radius, lit by ambient plus diffuse
+// light from the upper left, in front. The flat path multiplies by exactly 1.
 // Plain shapes (rects, text, colour bar) are drawn without the shader.
 constexpr const char* kVertexShader = R"(#version 120
 attribute vec4 outline_colour;
+attribute float sphere_flag;
 varying vec4 shape;
 varying vec4 fill;
 varying vec4 outline;
+varying float sphere;
 void main() {
   gl_Position = gl_ModelViewProjectionMatrix * gl_Vertex;
   shape = gl_MultiTexCoord0;
   fill = gl_Color;
   outline = outline_colour;
+  sphere = sphere_flag;
 }
 )";
 
@@ -42,23 +49,33 @@ constexpr const char* kFragmentShader = R"(#version 120
 varying vec4 shape;
 varying vec4 fill;
 varying vec4 outline;
+varying float sphere;
+const vec3 light = vec3(-0.40, 0.50, 0.7681146);  // unit length
+const float ambient = 0.30;
 void main() {
   float d = length(shape.xy);
   float cover = clamp(shape.z - d + 0.5, 0.0, 1.0);
+  float lit = 1.0;
+  if (sphere > 0.5) {
+    vec2 p = shape.xy / shape.z;  // pixel y runs down, so the normal's y is −p.y
+    vec3 n = vec3(p.x, -p.y, sqrt(max(0.0, 1.0 - dot(p, p))));
+    lit = ambient + (1.0 - ambient) * max(dot(n, light), 0.0);
+  }
   // Mixed premultiplied, so a translucent outline darkens the edge no more
   // than an outline drawn beneath the fill would.
-  vec4 c = mix(vec4(fill.rgb * fill.a, fill.a), vec4(outline.rgb * outline.a, outline.a),
+  vec4 c = mix(vec4(fill.rgb * lit * fill.a, fill.a), vec4(outline.rgb * outline.a, outline.a),
                clamp(d - shape.w + 0.5, 0.0, 1.0));
   gl_FragColor = vec4(c.rgb / max(c.a, 1e-6), c.a * cover);
 }
 )";
 
 constexpr GLuint kOutlineAttribute = 3;   // generic attribute slot of outline_colour
+constexpr GLuint kSphereAttribute = 4;    // generic attribute slot of sphere_flag
 constexpr float kPlain = 1e7f;            // "radius" of shapes without a round edge
 
 inline void push(std::vector<Vertex>& v, float x, float y, Rgba fill, float sx = 0, float sy = 0,
                  float outer = kPlain, float inner = kPlain, Rgba outline = {}) {
-  v.push_back({x, y, sx, sy, outer, inner, fill, outline.a ? outline : fill});
+  v.push_back({x, y, sx, sy, outer, inner, fill, outline.a ? outline : fill, 0.0f});
 }
 
 void quad(std::vector<Vertex>& v, Vec2 a, Vec2 b, Vec2 c, Vec2 d, Rgba col) {
@@ -72,11 +89,14 @@ void rect(std::vector<Vertex>& v, float x0, float y0, float x1, float y1, Rgba c
 
 // A disk of `radius` whose outer `outline_width` pixels are the outline colour.
 // The quad reaches one pixel past the radius so the edge ramp is not cut off.
-void disk(std::vector<Vertex>& v, Vec2 c, float radius, float outline_width, Rgba fill, Rgba outline) {
+void disk(std::vector<Vertex>& v, Vec2 c, float radius, float outline_width, Rgba fill, Rgba outline, bool sphere) {
   const float h = radius + 1.0f;
   const float inner = outline_width > 0 ? radius - outline_width : radius + 1.0f;
   if (outline_width <= 0) outline = fill;
-  const auto corner = [&](float sx, float sy) { v.push_back({c.x + sx, c.y + sy, sx, sy, radius, inner, fill, outline}); };
+  const float lit = sphere ? 1.0f : 0.0f;
+  const auto corner = [&](float sx, float sy) {
+    v.push_back({c.x + sx, c.y + sy, sx, sy, radius, inner, fill, outline, lit});
+  };
   corner(-h, -h); corner(h, -h); corner(h, h);
   corner(-h, -h); corner(h, h); corner(-h, h);
 }
@@ -90,7 +110,7 @@ void segment(std::vector<Vertex>& v, const Segment& s) {
   const float half = 0.5f * s.width, h = half + 1.0f;
   const float nx = -dy / len, ny = dx / len;
   const auto corner = [&](Vec2 p, float side) {
-    v.push_back({p.x + side * nx, p.y + side * ny, 0, side, half, half + 1.0f, s.colour, s.colour});
+    v.push_back({p.x + side * nx, p.y + side * ny, 0, side, half, half + 1.0f, s.colour, s.colour, 0.0f});
   };
   corner(s.a, h); corner(s.b, h); corner(s.b, -h);
   corner(s.a, h); corner(s.b, -h); corner(s.a, -h);
@@ -140,6 +160,7 @@ void GlRasteriser::setup_shader() {
   glAttachShader(program_, vs);
   glAttachShader(program_, fs);
   glBindAttribLocation(program_, kOutlineAttribute, "outline_colour");
+  glBindAttribLocation(program_, kSphereAttribute, "sphere_flag");
   glLinkProgram(program_);
   glDeleteShader(vs);  // flagged; freed with the program
   glDeleteShader(fs);
@@ -194,6 +215,7 @@ void GlRasteriser::flush(bool round) {
   glTexCoordPointer(4, GL_FLOAT, sizeof(Vertex), &verts_[0].sx);
   glColorPointer(4, GL_UNSIGNED_BYTE, sizeof(Vertex), &verts_[0].fill);
   glVertexAttribPointer(kOutlineAttribute, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(Vertex), &verts_[0].outline);
+  glVertexAttribPointer(kSphereAttribute, 1, GL_FLOAT, GL_FALSE, sizeof(Vertex), &verts_[0].sphere);
   glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(verts_.size()));
   verts_.clear();
 }
@@ -226,7 +248,7 @@ void GlRasteriser::draw_layer(const DrawLayer& layer, int height) {
     // Hollow disks (voids) are rings: a transparent fill inside the outline.
     const float ow = d.outline.a ? std::min(d.outline_width, d.radius) : 0.0f;
     if (d.fill.a == 0 && ow <= 0) continue;
-    disk(v, d.centre, d.radius, ow, d.fill, d.outline);
+    disk(v, d.centre, d.radius, ow, d.fill, d.outline, d.sphere);
   }
   for (const Segment& s : layer.segments) segment(v, s);
   flush(true);
@@ -280,6 +302,7 @@ void GlRasteriser::draw(const DrawList& list) {
   glEnableClientState(GL_TEXTURE_COORD_ARRAY);
   glEnableClientState(GL_COLOR_ARRAY);
   glEnableVertexAttribArray(kOutlineAttribute);
+  glEnableVertexAttribArray(kSphereAttribute);
 
   glDisable(GL_SCISSOR_TEST);
   const Rgba bg = list.background;
@@ -295,6 +318,7 @@ void GlRasteriser::draw(const DrawList& list) {
   // Leave fixed-function state behind: the UI's ImGui backend draws next.
   glDisable(GL_SCISSOR_TEST);
   glDisableVertexAttribArray(kOutlineAttribute);
+  glDisableVertexAttribArray(kSphereAttribute);
   glDisableClientState(GL_VERTEX_ARRAY);
   glDisableClientState(GL_TEXTURE_COORD_ARRAY);
   glDisableClientState(GL_COLOR_ARRAY);

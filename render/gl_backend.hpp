@@ -38,6 +38,7 @@ class GlRasteriser {
     float x, y;                 // pixels
     float sx, sy, outer, inner; // offset from the shape's centre, outer and inner radius (pixels)
     Rgba fill, outline;
+    float sphere;               // 1: shade the fill as a sphere, 0: flat
   };
 
  private:

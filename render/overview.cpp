@@ -35,12 +35,13 @@ void draw_overview(const ColumnSnapshot& s, const ViewOptions& opt, const Column
   const int slots = std::max(1, std::min(s.rows, static_cast<int>(P.height())));
   thread_local std::vector<double> slot_max;
   slot_max.assign(slots, 0.0);
-  const std::size_t n = static_cast<std::size_t>(s.rows) * s.width;
+  const int per = layer_size(s);  // a 3D layer (W·B grains) is one row here
+  const std::size_t n = static_cast<std::size_t>(s.rows) * per;
   if (s.vz.size() >= n) {
     for (int r = 0; r < s.rows; ++r) {
       double row = 0;
-      for (int c = 0; c < s.width; ++c) {
-        const int i = r * s.width + c;
+      for (int c = 0; c < per; ++c) {
+        const int i = r * per + c;
         if (s.present.empty() || s.present[i]) row += kinetic_energy(s, i);
       }
       const long long depth = s.rows - 1 - r;
@@ -82,7 +83,9 @@ void draw_overview(const ColumnSnapshot& s, const ViewOptions& opt, const Column
     out.overlay.texts.push_back({{P.x0 - 5 * u, y - 0.5f * text_height(u)}, format_number(d, 6), kTextDim, u,
                                  Align::Right});
   }
-  std::string caption = fit_text({"kinetic energy per row, whole column", "KE per row", "KE"},
+  const bool layers = cut_open(s);
+  std::string caption = fit_text({layers ? "kinetic energy per layer, whole column" : "kinetic energy per row, whole column",
+                                  layers ? "KE per layer" : "KE per row", "KE"},
                                  P.width() + L.gap - 2 * u, u);
   if (!caption.empty()) out.overlay.texts.push_back({{P.x0, L.caption_y}, std::move(caption), kTextDim, u, Align::Left});
 }
