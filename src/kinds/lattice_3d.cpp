@@ -4,7 +4,7 @@
 // neighbours at zero force (builder/lattice_3d.hpp builds the exact ground state).
 //
 // So far the kind is built pristine, stepped by the contact-list kernel with the
-// fixed-step integrators, and not drawn; the scene parser refuses the rest by name.
+// fixed-step integrators, and drawn cut open (render/); the scene parser refuses the rest by name.
 #include <cmath>
 
 #include "builder/ground_state.hpp"
@@ -61,7 +61,7 @@ extern const ColumnKind kLattice3DKind = [] {
   k.holds_voids = true;
   k.exact_with_mass_defects = false;
   k.max_frequency_factor = 3.0;
-  k.drawn = false;
+  k.drawn = true;
   k.methods = "verlet, gear3 or yoshida4 (the adaptive dopri5 handles 1D and 2D)";
   k.steps_with = [](Method m) { return m != Method::DormandPrince; };
   k.check_shape = [](const ColumnDef& c) -> std::optional<ShapeProblem> {

@@ -95,7 +95,7 @@ TEST_CASE("A 3D run resumed from its checkpoint ends bit-identical to the uninte
   CHECK(state_hash(b.state()) == state_hash(a.state()));
 }
 
-TEST_CASE("What a 3D column cannot do yet is refused by key: odd breadth, dopri5, defects, pictures") {
+TEST_CASE("What a 3D column cannot do yet is refused by key: odd breadth, dopri5, defects; pictures are accepted") {
   auto refused = [](std::vector<std::string> extra) {
     auto o = column_3d("fcc");
     o.insert(o.end(), extra.begin(), extra.end());
@@ -111,6 +111,6 @@ TEST_CASE("What a 3D column cannot do yet is refused by key: odd breadth, dopri5
   CHECK_THAT(refused({"integrator.method=\"dopri5\""}), Contains("integrator.method"));
   CHECK_THAT(refused({"defects.void_fraction=0.05"}), Contains("defects.void_fraction") && Contains("pristine only"));
   CHECK_THAT(refused({"defects.mass_fraction=0.1", "defects.mass_ratio=2"}), Contains("defects.mass_fraction"));
-  CHECK_THAT(refused({"render.movie=\"a.mp4\""}), Contains("render.movie") && Contains("not drawn yet"));
+  CHECK(refused({"render.movie=\"a.mp4\"", "render.frames=\"f\""}) == "accepted");  // drawn cut open (render/)
   CHECK_THAT(refused({"column.stacking=\"bcc\""}), Contains("column.stacking") && Contains("fcc|hcp"));
 }

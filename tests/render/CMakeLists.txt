@@ -17,6 +17,7 @@ add_executable(render_tests
   test_yuv420.cpp
   test_bounded_worker.cpp
   test_colour_range.cpp
+  test_draw_3d.cpp
 )
 target_link_libraries(render_tests PRIVATE grainpulse_render gp_catch_main PkgConfig::TEST_LIBAV)
 target_compile_definitions(render_tests PRIVATE GP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
