@@ -103,3 +103,39 @@ TEST_CASE("render refuses a run without snapshots and a file that is not a grain
   std::ofstream(out / "junk.h5") << "not hdf5";
   CHECK(run("render " + (out / "junk.h5").string() + " --frames " + (out / "f").string() + " 2>/dev/null") == 2);
 }
+
+TEST_CASE("run of a small 3D column with render.movie and render.frames writes a playable MP4 and PNG frames of the "
+          "requested size") {
+  const fs::path out = fs::temp_directory_path() / "gp_cli_movie_3d";
+  fs::remove_all(out);
+  const std::string small_3d =
+      "--set column.dimension=3 --set column.width=4 --set column.breadth=4 --set column.grains=120 "
+      "--set run.until_depth=80 --set analysis.fit_from=10 --set analysis.fit_to=60 --set render.size=[320,180] "
+      "--set render.every=0.25 --set 'render.movie=\"m.mp4\"' --set 'render.frames=\"frames\"'";
+  REQUIRE(run("run " + small_3d + " --quiet --out " + out.string()) == 0);
+  std::ifstream in(out / "summary.json");
+  auto j = nlohmann::json::parse(in);
+  REQUIRE(j["outputs"].size() == 2);
+  const double t_end = j["time"];
+  const long frames = long(t_end / 0.25) + 1;  // t = 0, 0.25, … up to the end of the run
+  for (const auto& o : j["outputs"]) CHECK(long(o["frames"]) == frames);
+  CHECK(count_video_frames(out / "m.mp4") == frames);
+  REQUIRE(long(png_count(out / "frames")) == frames);
+  // A middle frame: 320×180, and its close-up is not blank (320×180 with a 4-wide column: the close-up spans
+  // x ≈ 188…243, y ≈ 40…165).
+  int w = 0, h = 0, comp = 0;
+  unsigned char* data = stbi_load((out / "frames" / "frame_000002.png").c_str(), &w, &h, &comp, 3);
+  REQUIRE(data);
+  CHECK(w == 320);
+  CHECK(h == 180);
+  std::vector<int> distinct(1 << 15, 0);
+  for (int y = 50; y < 155; ++y)
+    for (int x = 195; x < 236; ++x) {
+      const unsigned char* p = data + 3 * (y * w + x);
+      distinct[(p[0] >> 3) << 10 | (p[1] >> 3) << 5 | (p[2] >> 3)] = 1;
+    }
+  stbi_image_free(data);
+  int colours = 0;
+  for (int c : distinct) colours += c;
+  CHECK(colours > 30);  // shaded spheres in several colours, not one flat panel
+}
