@@ -127,7 +127,8 @@ void draw_grains(const ColumnSnapshot& s, const ViewOptions& opt, const ColumnFr
 void draw_contacts(const ColumnSnapshot& s, const ViewOptions& opt, const ColumnFrame& f,
                    const FrameScales& sc, DrawLayer& layer) {
   // Full-scale force: a third of a grain diameter, so the grains still show between links.
-  const float max_width = static_cast<float>(0.33 * s.r_c * f.scale);
+  // 3D: an eighth, as the slab's two rows project up to nine links a grain on top of each other.
+  const float max_width = static_cast<float>((cut_open(s) ? 0.125 : 0.33) * s.r_c * f.scale);
   const std::int32_t first = f.rows.row_lo * layer_size(s), last = (f.rows.row_hi + 1) * layer_size(s);
   const bool have_bonds = s.bond_dx.size() == s.ca.size() && s.bond_dz.size() == s.ca.size();
   const bool cut = cut_open(s);
