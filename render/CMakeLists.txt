@@ -82,6 +82,9 @@ if(GRAINPULSE_BENCH)
   else()
     message(STATUS "render: Google Benchmark not found, render_bench not built")
   endif()
+  # A 3D frame's cost against a 2D one, medians and ratios from one run (no Google Benchmark needed).
+  add_executable(render_3d_bench ${PROJECT_SOURCE_DIR}/bench/render_3d.cpp)
+  target_link_libraries(render_3d_bench PRIVATE grainpulse_render)
   # PNG encoder settings on real frames (stb vs libpng), to choose the frames' deflate.
   add_executable(png_deflate ${PROJECT_SOURCE_DIR}/bench/png_deflate.cpp)
   target_link_libraries(png_deflate PRIVATE PNG::PNG stb)

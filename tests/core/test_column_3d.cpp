@@ -95,7 +95,7 @@ TEST_CASE("A 3D run resumed from its checkpoint ends bit-identical to the uninte
   CHECK(state_hash(b.state()) == state_hash(a.state()));
 }
 
-TEST_CASE("What a 3D column cannot do yet is refused by key: odd breadth, dopri5, defects; pictures are accepted") {
+TEST_CASE("What a 3D column cannot do yet is refused by key: odd breadth, dopri5, defects, while pictures are accepted") {
   auto refused = [](std::vector<std::string> extra) {
     auto o = column_3d("fcc");
     o.insert(o.end(), extra.begin(), extra.end());
