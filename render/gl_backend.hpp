@@ -6,7 +6,9 @@
 // distance to the centre (a 1-pixel ramp at each edge); a thick segment is a
 // quad with the same ramp across its width. Rects, text and the colour bar are
 // pixel-aligned and drawn with plain fixed-function colour, without blending
-// when opaque. On llvmpipe the main view's 1 230 disks of a 1280×720 frame
+// when opaque. A Disk with `sphere` set (3D grains) is the same one quad, its
+// fill shaded in that shader as a lit sphere (normal from the disk coordinates,
+// ambient 0.3 plus diffuse from the upper left); flat disks are unchanged. On llvmpipe the main view's 1 230 disks of a 1280×720 frame
 // took 12 ms as a mipmapped disk texture drawn twice per grain and take 2 ms
 // this way (one thread); triangle fans under 4× MSAA were slower still. MSAA
 // stays available (samples > 1) for shapes that need it.

@@ -56,13 +56,28 @@ bool update_requested() {
   return e && std::string(e) == "1";
 }
 
-RgbaImage golden_render(gp::Colouring c) { return render_image(synthetic_snapshot(golden_spec()), golden_view(c)); }
+// 3D: W = B = 4, 60 layers, cut open along y = B/2; a void and a heavy grain in the slab's front
+// row (y-row B/2 − 1) near the front, so the close-up shows both markings on spheres.
+SyntheticColumn golden_spec_3d() {
+  SyntheticColumn spec = golden_spec();
+  spec.dimension = 3;
+  spec.width = 4;
+  spec.breadth = 4;
+  const auto at = [&](int depth, int col) { return ((spec.rows - 1 - depth) * 4 + 1) * 4 + col; };
+  spec.voids = {at(23, 1)};
+  spec.masses = {{at(27, 2), 3.0}};
+  return spec;
+}
+
+RgbaImage golden_render(const SyntheticColumn& spec, gp::Colouring c) {
+  return render_image(synthetic_snapshot(spec), golden_view(c));
+}
 
 // GP_UPDATE_GOLDEN=1: writes the golden image, which that run then does not check (see the test cases).
-void update_golden(const std::string& name, gp::Colouring c) {
+void update_golden(const std::string& name, gp::Colouring c, const SyntheticColumn& spec = golden_spec()) {
   const std::filesystem::path golden = std::filesystem::path(GP_GOLDEN_DIR) / name;
   std::filesystem::create_directories(golden.parent_path());
-  write_png(golden, golden_render(c));
+  write_png(golden, golden_render(spec, c));
 }
 
 bool matches(const test::ImageDiff& d) {
@@ -70,11 +85,11 @@ bool matches(const test::ImageDiff& d) {
 }
 
 // Only reads the golden image.
-void check_golden(const std::string& name, gp::Colouring c) {
+void check_golden(const std::string& name, gp::Colouring c, const SyntheticColumn& spec = golden_spec()) {
   const std::filesystem::path golden = std::filesystem::path(GP_GOLDEN_DIR) / name;
   if (!std::filesystem::exists(golden))
     FAIL("missing golden image " << golden.string() << " (generate it with GP_UPDATE_GOLDEN=1)");
-  const RgbaImage img = golden_render(c);
+  const RgbaImage img = golden_render(spec, c);
   const test::ImageDiff d = test::compare(img, read_png(golden), kPixelTol);
   INFO("rendering against golden " << name << ": " << d.bad_pixels << " pixels differ (" << 100 * d.bad_fraction
                                    << " %), mean diff " << d.mean_abs);
@@ -112,6 +127,17 @@ TEST_CASE("golden image: tiny 2D column, kinetic energy", "[golden]") {
     GP_SKIP(updated(name));
   }
   check_golden(name, gp::Colouring::Kinetic);
+}
+
+TEST_CASE("golden image: tiny 3D column cut open, kinetic energy and total force", "[golden]") {
+  for (auto [name, c] : {std::pair{"column3d_kinetic_480x270.png", gp::Colouring::Kinetic},
+                         std::pair{"column3d_force_480x270.png", gp::Colouring::ForceTotal}}) {
+    if (update_requested())
+      update_golden(name, c, golden_spec_3d());
+    else
+      check_golden(name, c, golden_spec_3d());
+  }
+  if (update_requested()) GP_SKIP(updated("column3d_*_480x270.png"));
 }
 
 TEST_CASE("golden comparison fails when one grain of the scene changes", "[golden]") {
