@@ -96,7 +96,7 @@ TEST_CASE("A 3D run resumed from its checkpoint ends bit-identical to the uninte
   CHECK(state_hash(b.state()) == state_hash(a.state()));
 }
 
-TEST_CASE("What a 3D column cannot do is refused by key: odd breadth, narrow width, dopri5, too many voids, pictures, an unknown stacking") {
+TEST_CASE("What a 3D column cannot do is refused by key: odd breadth, narrow width, dopri5, too many voids, an unknown stacking, while pictures are accepted") {
   auto refused = [](std::vector<std::string> extra) {
     auto o = column_3d("fcc");
     o.insert(o.end(), extra.begin(), extra.end());
@@ -111,7 +111,7 @@ TEST_CASE("What a 3D column cannot do is refused by key: odd breadth, narrow wid
   CHECK_THAT(refused({"column.width=2"}), Contains("column.width") && Contains("≥ 3"));
   CHECK_THAT(refused({"integrator.method=\"dopri5\""}), Contains("integrator.method"));
   CHECK_THAT(refused({"defects.void_fraction=0.2"}), Contains("defects.void_fraction") && Contains("0.125"));
-  CHECK_THAT(refused({"render.movie=\"a.mp4\""}), Contains("render.movie") && Contains("not drawn yet"));
+  CHECK(refused({"render.movie=\"a.mp4\"", "render.frames=\"f\""}) == "accepted");  // drawn cut open (render/)
   CHECK_THAT(refused({"column.stacking=\"bcc\""}), Contains("column.stacking") && Contains("fcc|hcp"));
 }
 
