@@ -31,7 +31,7 @@ const std::array<const char*, kColouringCount> kColouringLabels = [] {
   return labels;
 }();
 
-bool is_2d(int column_type) { return column_type != 0; }
+const ColumnType& type_of(int column_type) { return kColumnTypeTable[column_type]; }
 
 std::string number_text(double x, const char* unit = "") {
   if (!std::isfinite(x)) return "n/a";
@@ -70,9 +70,12 @@ bool PanelSettings::same_column(const PanelSettings& o) const {
 
 Scene scene_from_settings(const PanelSettings& p) {
   Scene s;
-  s.column.dimension = is_2d(p.column_type) ? 2 : 1;
+  const ColumnType& type = type_of(p.column_type);
+  s.column.dimension = type.dimension;
   s.column.grains = p.height;
   s.column.width = p.width;
+  s.column.breadth = p.breadth;
+  s.column.stacking = p.stacking == 1 ? Stacking::Hcp : Stacking::Fcc;
   s.physics.n = p.n;
   s.physics.a = p.a;
   s.impulse.velocity = p.v_impact;
@@ -83,8 +86,8 @@ Scene scene_from_settings(const PanelSettings& p) {
   s.analysis.fit_from = std::clamp(0.02 * p.height, 2.0, 100.0);
   s.analysis.fit_to = std::max(std::floor(kAutoUntilDepthFraction * p.height), 2 * s.analysis.fit_from);
   s.render.colour = kColourings[p.colouring].mode;
-  if (p.column_type == 2) s.defects.void_fraction = p.void_percent / 100.0;
-  if (p.column_type == 3) {
+  if (type.defects == ColumnDefects::Voids) s.defects.void_fraction = p.void_percent / 100.0;
+  if (type.defects == ColumnDefects::Masses) {
     s.defects.mass_fraction = p.defect_percent / 100.0;
     s.defects.mass_ratio = p.mass_ratio;
   }
@@ -102,13 +105,18 @@ Scene scene_from_settings(const PanelSettings& p) {
 
 std::string column_type_of(const Simulation& sim) {
   const Scene& s = sim.scene();
-  if (sim.model().dimension == 1) return kColumnTypes[0];
   const auto& present = sim.model().present;
   const bool voids = s.defects.void_fraction > 0 || s.defects.void_every_rows > 0 ||
                      std::count(present.begin(), present.end(), 0) > 0;
-  if (voids) return kColumnTypes[2];
-  if (s.defects.mass_fraction > 0 && s.defects.mass_ratio != 1.0) return kColumnTypes[3];
-  return kColumnTypes[1];
+  const ColumnDefects defects = voids                                                          ? ColumnDefects::Voids
+                                : s.defects.mass_fraction > 0 && s.defects.mass_ratio != 1.0 ? ColumnDefects::Masses
+                                                                                               : ColumnDefects::None;
+  for (const ColumnType& t : kColumnTypeTable)
+    if (t.dimension == sim.model().dimension && t.defects == defects) return t.label;
+  // A kind the panel does not list with these defects (a 1D column has no voids): its pristine entry.
+  for (const ColumnType& t : kColumnTypeTable)
+    if (t.dimension == sim.model().dimension) return t.label;
+  return "?";
 }
 
 // ---------------------------------------------------------------- panel
@@ -289,7 +297,10 @@ void Panel::draw_controls() {
   PanelSettings& s = settings_;
   ImGui::TextColored(kDim, "Column");
   combo("Column type", s.column_type, kColumnTypes, IM_ARRAYSIZE(kColumnTypes), true);
-  input_int("W", s.width, is_2d(s.column_type));
+  const ColumnType& type = type_of(s.column_type);
+  input_int("W", s.width, type.dimension >= 2);
+  input_int("B", s.breadth, type.dimension == 3);
+  combo("stacking", s.stacking, kStackings, IM_ARRAYSIZE(kStackings), type.dimension == 3);
   input_int("H", s.height, true);
   ImGui::TextColored(kDim, "Contact law  V = a d^n");
   slider("n", s.n, 2.0, 6.0, "%.3g", false, true);
@@ -297,9 +308,9 @@ void Panel::draw_controls() {
   ImGui::TextColored(kDim, "Impulse (top row, downward)");
   slider("v_impact", s.v_impact, 1e-4, 2.0, "%.4g", true, true);
   ImGui::TextColored(kDim, "Defects");
-  slider("void fraction", s.void_percent, 0.0, 12.5, "%.2f %%", false, s.column_type == 2);
-  slider("mass ratio", s.mass_ratio, 0.1, 10.0, "%.3g", true, s.column_type == 3);
-  slider("defect fraction", s.defect_percent, 0.0, 100.0, "%.1f %%", false, s.column_type == 3);
+  slider("void fraction", s.void_percent, 0.0, 12.5, "%.2f %%", false, type.defects == ColumnDefects::Voids);
+  slider("mass ratio", s.mass_ratio, 0.1, 10.0, "%.3g", true, type.defects == ColumnDefects::Masses);
+  slider("defect fraction", s.defect_percent, 0.0, 100.0, "%.1f %%", false, type.defects == ColumnDefects::Masses);
   ImGui::TextColored(kDim, "Integration and view");
   combo("integrator", s.method, kMethods, IM_ARRAYSIZE(kMethods), true);
   {
@@ -504,7 +515,7 @@ void Panel::draw(ImVec2 pos, ImVec2 size) {
 const std::vector<std::string>& Panel::readout_labels() {
   static const std::vector<std::string> labels = {
       "time", "front depth", "c", "c/c0", "energy error", "column type", "grains", "W", "H", "void fraction", "voids",
-      "mass ratio", "defect fraction", "mass defects", "mean mass", "n", "a", "v_impact", "integrator", "dt", "steps", "status", "error"};
+      "B", "stacking", "dimension", "mass ratio", "defect fraction", "mass defects", "mean mass", "n", "a", "v_impact", "integrator", "dt", "steps", "status", "error"};
   return labels;
 }
 
@@ -536,6 +547,9 @@ std::optional<Readout> Panel::readout(const std::string& label) const {
   if (label == "grains") return num(double(std::count(m.present.begin(), m.present.end(), 1)));
   if (label == "voids") return num(double(std::count(m.present.begin(), m.present.end(), 0)));
   if (label == "W") return num(m.width);
+  if (label == "B") return num(m.breadth);
+  if (label == "stacking") return txt(m.dimension == 3 ? kStackings[sc.column.stacking == Stacking::Hcp ? 1 : 0] : "");
+  if (label == "dimension") return num(m.dimension);
   if (label == "H") return num(m.rows);
   if (label == "void fraction") return num(100.0 * sc.defects.void_fraction, " %");
   if (label == "mass ratio") return num(sc.defects.mass_ratio);
@@ -554,6 +568,7 @@ std::optional<Readout> Panel::readout(const std::string& label) const {
 std::optional<double> Panel::widget_number(const std::string& label) const {
   const PanelSettings& s = settings_;
   if (label == "W") return s.width;
+  if (label == "B") return s.breadth;
   if (label == "H") return s.height;
   if (label == "n") return s.n;
   if (label == "a") return s.a;
@@ -569,6 +584,7 @@ std::optional<double> Panel::widget_number(const std::string& label) const {
 std::optional<std::string> Panel::widget_choice(const std::string& label) const {
   if (label == "Column type") return kColumnTypes[settings_.column_type];
   if (label == "integrator") return kMethods[settings_.method];
+  if (label == "stacking") return kStackings[settings_.stacking];
   if (label == "colouring") return kColourings[settings_.colouring].panel_label;
   return std::nullopt;
 }

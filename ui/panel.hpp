@@ -17,6 +17,8 @@
 
 #include "input_driver.hpp"
 #include "run/simulation.hpp"
+#include <iterator>
+
 #include "scene/scene.hpp"
 #include "script.hpp"
 
@@ -26,19 +28,37 @@ class GlRasteriser;
 
 namespace gp::ui {
 
-inline constexpr const char* kColumnTypes[] = {"1D pristine", "2D pristine", "2D with voids", "2D with mass defects"};
+// The "Column type" choices: a kind of column (column.dimension) and which defects it gets.
+enum class ColumnDefects { None, Voids, Masses };
+struct ColumnType {
+  const char* label;
+  int dimension;
+  ColumnDefects defects;
+};
+inline constexpr ColumnType kColumnTypeTable[] = {
+    {"1D pristine", 1, ColumnDefects::None},     {"2D pristine", 2, ColumnDefects::None},
+    {"2D with voids", 2, ColumnDefects::Voids},  {"2D with mass defects", 2, ColumnDefects::Masses},
+    {"3D pristine", 3, ColumnDefects::None},     {"3D with voids", 3, ColumnDefects::Voids},
+    {"3D with mass defects", 3, ColumnDefects::Masses}};
+inline constexpr const char* kColumnTypes[] = {kColumnTypeTable[0].label, kColumnTypeTable[1].label, kColumnTypeTable[2].label,
+                                               kColumnTypeTable[3].label, kColumnTypeTable[4].label, kColumnTypeTable[5].label,
+                                               kColumnTypeTable[6].label};
+static_assert(std::size(kColumnTypes) == std::size(kColumnTypeTable));
+inline constexpr const char* kStackings[] = {"fcc", "hcp"};
 inline constexpr const char* kMethods[] = {"verlet", "gear3"};
 
 // What the widgets edit (units as shown: percentages for the fractions).
 struct PanelSettings {
   int column_type = 1;      // index into kColumnTypes
-  int width = 8;            // W, grains per row (2D)
-  int height = 1000;        // H, rows (2D) or grains (1D), including the fixed bottom
+  int width = 8;            // W, grains per row along x (2D, 3D)
+  int breadth = 8;          // B, rows along y per layer (3D)
+  int stacking = 0;         // index into kStackings (3D)
+  int height = 1000;        // H, layers (3D), rows (2D) or grains (1D), including the fixed bottom
   double n = 2.5;           // V(δ) = a δ^n
   double a = 1e4;
   double v_impact = 0.01;
-  double void_percent = 5.0;     // ε in %, "2D with voids"
-  double mass_ratio = 2.0;       // "2D with mass defects"
+  double void_percent = 5.0;     // ε in %, "… with voids"
+  double mass_ratio = 2.0;       // "… with mass defects"
   double defect_percent = 10.0;  // % of grains that are defects
   int method = 0;           // index into kMethods
   double dt = 0.0;          // 0 = auto

@@ -11,6 +11,7 @@
 #include "cli/run_command.hpp"
 #include "model/column.hpp"
 #include "observers/snapshot.hpp"
+#include "sinks/h5md_writer.hpp"
 #include "run/simulation.hpp"
 #include "scene/scene.hpp"
 #include "sinks/h5md_reader.hpp"
@@ -65,17 +66,7 @@ int render_command(const RenderOptions& opt) {
   const std::size_t N = m.grain_count();
   auto stored_snapshot = [&](std::size_t k) {
     run.read_snapshot(k, st.time, st.step, pos, vel);
-    for (std::size_t i = 0; i < N; ++i) {
-      if (m.dimension == 2) {
-        st.ux[i] = pos[2 * i] - m.x0[i];
-        st.uz[i] = pos[2 * i + 1] - m.z0[i];
-        st.vx[i] = vel[2 * i];
-        st.vz[i] = vel[2 * i + 1];
-      } else {
-        st.uz[i] = pos[i] - m.z0[i];
-        st.vz[i] = vel[i];
-      }
-    }
+    unpack_components(m, pos, vel, st);
     ColumnSnapshot snap = make_snapshot(m, st);
     snap.pristine_mass = scene.physics.mass;
     snap.front_depth = interpolate(ft, fd, st.time);

@@ -77,7 +77,7 @@ RunFile::RunFile(const fs::path& path) : impl_(std::make_unique<Impl>()) {
     I.fail("not written by grainpulse (/h5md/creator@name differs)");
   if (!I.has("/particles/column/ground_state/position")) I.fail("missing /particles/column/ground_state/position");
   auto gd = I.dims("/particles/column/ground_state/position");
-  if (gd.size() != 2 || (gd[1] != 1 && gd[1] != 2)) I.fail("ground_state/position has an unexpected shape");
+  if (gd.size() != 2 || gd[1] < 1 || gd[1] > 3) I.fail("ground_state/position has an unexpected shape");
   I.n = gd[0];
   I.dim = int(gd[1]);
   if (I.has("/particles/column/position/value")) {

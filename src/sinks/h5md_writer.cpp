@@ -17,17 +17,6 @@ namespace gp {
 
 namespace {
 
-// Positions and velocities per grain as H5MD stores them: the components x, [y,] z.
-void pack_components(const ColumnModel& m, const ColumnState& s, std::vector<double>& pos, std::vector<double>& vel) {
-  const std::size_t N = m.grain_count(), dim = std::size_t(m.dimension);
-  for (std::size_t i = 0; i < N; ++i) {
-    std::size_t k = dim * i;
-    if (dim >= 2) pos[k] = grain_x(m, s, i), vel[k] = s.vx[i], ++k;
-    if (dim >= 3) pos[k] = grain_y(m, s, i), vel[k] = s.vy[i], ++k;
-    pos[k] = grain_z(m, s, i), vel[k] = s.vz[i];
-  }
-}
-
 // Failures carry HDF5's reason (e.g. "No space left on device"); the public
 // methods prefix the file's path.
 void check(herr_t rc, const std::string& what) {
@@ -385,6 +374,26 @@ void H5mdWriter::close_impl(const Simulation& sim, const std::string& status, co
   check(H5Fclose(f), "close " + impl_->tmp_path.string());
   impl_->file = -1;
   commit_temp(impl_->tmp_path, impl_->final_path);
+}
+
+void pack_components(const ColumnModel& m, const ColumnState& s, std::vector<double>& pos, std::vector<double>& vel) {
+  const std::size_t N = m.grain_count(), dim = std::size_t(m.dimension);
+  for (std::size_t i = 0; i < N; ++i) {
+    std::size_t k = dim * i;
+    if (dim >= 2) pos[k] = grain_x(m, s, i), vel[k] = s.vx[i], ++k;
+    if (dim >= 3) pos[k] = grain_y(m, s, i), vel[k] = s.vy[i], ++k;
+    pos[k] = grain_z(m, s, i), vel[k] = s.vz[i];
+  }
+}
+
+void unpack_components(const ColumnModel& m, const std::vector<double>& pos, const std::vector<double>& vel, ColumnState& s) {
+  const std::size_t N = m.grain_count(), dim = std::size_t(m.dimension);
+  for (std::size_t i = 0; i < N; ++i) {
+    std::size_t k = dim * i;
+    if (dim >= 2) s.ux[i] = pos[k] - m.x0[i], s.vx[i] = vel[k], ++k;
+    if (dim >= 3) s.uy[i] = pos[k] - m.y0[i], s.vy[i] = vel[k], ++k;
+    s.uz[i] = pos[k] - m.z0[i], s.vz[i] = vel[k];
+  }
 }
 
 }  // namespace gp

@@ -28,6 +28,8 @@ namespace gp {
 
 class Simulation;
 struct ColumnSnapshot;
+struct ColumnModel;
+struct ColumnState;
 
 class H5mdWriter {
  public:
@@ -57,5 +59,10 @@ class H5mdWriter {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// Positions and velocities per grain as H5MD stores them (dimension components x, [y,] z per
+// grain, positions absolute), from a state and back into one sized for the model.
+void pack_components(const ColumnModel& m, const ColumnState& s, std::vector<double>& pos, std::vector<double>& vel);
+void unpack_components(const ColumnModel& m, const std::vector<double>& pos, const std::vector<double>& vel, ColumnState& s);
 
 }  // namespace gp

@@ -65,7 +65,7 @@ RunFileInfo inspect(hid_t f, const fs::path& path, bool unfinished) {
     need("/observables/ground_state/contacts", "contact list");
     const auto pos = h5::dims_of(f, "/particles/column/ground_state/position");
     const auto mass = h5::dims_of(f, "/particles/column/mass");
-    if (pos.size() != 2 || (pos[1] != 1 && pos[1] != 2) || mass.size() != 1 || mass[0] != pos[0])
+    if (pos.size() != 2 || pos[1] < 1 || pos[1] > 3 || mass.size() != 1 || mass[0] != pos[0])
       bad(path, "ground-state positions and masses have inconsistent shapes");
     info.grains = std::size_t(pos[0]);
     info.dimension = int(pos[1]);

@@ -21,7 +21,7 @@ add_test(NAME ui_out_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${UI_OUT})
 set_tests_properties(ui_out_clean PROPERTIES FIXTURES_SETUP ui_out_clean TIMEOUT 30)
 
 # Scripts that must pass; they leave screenshots for ui_screenshot_tests.
-foreach(name voids_run mass_defects_run invalid_values controls)
+foreach(name voids_run mass_defects_run invalid_values controls 3d_pristine_run 3d_voids_run 3d_mass_defects_run)
   add_test(NAME ui_script_${name}
            COMMAND grainpulse ui --script ${UI_DIR}/${name}.gpscript --out ${UI_OUT})
   set_tests_properties(ui_script_${name} PROPERTIES TIMEOUT 300 FIXTURES_SETUP ui_screenshots FIXTURES_REQUIRED ui_out_clean)
