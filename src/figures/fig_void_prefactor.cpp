@@ -489,7 +489,7 @@ FigureResult figure_void_prefactor(const FigureConfig& cfg, const RunSet& runs, 
       pred.line_style = 2, pred.line_width = 1.2;
       pred.x = {z_base.front(), z_base.back()}, pred.y = {predicted, predicted};
       c.series.push_back(pred);
-      c.notes.push_back(fmt::format("dashed: m̄#u−1/3#d = {:.3f}, Eq. (18)", predicted));
+      c.notes.push_back(fmt::format("dotted: m̄#u−1/3#d = {:.3f}, Eq. (18)", predicted));
     }
     c.ymin = 0.60, c.ymax = 1.10;
   }
@@ -541,7 +541,7 @@ FigureResult figure_void_prefactor(const FigureConfig& cfg, const RunSet& runs, 
       d.series.push_back(line);
     }
     d.xmin = 0.8 * zlo, d.xmax = 1.25 * zhi;
-    d.notes = {"dashed: k = 1 (paper); dotted: k = 1.2"};
+    d.notes = {"dotted: k = 1 (paper); dashed: k = 1.2"};  // PLplot style 2 draws short dots, 3 long dashes
   }
 
   plot::Figure f;
