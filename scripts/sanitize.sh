@@ -21,10 +21,11 @@ export LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp"
 # names are the ctest names, "<module>:<test case>" (catch_discover_tests'
 # TEST_PREFIX "core: " loses its trailing space on the way, so " ?" takes either):
 #   core:1D weak pulse, n = 5/2 and n = 6; core:2D weak pulse (W = 8), n = 5/2 and
-#   n = 6; core:Strong pulse ...; numerics:The compacted lattice is linearly
+#   n = 6; core:3D weak pulse (4 x 4 x 400, both stackings); numerics:Matrix 3D (seven 3D runs;
+#   the 3D kernel stays covered by the short 3D tests: rest state, resume, defects); core:Strong pulse ...; numerics:The compacted lattice is linearly
 #   unstable ... (a dense eigensolve of the whole lattice); impure:Void prefactor ...
 # Check what is left out with  ctest --test-dir build-asan -N -R "$SLOW".
-SLOW='^(core: ?((1D|2D) weak pulse|Strong pulse)|numerics: ?The compacted lattice is linearly unstable|impure: ?Void prefactor|impure: ?figures --quick)'
+SLOW='^(core: ?((1D|2D|3D) weak pulse|Strong pulse)|numerics: ?(The compacted lattice is linearly unstable|Matrix 3D)|impure: ?Void prefactor|impure: ?figures --quick)'
 # A pattern that matches nothing (the tests were renamed) would silently run everything: refuse.
 excluded=$(ctest --test-dir build-asan -N -R "$SLOW" | grep -c 'Test *#' || true)
 if [ "$excluded" -eq 0 ]; then
