@@ -480,7 +480,7 @@ double compaction_limit_overlap(const Scene& s) {
   if (!(weight <= kind.max_load(law))) return std::numeric_limits<double>::infinity();
   try {
     return kind.overlap_for_load(law, weight);
-  } catch (const std::domain_error&) {
+  } catch (const std::logic_error&) {  // domain_error (2D), invalid_argument (3D): at the peak to round-off
     return std::numeric_limits<double>::infinity();
   }
 }
