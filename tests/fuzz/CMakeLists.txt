@@ -34,10 +34,15 @@ function(gp_fuzz_target name)
   endif()
 endfunction()
 
+# The scene parser validates through the column kinds' closed forms (src/kinds/), fuzzed with it; the
+# kinds' builders, which parsing never calls, come uninstrumented from grainpulse_core.
 gp_fuzz_target(scene
   SOURCES ${PROJECT_SOURCE_DIR}/src/scene/scene.cpp ${PROJECT_SOURCE_DIR}/src/scene/utf8.cpp ${PROJECT_SOURCE_DIR}/src/scene/text.cpp
+          ${PROJECT_SOURCE_DIR}/src/kinds/registry.cpp ${PROJECT_SOURCE_DIR}/src/kinds/chain_1d.cpp
+          ${PROJECT_SOURCE_DIR}/src/kinds/lattice_2d.cpp ${PROJECT_SOURCE_DIR}/src/kinds/lattice_3d.cpp
+          ${PROJECT_SOURCE_DIR}/src/builder/lattice_3d.cpp
   INCLUDES ${PROJECT_SOURCE_DIR}/src
-  LIBS fmt::fmt
+  LIBS fmt::fmt grainpulse_core
   REPLAY_LIBS grainpulse_core)
 
 if(EXISTS ${PROJECT_SOURCE_DIR}/ui/script.cpp)
