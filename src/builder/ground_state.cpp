@@ -95,26 +95,6 @@ ColumnModel build_chain_1d(const Scene& s, const std::vector<double>& masses) {
   return m;
 }
 
-double lattice_overlap_for_load(const ContactLaw& law, double load, double r_c) {
-  if (load <= 0) return 0.0;
-  // Solve φ(δ) = (n−1) ln δ + ln cos θ(δ) − ln(T / (a n)) = 0, sin θ = (r_c/2)/(r_c − δ).
-  const double n = law.n, target = std::log(load / (law.a * n));
-  double d = std::exp(target / (n - 1.0)) / std::pow(std::sqrt(3.0) / 2.0, 1.0 / (n - 1.0));
-  for (int it = 0; it < 100; ++it) {
-    double r = r_c - d, s = 0.5 * r_c / r;
-    if (!(s < 1.0)) throw std::domain_error("lattice overlap beyond the triangular lattice's limit");
-    double cos2 = 1.0 - s * s;
-    double phi = (n - 1.0) * std::log(d) + 0.5 * std::log(cos2) - target;
-    double dphi = (n - 1.0) / d - s * s / (r * cos2);
-    double step = phi / dphi;
-    double next = d - step;
-    if (next <= 0) next = 0.5 * d;
-    if (std::fabs(next - d) <= 4e-17 * d) return next;
-    d = next;
-  }
-  return d;
-}
-
 ColumnModel build_lattice_2d(const Scene& s) {
   ColumnModel m;
   m.dimension = 2;

@@ -35,14 +35,15 @@ function(gp_fuzz_target name)
 endfunction()
 
 # The scene parser validates through the column kinds' closed forms (src/kinds/), fuzzed with it; the
-# kinds' builders, which parsing never calls, come uninstrumented from grainpulse_core.
+# kinds' builders, which parsing never calls, are stubs that throw (builders_not_linked.cpp): the
+# real ones pull in the step kernels, which clang does not compile.
 gp_fuzz_target(scene
   SOURCES ${PROJECT_SOURCE_DIR}/src/scene/scene.cpp ${PROJECT_SOURCE_DIR}/src/scene/utf8.cpp ${PROJECT_SOURCE_DIR}/src/scene/text.cpp
           ${PROJECT_SOURCE_DIR}/src/kinds/registry.cpp ${PROJECT_SOURCE_DIR}/src/kinds/chain_1d.cpp
           ${PROJECT_SOURCE_DIR}/src/kinds/lattice_2d.cpp ${PROJECT_SOURCE_DIR}/src/kinds/lattice_3d.cpp
-          ${PROJECT_SOURCE_DIR}/src/builder/lattice_3d.cpp
+          ${PROJECT_SOURCE_DIR}/src/builder/lattice_3d.cpp ${CMAKE_CURRENT_SOURCE_DIR}/builders_not_linked.cpp
   INCLUDES ${PROJECT_SOURCE_DIR}/src
-  LIBS fmt::fmt grainpulse_core
+  LIBS fmt::fmt
   REPLAY_LIBS grainpulse_core)
 
 if(EXISTS ${PROJECT_SOURCE_DIR}/ui/script.cpp)
