@@ -1,7 +1,7 @@
 // The `grainpulse figures --quick` output the figure-level test files share: one run per
 // grainpulse build, in GP_FIGURES_QUICK_DIR, stamped with the binary's size and modification
-// time and serialised by a lock file — the same protocol as test_figures_quick.cpp's own copy,
-// so whichever file's case comes first runs it and every other case reads it.
+// time and serialised by a lock file, so whichever case comes first runs it and every other
+// case reads it.
 #pragma once
 
 #include <filesystem>

@@ -5,18 +5,11 @@
 // column pictures. The last test case feeds blank and emptied images to the same checkers.
 #include <catch2/catch.hpp>
 
-#include <fcntl.h>
-#include <sys/file.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <set>
-#include <sstream>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -24,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "png_content.hpp"
+#include "quick_figures.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -31,56 +25,9 @@ namespace P = gp::test::png;
 
 namespace {
 
-struct QuickFigures {
-  fs::path dir;
-  int rc = -1;
-  json j;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// One `grainpulse figures --quick` per grainpulse build, shared by the test cases of this file
-// (ctest runs each case in its own process; the run costs 10–20 s). The output folder carries a
-// stamp of the binary (size and modification time), written after the run; a case finding the
-// stamp of the current binary reads that output, any other rebuilds it. A lock file serialises
-// cases run in parallel (ctest -j).
-QuickFigures run_or_reuse() {
-  QuickFigures q;
-  q.dir = GP_FIGURES_QUICK_DIR;
-  fs::create_directories(q.dir.parent_path());
-  const std::string lock = q.dir.string() + ".lock";
-  const int fd = ::open(lock.c_str(), O_CREAT | O_RDWR, 0644);
-  if (fd >= 0) ::flock(fd, LOCK_EX);
-  const fs::path bin = GP_BINARY;
-  const std::string stamp = std::to_string(fs::file_size(bin)) + " " +
-                            std::to_string(fs::last_write_time(bin).time_since_epoch().count());
-  const bool fresh = fs::exists(q.dir / "stamp") && slurp(q.dir / "stamp") == stamp && fs::exists(q.dir / "rc");
-  if (!fresh) {
-    fs::remove_all(q.dir);
-    const int status = std::system((bin.string() + " figures --quick --quiet --out " + q.dir.string()).c_str());
-    q.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    std::ofstream(q.dir / "rc") << q.rc;
-    std::ofstream(q.dir / "stamp") << stamp;
-  } else {
-    q.rc = std::stoi(slurp(q.dir / "rc"));
-  }
-  if (fd >= 0) ::flock(fd, LOCK_UN), ::close(fd);
-  if (fs::exists(q.dir / "figures.json")) {
-    std::ifstream in(q.dir / "figures.json");
-    q.j = json::parse(in);
-  }
-  return q;
-}
-
-const QuickFigures& quick() {
-  static const QuickFigures q = run_or_reuse();
-  return q;
-}
+// One `grainpulse figures --quick` per build, shared by every figure-level test case
+// (tests/impure/quick_figures.hpp: stamped with the binary, serialised by a lock file).
+const gp::test::QuickFigures& quick() { return gp::test::quick_figures(); }
 
 const json& figures_json() {
   const auto& q = quick();
