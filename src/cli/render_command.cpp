@@ -63,7 +63,6 @@ int render_command(const RenderOptions& opt) {
   run.read_front(ft, fd);
   ColumnState st = make_rest_state(m);
   std::vector<double> pos, vel;
-  const std::size_t N = m.grain_count();
   auto stored_snapshot = [&](std::size_t k) {
     run.read_snapshot(k, st.time, st.step, pos, vel);
     unpack_components(m, pos, vel, st);

@@ -469,22 +469,6 @@ toml::value parse_override_value(const std::string& text, const std::string& whe
 // Overlaps at or beyond this fraction of r_c are accepted with a warning (refused at 0.5).
 constexpr double kOverlapWarning = 0.1;
 
-double compaction_limit_overlap(const Scene& s) {
-  // Largest ground-state overlap: the bottom contact carries every grain above, mass defects included
-  // at their expected share (the exact check on the built column is in Simulation). A load beyond what
-  // the kind's bonds can carry (a lattice's rows flatten as they compress) has no ground state: +inf.
-  const ColumnKind& kind = column_kind(s.column.dimension);
-  const ContactLaw law = s.physics.law();
-  const double mean_mass = s.physics.mass * (1.0 + s.defects.mass_fraction * (s.defects.mass_ratio - 1.0));
-  const double weight = mean_mass * s.physics.g * double(s.column.grains - 1);
-  if (!(weight <= kind.max_load(law))) return std::numeric_limits<double>::infinity();
-  try {
-    return kind.overlap_for_load(law, weight);
-  } catch (const std::logic_error&) {  // domain_error (2D), invalid_argument (3D): at the peak to round-off
-    return std::numeric_limits<double>::infinity();
-  }
-}
-
 // Voids are placed "semirandomly", one grain removed every i rows. A row holds
 // at most one void per 8 of its grains (i ≥ 1 up to W = 15, i ≥ 1/2 from W = 16):
 // no row more holed than at the study's densest case, ε = 1/8 at W = 8, so wide
@@ -605,6 +589,22 @@ void validate(Scene& s) {
 }
 
 }  // namespace
+
+double compaction_limit_overlap(const Scene& s) {
+  // Largest ground-state overlap: the bottom contact carries every grain above, mass defects included
+  // at their expected share (the exact check on the built column is in Simulation). A load beyond what
+  // the kind's bonds can carry (a lattice's rows flatten as they compress) has no ground state: +inf.
+  const ColumnKind& kind = column_kind(s.column.dimension);
+  const ContactLaw law = s.physics.law();
+  const double mean_mass = s.physics.mass * (1.0 + s.defects.mass_fraction * (s.defects.mass_ratio - 1.0));
+  const double weight = mean_mass * s.physics.g * double(s.column.grains - 1);
+  if (!(weight <= kind.max_load(law))) return std::numeric_limits<double>::infinity();
+  try {
+    return kind.overlap_for_load(law, weight);
+  } catch (const std::logic_error&) {  // domain_error (2D), invalid_argument (3D): at the peak to round-off
+    return std::numeric_limits<double>::infinity();
+  }
+}
 
 const std::string& default_scene_text() {
   static const std::string text = R"(# grainpulse default scene: the paper's 1D Hertzian column, weak impulse.

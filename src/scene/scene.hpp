@@ -149,4 +149,9 @@ const std::vector<SceneKeyInfo>& scene_keys();
 // complete; with_docs puts each key's doc, type and default above it (`grainpulse scene`).
 std::string scene_to_toml(const Scene& s, bool with_docs = false);
 
+// The ground state's largest overlap, that of the bottom contact carrying every grain above (mass
+// defects at their expected share), from the kind's closed forms; +inf when the bonds cannot carry
+// that load (no ground state). Validation refuses it at r_c/2; run-cost estimates read it too.
+double compaction_limit_overlap(const Scene& s);
+
 }  // namespace gp

@@ -39,8 +39,7 @@ double expected_grain_steps(const Scene& s) {
   if (s.integrator.dt) {
     dt = *s.integrator.dt;
   } else {
-    const double bottom_load = mean_mass * s.physics.g * (grains - 1);
-    const double d_bottom = bottom_load <= kind.max_load(law) ? kind.overlap_for_load(law, bottom_load) : 0.5;
+    const double d_bottom = std::min(compaction_limit_overlap(s), 0.5);  // parsed scenes stay below 0.5
     const double d_impact = std::pow(s.physics.mass * s.impulse.velocity * s.impulse.velocity / (2 * s.physics.a), 1.0 / s.physics.n);
     const double k = std::max(law.stiffness(d_bottom), law.stiffness(d_impact));
     const double omega = kind.max_frequency_factor * std::sqrt(std::max(k, 1e-300) / lightest);
