@@ -856,7 +856,7 @@ TEST_CASE("figures --quick: the static-load map beside Fig. 1 marks no grain of 
 // The checkers themselves: on a blank page, on a plot whose data were erased (frame, ticks, labels
 // and legend kept — the legend alone holds every data colour), and on column pictures whose columns
 // were emptied (frames and colour bars kept), each must report what is missing.
-TEST_CASE("figure picture checks fail on blank images, on a plot with only its frame and legend, and on column pictures with empty columns") {
+TEST_CASE("figures --quick: the figure picture checks fail on blank images, on a plot with only its frame and legend, and on column pictures with empty columns") {
   (void)figures_json();
   for (P::Rgb page : {P::colours::White, P::colours::Black, P::Rgb{12, 13, 18}}) {
     const P::Image blank = P::filled(1400, 1000, page);
