@@ -15,6 +15,7 @@ add_library(grainpulse_figures STATIC
   void_study.cpp
   fig_mass.cpp
   fig_noise.cpp
+  fig_3d.cpp
   figures_command.cpp
 )
 target_include_directories(grainpulse_figures PUBLIC ${PROJECT_SOURCE_DIR}/src)

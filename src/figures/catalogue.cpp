@@ -22,6 +22,13 @@ std::vector<std::string> column_2d(int rows, double fit_from, double fit_to, dou
           fmt::format("analysis.fit_to={}", fit_to), fmt::format("integrator.tolerance={}", tolerance)};
 }
 
+// W = B = width (the fcc stacking, the default), grains = layers.
+std::vector<std::string> column_3d(int width, int layers, double fit_from, double fit_to) {
+  return {"column.dimension=3", fmt::format("column.width={}", width), fmt::format("column.breadth={}", width),
+          fmt::format("column.grains={}", layers), fmt::format("run.until_depth={}", int(0.9 * layers)),
+          fmt::format("analysis.fit_from={}", fit_from), fmt::format("analysis.fit_to={}", fit_to)};
+}
+
 std::vector<std::string> plus(std::vector<std::string> a, const std::vector<std::string>& b) {
   a.insert(a.end(), b.begin(), b.end());
   return a;
@@ -40,6 +47,9 @@ std::vector<std::string> law(double n, double a, double v) {
 }  // namespace
 
 std::string speed_run(int dim, double n, double v) { return fmt::format("{}d_n{}_v{}", dim, n, v); }
+std::string void_3d_run(double eps, int seed) {
+  return eps > 0 ? fmt::format("3d_voids_eps{}_seed{}", eps, seed) : "3d_voids_pristine";
+}
 std::string shock_run(int dim, double n, double a, double v) {
   return v > 0 ? fmt::format("shock_{}d_n{}_a{:g}_v{}", dim, n, a, v) : fmt::format("shock_{}d_n{}_a{:g}_weak", dim, n, a);
 }
@@ -211,6 +221,19 @@ std::vector<RunSpec> all_runs(const FigureConfig& c) {
       r.push_back({mass_run(1, f, mu), plus(one_d, mass)});
       r.push_back({mass_run(2, f, mu), plus(plus(defect_cols, kDisorderedAnalysis), mass)});
     }
+  // The 3D figure: weak pulses for n = 5/2 and 6 in a pristine 4 × 4 column, and voids in the
+  // wider one (followed as the 2D void columns are: the fastest layer searched 64 layers ahead).
+  for (double n : {2.5, 6.0})
+    r.push_back({speed_run(3, n, kWeakV), plus(column_3d(4, c.layers_3d, c.fit_from_3d, c.fit_to_3d), law(n, speed_a(n), kWeakV))});
+  {
+    const auto cols = plus(plus(column_3d(c.width_3d_voids, c.layers_3d_voids, c.fit_from_3d_voids, c.fit_to_3d_voids),
+                                law(2.5, 1e4, kWeakV)),
+                           plus(kDisorderedAnalysis, {"analysis.track_window=64"}));
+    r.push_back({void_3d_run(0, 1), cols});
+    for (double e : c.void_fractions_3d)
+      for (int seed = 1; seed <= c.seeds_3d; ++seed)
+        r.push_back({void_3d_run(e, seed), plus(cols, {fmt::format("defects.void_fraction={}", e), fmt::format("defects.seed={}", seed)})});
+  }
   return r;
 }
 

@@ -10,7 +10,9 @@
 
 namespace gp::figures {
 
-std::string speed_run(int dim, double n, double v);        // Figs. 3–6
+std::string speed_run(int dim, double n, double v);        // Figs. 3–6 (dim 3: the 3D figure)
+// The 3D figure's void columns (eps = 0: the pristine column of that cross-section, whatever the seed).
+std::string void_3d_run(double eps, int seed);
 std::string shock_run(int dim, double n, double a, double v);  // Figs. 7, 7b–d; v = 0 is the weak reference
 std::string spectra_run(int dim);                              // Figs. 8 (1D), 8b (2D)
 std::string void_run(double eps);                          // Figs. 1, 9 (eps = 0: pristine)

@@ -61,6 +61,10 @@ FigureConfig make_config(bool quick) {
   c.grains_shock = 3000, c.rows_shock_2d = 600;
   c.xi_fit_from = 30, c.xi_fit_to = 2400, c.xi_fit_to_2d = 400;
   c.grains_spectra = 1800;
+  c.layers_3d = 400, c.fit_from_3d = 100, c.fit_to_3d = 300;
+  c.layers_3d_voids = 150, c.fit_from_3d_voids = 20, c.fit_to_3d_voids = 110;  // a 3D void run relaxes for ~40 time units
+  c.void_fractions_3d = {0.05, 0.125};
+  c.seeds_3d = 1;
   c.void_columns = void_study(c);
   return c;
 }

@@ -42,6 +42,8 @@ FigureResult figure_slopes(const FigureConfig&, const RunSet&, const std::filesy
 FigureResult figure_noise_2d(const FigureConfig&, const RunSet&, const std::filesystem::path& dir);
 FigureResult figure_voids_noise(const FigureConfig&, const RunSet&, const std::filesystem::path& dir);
 FigureResult figure_mass_ratios(const FigureConfig&, const RunSet&, const std::filesystem::path& dir);
+// Beyond the paper (issue 14): 3D c(z) for n = 5/2 and 6, the c0 prefactors of 1D/2D/3D, 3D voids.
+FigureResult figure_3d(const FigureConfig&, const RunSet&, const std::filesystem::path& dir);
 
 struct FiguresOptions {
   std::filesystem::path out = "figures";

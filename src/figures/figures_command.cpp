@@ -50,6 +50,7 @@ int make_figures(const FiguresOptions& opt, const sweep::Ranks& ranks) {
       {"noise_2d", [&] { return figure_noise_2d(cfg, runs, opt.out); }},
       {"fig9_noise", [&] { return figure_voids_noise(cfg, runs, opt.out); }},
       {"mass_ratios", [&] { return figure_mass_ratios(cfg, runs, opt.out); }},
+      {"fig_3d", [&] { return figure_3d(cfg, runs, opt.out); }},
   };
   for (const auto& [key, make] : makers) {
     try {
@@ -76,6 +77,16 @@ int make_figures(const FiguresOptions& opt, const sweep::Ranks& ranks) {
         j[fmt::format("slope_{}d_n{:g}", r["dim"].get<int>(), r["n"].get<double>())] = {
             {"measured", r["measured"]}, {"err", r["err"]}, {"predicted", r["predicted"]}, {"a", r["a"]}};
   j["void_prefactor"] = pick("fig9", "void_prefactor");
+  // The 3D figure: {measured, err, predicted, …} as for Figs. 3–6, and the 3D void prefactor.
+  if (figs.contains("fig_3d")) {
+    const json& f3 = figs["fig_3d"];
+    j["slope_3d_n2.5"] = f3["slopes"].value("n2.5", json(nullptr));
+    j["slope_3d_n6"] = f3["slopes"].value("n6", json(nullptr));
+    j["void_prefactor_3d"] = f3["void_prefactor"];
+    j["c0_prefactors"] = f3["c0_prefactors"];
+  } else {
+    j["slope_3d_n2.5"] = j["slope_3d_n6"] = j["void_prefactor_3d"] = j["c0_prefactors"] = nullptr;
+  }
   if (figs.contains("fig11")) {
     const auto& m = figs["fig11"];
     j["mass_collapse"] = {{"spread_rel", m["2d"]["spread_rel"]}, {"spread_rel_rms", m["2d"]["spread_rel_rms"]},

@@ -10,6 +10,7 @@ add_executable(impure_tests
   test_ke_profile.cpp
   test_figures_quick.cpp
   test_fig_pulse_spectra_shocks.cpp
+  test_fig_3d.cpp
   quick_figures.cpp
   png_content.cpp
 )
