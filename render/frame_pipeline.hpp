@@ -27,9 +27,10 @@ class FramePipeline {
   FramePipeline& operator=(const FramePipeline&) = delete;
 
   bool empty() const { return sink_count_ == 0; }
-  // Queues a copy of the snapshot (blocks while the queue is full). Rethrows a worker error.
+  // Queues a copy of the snapshot (blocks while the queue is full). A sink's own failure is not
+  // thrown: it stops that sink, and reports() carries it. Rethrows any other worker error.
   void submit(ColumnSnapshot snap);
-  // Drains the queue, finishes every sink (flush + trailer + rename), joins. Rethrows a worker error.
+  // Drains the queue, finishes every sink (flush + trailer + rename), joins.
   void finish();
   std::vector<gp::FrameSinkReport> reports() const;
   // Wall time the producer (the stepping thread) spent in submit() — what the
@@ -39,6 +40,7 @@ class FramePipeline {
 
  private:
   std::vector<std::unique_ptr<gp::FrameSink>> sinks_;  // touched only by the worker
+  std::vector<std::string> errors_;                     // per sink, worker only: "" while it works
   std::size_t sink_count_ = 0;
   double submit_wait_s_ = 0, finish_wait_s_ = 0;  // producer side only
   mutable std::mutex mu_;

@@ -163,6 +163,14 @@ std::size_t frame_queue_capacity(const Scene& s) {
   return std::size_t(std::clamp(128e6 / (200.0 * std::max(1.0, grains)), 3.0, 64.0));
 }
 
+// What the frame pipeline writes, for a message about its failure.
+std::string picture_outputs(const Scene& s) {
+  std::string what;
+  if (!s.render.movie.empty()) what = "the movie " + s.render.movie;
+  if (!s.render.frames.empty()) what += (what.empty() ? "" : " and ") + std::string("the PNG frames in ") + s.render.frames;
+  return what;
+}
+
 // Frames are drawn and encoded on worker threads, overlapping the stepping.
 std::unique_ptr<render::FramePipeline> frame_pipeline(const RunStart& r) {
   if (r.scene.render.movie.empty() && r.scene.render.frames.empty()) return nullptr;
@@ -210,109 +218,162 @@ int run_command(const RunOptions& opt) {
   const std::int64_t expected_frames = scene.render.snapshots ? std::int64_t(sim.expected_duration() / frame_dt) + 2 : 0;
   require_free_space(out, min_run_file_bytes(sim, expected_frames));
 
-  H5mdWriter h5(out / "run.h5");
+  // Each output fails alone (issue 20): a full disk under run.h5, or a movie that cannot be
+  // encoded, stops that output only; the run goes on, the others complete, and summary.json —
+  // written before run.h5 is closed, and standing alone — names what failed and why.
+  std::optional<H5mdWriter> h5;
+  h5.emplace(out / "run.h5");
   auto pictures = frame_pipeline(start);  // sinks are created (and may refuse) before the first step
   const fs::path checkpoint_file = checkpoint_file_for(out / "run.h5");
+  nlohmann::json output_errors = nlohmann::json::array();
+  auto failed = [&](const std::string& output, const std::exception& e) {
+    output_errors.push_back({{"output", output}, {"error", e.what()}});
+    std::fprintf(stderr, "grainpulse: %s failed: %s\n", output.c_str(), e.what());
+  };
+  auto to_h5 = [&](auto&& write) {
+    if (!h5) return;
+    try {
+      write(*h5);
+    } catch (const std::exception& e) {
+      failed("run.h5", e);
+      h5.reset();  // discards the temporary file: no half-written run.h5
+    }
+  };
+  bool checkpoints_ok = checkpoint_steps > 0, checkpoint_written = false;
   std::string status = "completed";
   nlohmann::json summary;
-  try {
-    h5.write_static(sim);
-    if (start.resume && start.resume->frames) {
-      // The frames the interrupted run stored are part of this run's results.
-      for (std::int64_t i = 0; i < start.resume->checkpoint.snapshot_frames; ++i) {
-        double time = 0;
-        std::int64_t step = 0;
-        std::vector<double> position, velocity;
-        start.resume->frames->read_snapshot(std::size_t(i), time, step, position, velocity);
-        h5.append_snapshot_frame(step, time, position, velocity);
-      }
-      start.resume->frames.reset();
+  to_h5([&](H5mdWriter& w) { w.write_static(sim); });
+  if (start.resume && start.resume->frames) {
+    // The frames the interrupted run stored are part of this run's results.
+    for (std::int64_t i = 0; i < start.resume->checkpoint.snapshot_frames; ++i) {
+      double time = 0;
+      std::int64_t step = 0;
+      std::vector<double> position, velocity;
+      start.resume->frames->read_snapshot(std::size_t(i), time, step, position, velocity);
+      to_h5([&](H5mdWriter& w) { w.append_snapshot_frame(step, time, position, velocity); });
     }
-    if (start.resume && start.resume->frames_lost > 0)
-      std::fprintf(stderr, "grainpulse: warning: the %lld snapshot frames before step %lld died with the earlier run's file; "
-                           "run.h5 will start its snapshots there\n",
-                   (long long)start.resume->frames_lost, (long long)start.resumed_from());
+    start.resume->frames.reset();
+  }
+  if (start.resume && start.resume->frames_lost > 0)
+    std::fprintf(stderr, "grainpulse: warning: the %lld snapshot frames before step %lld died with the earlier run's file; "
+                         "run.h5 will start its snapshots there\n",
+                 (long long)start.resume->frames_lost, (long long)start.resumed_from());
 
-    auto emit_frame = [&] {
-      if (scene.render.snapshots) h5.append_snapshot(sim);
+  auto emit_frame = [&] {
+    if (scene.render.snapshots) to_h5([&](H5mdWriter& w) { w.append_snapshot(sim); });
 #ifdef GRAINPULSE_HAVE_RENDER
-      if (pictures) pictures->submit(sim.snapshot(colouring_info(scene.render.colour).needs_forces));
+    if (pictures) try {
+        pictures->submit(sim.snapshot(colouring_info(scene.render.colour).needs_forces));
+      } catch (const std::exception& e) {
+        failed(picture_outputs(scene), e);
+        pictures.reset();
+      }
 #endif
-    };
-    auto steps_to_next = [&](std::int64_t every) { return every > 0 ? every - sim.state().step % every : INT64_MAX; };
+  };
+  auto steps_to_next = [&](std::int64_t every) { return every > 0 ? every - sim.state().step % every : INT64_MAX; };
 
-    ProgressBar bar(!opt.quiet && stdout_is_terminal());
-    if (!start.resume) emit_frame();  // a resumed run's earlier frames were copied above
-    ChunkSizer chunk;
-    try {
-      while (!sim.finished()) {
-        if (stop_requested()) {
-          sim.mark_interrupted();
-          break;
-        }
-        const std::int64_t n = std::min({steps_to_next(frame_steps), steps_to_next(checkpoint_steps), chunk.next()});
-        const auto c0 = WallClock::now();
-        const std::int64_t taken = sim.advance(n);
-        chunk.took(taken, seconds_since(c0));
-        if (taken == 0) continue;  // the run ended exactly at a boundary already handled
-        if (sim.state().step % frame_steps == 0) emit_frame();
-        if (checkpoint_steps > 0 && sim.state().step % checkpoint_steps == 0 && !sim.finished()) {
-          h5.flush();  // snapshot frames so far reach the disk before the checkpoint that counts them
-          write_checkpoint_file(checkpoint_file, scene, sim.checkpoint(), h5.snapshot_frames());
-        }
-        bar.update(sim.front_depth() / scene.run.until_depth,
-                   fmt::format("depth {:.0f}/{:.0f}  t = {:.2f}", sim.front_depth(), scene.run.until_depth, sim.state().time));
+  ProgressBar bar(!opt.quiet && stdout_is_terminal());
+  if (!start.resume) emit_frame();  // a resumed run's earlier frames were copied above
+  ChunkSizer chunk;
+  try {
+    while (!sim.finished()) {
+      if (stop_requested()) {
+        sim.mark_interrupted();
+        break;
       }
-    } catch (const NumericalFailure&) {
-      status = "failed";
+      const std::int64_t n = std::min({steps_to_next(frame_steps), steps_to_next(checkpoint_steps), chunk.next()});
+      const auto c0 = WallClock::now();
+      const std::int64_t taken = sim.advance(n);
+      chunk.took(taken, seconds_since(c0));
+      if (taken == 0) continue;  // the run ended exactly at a boundary already handled
+      if (sim.state().step % frame_steps == 0) emit_frame();
+      if (checkpoints_ok && sim.state().step % checkpoint_steps == 0 && !sim.finished()) {
+        // Snapshot frames so far reach the disk before the checkpoint that counts them. A
+        // checkpoint that cannot be written leaves the one before it (written atomically) in place.
+        to_h5([&](H5mdWriter& w) { w.flush(); });
+        try {
+          write_checkpoint_file(checkpoint_file, scene, sim.checkpoint(), h5 ? h5->snapshot_frames() : 0);
+          checkpoint_written = true;
+        } catch (const std::exception& e) {
+          failed("the periodic checkpoint " + checkpoint_file.string(), e);
+          checkpoints_ok = false;
+        }
+      }
+      bar.update(sim.front_depth() / scene.run.until_depth,
+                 fmt::format("depth {:.0f}/{:.0f}  t = {:.2f}", sim.front_depth(), scene.run.until_depth, sim.state().time));
     }
-    bar.done();
-    if (sim.status() == RunStatus::Interrupted) status = "interrupted";
-    std::vector<FrameSinkReport> reports;
+  } catch (const NumericalFailure&) {
+    status = "failed";
+  }
+  bar.done();
+  if (sim.status() == RunStatus::Interrupted) status = "interrupted";
+  std::vector<FrameSinkReport> reports;
 #ifdef GRAINPULSE_HAVE_RENDER
-    if (pictures) {
+  if (pictures) try {
       pictures->finish();  // the movie is completed and playable, interrupted or not
       reports = pictures->reports();
+      for (const auto& r : reports)
+        if (!r.error.empty()) failed(r.kind == "mp4" ? "the movie " + r.path : "the PNG frames in " + r.path, std::runtime_error(r.error));
+    } catch (const std::exception& e) {
+      failed(picture_outputs(scene), e);
+      pictures.reset();
     }
 #endif
-    const double wall = seconds_since(t0);
-    summary = make_summary(sim, status, wall, reports);
+  const double wall = seconds_since(t0);
+  summary = make_summary(sim, status, wall, reports);
 #ifdef GRAINPULSE_HAVE_RENDER
-    if (pictures)  // what the pictures cost the run beyond their own threads
-      summary["frames_delay"] = {{"stepper_waited_s", pictures->submit_wait_s()}, {"finishing_s", pictures->finish_wait_s()}};
+  if (pictures)  // what the pictures cost the run beyond their own threads
+    summary["frames_delay"] = {{"stepper_waited_s", pictures->submit_wait_s()}, {"finishing_s", pictures->finish_wait_s()}};
 #endif
-    if (opt.error_estimate && status == "completed") {
-      try {
-        summary["error_estimate"] = step_doubling_estimate(sim, probe_depths, probes->peak_times(), stop_requested);
-        if (summary["error_estimate"].is_null()) status = "interrupted", summary["status"] = status;
-      } catch (const NumericalFailure& e) {
-        summary["error_estimate"] = {{"failed", e.what()}};
-      }
+  if (opt.error_estimate && status == "completed") {
+    try {
+      summary["error_estimate"] = step_doubling_estimate(sim, probe_depths, probes->peak_times(), stop_requested);
+      if (summary["error_estimate"].is_null()) status = "interrupted", summary["status"] = status;
+    } catch (const NumericalFailure& e) {
+      summary["error_estimate"] = {{"failed", e.what()}};
     }
-    summary["state_hash"] = fmt::format("{:016x}", state_hash(sim.state()));
-    if (start.resume) {
-      summary["resumed_from_step"] = start.resumed_from();
-      if (start.resume->frames_lost > 0) summary["snapshot_frames_lost"] = start.resume->frames_lost;
-    }
-    if (status == "interrupted") {
-      summary["interrupted_by"] = strsignal(stop_signal());
-      summary["resume_with"] = fmt::format("grainpulse run --resume {}", out.string());
-    }
-    h5.close(sim, status, summary.dump());
-  } catch (const std::runtime_error& e) {
-    // An output error (full disk, ...) after a checkpoint: say how to continue.
-    std::error_code ec;
-    if (!fs::exists(checkpoint_file, ec)) throw;
-    throw std::runtime_error(fmt::format("{}\n  the last checkpoint is kept in {}; once the cause is fixed: grainpulse run --resume {}",
-                                         e.what(), checkpoint_file.string(), out.string()));
   }
-  write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
-  {
+  summary["state_hash"] = fmt::format("{:016x}", state_hash(sim.state()));
+  if (start.resume) {
+    summary["resumed_from_step"] = start.resumed_from();
+    if (start.resume->frames_lost > 0) summary["snapshot_frames_lost"] = start.resume->frames_lost;
+  }
+  if (status == "interrupted") {
+    summary["interrupted_by"] = strsignal(stop_signal());
+    summary["resume_with"] = fmt::format("grainpulse run --resume {}", out.string());
+  }
+  // summary.json first: it holds the run's numbers whatever happens to run.h5 next.
+  auto write_summary = [&] {
+    summary["output_errors"] = output_errors;
+    write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
+  };
+  write_summary();
+  if (h5) {
+    try {
+      h5->close(sim, status, summary.dump());
+    } catch (const std::exception& e) {
+      failed("run.h5", e);
+      h5.reset();
+      write_summary();
+    }
+  }
+  const bool run_h5_written = h5.has_value();
+  if (run_h5_written) {
     std::error_code ec;
     fs::remove(checkpoint_file, ec);  // run.h5 is in place: it supersedes any periodic checkpoint
   }
   if (start.resume) finish_resume(*start.resume);
   if (!opt.quiet) std::fputs(human_summary(summary).c_str(), stdout);
+  if (!output_errors.empty()) {
+    std::string which;
+    for (const auto& e : output_errors) which += (which.empty() ? "" : ", ") + e["output"].get<std::string>();
+    std::string resume;
+    if (!run_h5_written && checkpoint_written && fs::exists(checkpoint_file))
+      resume = fmt::format("\n  the last checkpoint is kept in {}; once the cause is fixed: grainpulse run --resume {}",
+                           checkpoint_file.string(), out.string());
+    std::fprintf(stderr, "grainpulse: %s failed (see output_errors in %s); the other outputs are complete%s\n", which.c_str(),
+                 (out / "summary.json").c_str(), resume.c_str());
+  }
   if (status == "failed") {
     std::fprintf(stderr, "grainpulse: run failed: %s\n", sim.failure_reason().c_str());
     return 3;
@@ -322,7 +383,7 @@ int run_command(const RunOptions& opt) {
                  (long long)sim.state().step, sim.state().time, out.c_str());
     return 128 + stop_signal();
   }
-  return 0;
+  return output_errors.empty() ? 0 : 1;
 }
 
 }  // namespace gp

@@ -15,6 +15,7 @@ struct FrameSinkReport {
   long frames = 0;
   double render_s = 0.0;     // wall time spent drawing (s)
   double encode_s = 0.0;     // wall time spent encoding/writing (s)
+  std::string error;         // non-empty: this output failed there (the frames before it are kept)
 };
 
 class FrameSink {

@@ -58,6 +58,18 @@ void attr_string(hid_t obj, const std::string& name, const std::string& value) {
   check(H5Awrite(a, type, value.empty() ? "" : value.c_str()), "write attribute " + name);
 }
 
+// A string as a scalar dataset: attributes live in the object header, which caps what they hold;
+// a record that grows with the column (the summary with its kinetic-energy profiles) goes here.
+void dataset_string(hid_t parent, const std::string& name, const std::string& value) {
+  Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+  H5Tset_size(type, value.empty() ? 1 : value.size());
+  H5Tset_strpad(type, H5T_STR_NULLTERM);
+  H5Tset_cset(type, H5T_CSET_UTF8);
+  Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+  Handle d(checked(H5Dcreate2(parent, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "dataset " + name), H5Dclose);
+  check(H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, value.empty() ? "" : value.c_str()), "write dataset " + name);
+}
+
 void attr_strings(hid_t obj, const std::string& name, const std::vector<std::string>& values) {
   std::size_t len = 1;
   for (auto& v : values) len = std::max(len, v.size() + 1);
@@ -367,12 +379,17 @@ void H5mdWriter::close_impl(const Simulation& sim, const std::string& status, co
     // Equal hashes ⇔ bit-identical final states (tests/reliability compare runs by it).
     h5::write_attr(root, "state_hash", std::uint64_t(state_hash(sim.state())));
     Handle params = group(f, "parameters");
-    attr_string(params, "summary", summary_json);
+    dataset_string(params, "summary", summary_json);  // summary.json's text
   }
   impl_->position.close();
   impl_->velocity.close();
-  check(H5Fclose(f), "close " + impl_->tmp_path.string());
-  impl_->file = -1;
+  const herr_t closed = H5Fclose(f);
+  impl_->file = -1;  // closed or not, the id is gone: the destructor must not close it again
+  if (closed < 0) {
+    std::error_code ec;
+    std::filesystem::remove(impl_->tmp_path, ec);  // no half-written run.h5
+    check(closed, "close " + impl_->tmp_path.string());
+  }
   commit_temp(impl_->tmp_path, impl_->final_path);
 }
 

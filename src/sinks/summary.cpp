@@ -159,6 +159,8 @@ nlohmann::json make_summary(const Simulation& sim, const std::string& status, do
     fr.push_back({{"kind", r.kind}, {"path", r.path}, {"frames", r.frames}, {"render_s", r.render_s},
                   {"encode_s", r.encode_s}, {"render_ms_per_frame", r.frames ? 1e3 * r.render_s / r.frames : 0.0},
                   {"encode_ms_per_frame", r.frames ? 1e3 * r.encode_s / r.frames : 0.0}});
+  for (std::size_t i = 0; i < frames.size(); ++i)
+    if (!frames[i].error.empty()) fr[i]["error"] = frames[i].error;
   j["outputs"] = fr;
   return j;
 }
@@ -241,6 +243,9 @@ std::string human_summary(const nlohmann::json& j) {
     s += fmt::format("  {}: {} frames → {}  (render {:.1f} ms/frame, encode {:.1f} ms/frame)\n", o["kind"].get<std::string>(),
                      o["frames"].get<long>(), o["path"].get<std::string>(), o["render_ms_per_frame"].get<double>(),
                      o["encode_ms_per_frame"].get<double>());
+  if (j.contains("output_errors"))
+    for (const auto& e : j["output_errors"])
+      s += fmt::format("  FAILED output: {}: {}\n", e["output"].get<std::string>(), e["error"].get<std::string>());
   if (j.contains("frames_delay"))
     s += fmt::format("  frames held the run back {:.2f} s (the stepper waited {:.2f} s for the drawing thread, then {:.2f} s "
                      "to finish the outputs)\n",

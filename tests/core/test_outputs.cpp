@@ -47,29 +47,35 @@ TEST_CASE("grainpulse run writes run.h5 in the H5MD layout and a complete summar
   H5Fclose(f);
 }
 
-TEST_CASE("A summary beyond HDF5's 64 KiB attribute limit (kinetic-energy profiles of a 6000-grain column) is written whole into run.h5") {
+// The case of issue 20: two kinetic-energy profiles of a 1e5-grain column make a summary of
+// megabytes. It is stored whole in run.h5 as a dataset (/parameters/summary), not an attribute:
+// attributes live in the object header, whose size HDF5 caps.
+TEST_CASE("A summary of megabytes (two kinetic-energy profiles of a 1e5-grain column) is stored whole in run.h5 as a dataset, beside a summary.json that says the same") {
   fs::path out = fs::temp_directory_path() / "gp_test_outputs_big_summary";
   fs::remove_all(out);
-  // Three profiles of 6000 depths: about 3 × 6000 × 20 characters of JSON, several times 64 KiB.
-  int rc = run_binary("run --set column.grains=6000 --set run.until_depth=600 --set analysis.fit_to=400 "
-                      "--set 'analysis.ke_profile_times=[2, 5, 10]' --quiet --out " + out.string());
+  int rc = run_binary("run --set column.grains=100000 --set run.until_depth=3000 --set analysis.fit_to=2400 "
+                      "--set 'analysis.ke_profile_times=[10, 50]' --quiet --out " + out.string());
   REQUIRE(rc == 0);
   std::ifstream in(out / "summary.json");
   const std::string summary((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  REQUIRE(summary.size() > 3 * 65536);
+  REQUIRE(summary.size() > 1000000);
+  const auto j = nlohmann::json::parse(summary);
+  CHECK(j["ke_profiles"].size() == 2);
+  CHECK(j["output_errors"].empty());
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   hid_t f = H5Fopen((out / "run.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   REQUIRE(f >= 0);
-  hid_t a = H5Aopen_by_name(f, "/parameters", "summary", H5P_DEFAULT, H5P_DEFAULT);
-  REQUIRE(a >= 0);
-  hid_t type = H5Aget_type(a);
+  CHECK(H5Aexists_by_name(f, "/parameters", "summary", H5P_DEFAULT) == 0);
+  hid_t d = H5Dopen2(f, "/parameters/summary", H5P_DEFAULT);
+  REQUIRE(d >= 0);
+  hid_t type = H5Dget_type(d);
   std::string stored(H5Tget_size(type), '\0');
-  H5Aread(a, type, stored.data());
+  H5Dread(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, stored.data());
   H5Tclose(type);
-  H5Aclose(a);
+  H5Dclose(d);
   H5Fclose(f);
   stored.resize(stored.find('\0') == std::string::npos ? stored.size() : stored.find('\0'));
-  CHECK(nlohmann::json::parse(stored) == nlohmann::json::parse(summary));
+  CHECK(nlohmann::json::parse(stored) == j);
 }
 
 TEST_CASE("A bad scene stops before simulating with a non-zero exit and writes nothing") {

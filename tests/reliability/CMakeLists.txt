@@ -22,7 +22,8 @@ catch_discover_tests(reliability_tests TEST_PREFIX "reliability: " PROPERTIES ${
 # With the renderer: movies across interruption and resume.
 if(TARGET grainpulse_render)
   pkg_check_modules(REL_LIBAV REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil)
-  add_executable(reliability_movie_tests child_process.cpp h5_compare.cpp test_movie_interrupt.cpp test_render_ui_refusals.cpp)
+  add_executable(reliability_movie_tests child_process.cpp h5_compare.cpp test_movie_interrupt.cpp test_render_ui_refusals.cpp
+                 test_output_failures.cpp)
   target_link_libraries(reliability_movie_tests PRIVATE grainpulse_core gp_catch_main PkgConfig::REL_LIBAV)
   # Whether the grainpulse program was built with `ui` (src/cli links grainpulse_ui when it exists):
   # the UI-script refusal test skips only when it was not, and fails when `ui` is broken.

@@ -11,6 +11,8 @@
 #include <sys/statvfs.h>
 #include <unistd.h>
 
+#include <nlohmann/json.hpp>
+
 #include "child_process.hpp"
 #include "h5_compare.hpp"
 #include "scenes.hpp"
@@ -179,7 +181,7 @@ TEST_CASE("An output folder that cannot be written is refused before any work") 
   }
 }
 
-TEST_CASE("A full disk mid-run is reported by name and leaves no half-written run.h5") {
+TEST_CASE("A full disk under run.h5 mid-run is reported by name, leaves no half-written run.h5, and summary.json is still complete, naming run.h5 as failed") {
   // RLIMIT_FSIZE makes every write past the limit fail with EFBIG, as a full disk fails with ENOSPC.
   const fs::path out = fresh_dir("full_mid");
   ChildOptions o{with_sets({"run", "--quiet", "--out", out.string()},
@@ -191,7 +193,15 @@ TEST_CASE("A full disk mid-run is reported by name and leaves no half-written ru
   CHECK_THAT(r.err, Contains((out / "run.h5").string()) && Contains("File too large"));
   CHECK_FALSE(fs::exists(out / "run.h5"));
   CHECK_FALSE(fs::exists(out / ".run.h5.tmp"));
-  CHECK_FALSE(fs::exists(out / "summary.json"));
+  // The run went on without run.h5: its numbers are in summary.json, which says what failed.
+  REQUIRE(fs::exists(out / "summary.json"));
+  std::ifstream in(out / "summary.json");
+  const auto j = nlohmann::json::parse(in);
+  CHECK(j["status"] == "completed");
+  CHECK(j["front_depth"].get<double>() >= 2900);
+  REQUIRE(j["output_errors"].size() == 1);
+  CHECK(j["output_errors"][0]["output"] == "run.h5");
+  CHECK_THAT(j["output_errors"][0]["error"].get<std::string>(), Contains("File too large"));
 }
 
 TEST_CASE("A full disk after a periodic checkpoint keeps it, says how to resume, and resuming gives the same results") {
@@ -208,6 +218,7 @@ TEST_CASE("A full disk after a periodic checkpoint keeps it, says how to resume,
   CHECK_THAT(r.err, Contains("File too large") && Contains("the last checkpoint is kept in") && Contains("--resume"));
   CHECK_FALSE(fs::exists(out / "run.h5"));
   REQUIRE(fs::exists(out / ".checkpoint.h5"));
+  CHECK(fs::exists(out / "summary.json"));  // the run's numbers, standing alone
   // With room again, the run continues from it to the uninterrupted results.
   auto resumed = run_child({{"run", "--quiet", "--resume", out.string()}});
   INFO(resumed.err);
