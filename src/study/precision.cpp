@@ -27,7 +27,8 @@ double thread_cpu_seconds() {
 }
 
 // Least-squares slope of log y against log x over the points that pass keep().
-double loglog_slope(const std::vector<double>& x, const std::vector<double>& y, const std::function<bool(double)>& keep) {
+double loglog_slope(const std::vector<double>& x, const std::vector<double>& y, const std::function<bool(double)>& keep,
+                    int* used = nullptr) {
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
   int n = 0;
   for (std::size_t i = 0; i < x.size(); ++i) {
@@ -36,6 +37,7 @@ double loglog_slope(const std::vector<double>& x, const std::vector<double>& y, 
     sx += lx, sy += ly, sxx += lx * lx, sxy += lx * ly;
     ++n;
   }
+  if (used) *used = n;
   if (n < 2) return NAN;
   const double d = n * sxx - sx * sx;
   return d > 0 ? (n * sxy - sx * sy) / d : NAN;
@@ -240,8 +242,9 @@ PrecisionResult run_precision_study(const PrecisionOptions& opt, const std::func
       for (std::size_t i = 0; i < dts.size(); ++i)
         if (dts[i] > 0.98 * r.grid) ea[i] = ee[i] = NAN;
     const double floor = 30.0 * std::max(r.reference_error, 1e-15);
-    sw.observed_order = loglog_slope(dts, ea, [&](double e) { return e > floor && e < 1e-2; });
-    sw.observed_order_energy = loglog_slope(dts, ee, [&](double e) { return e > 1e-13 && e < 1e-1; });
+    sw.observed_order = loglog_slope(dts, ea, [&](double e) { return e > floor && e < 1e-2; }, &sw.order_levels);
+    sw.observed_order_energy = loglog_slope(dts, ee, [&](double e) { return e > 1e-13 && e < 1e-1; }, &sw.order_levels_energy);
+    sw.order_band_lo = floor;
     // The scene's own auto dt (or tolerance) for this method, and the errors there.
     std::vector<std::pair<double, double>> xa, xe;
     if (m == Method::DormandPrince) {
@@ -363,6 +366,8 @@ void write_precision_outputs(const PrecisionResult& r, const std::filesystem::pa
     m["status"] = col([](const PrecisionPoint& p) { return nlohmann::json(p.status); });
     m["observed_order"] = num(sw.observed_order);
     m["observed_order_energy"] = num(sw.observed_order_energy);
+    m["order_levels"] = {{"arrival", sw.order_levels}, {"energy", sw.order_levels_energy},
+                         {"band_arrival", {num(sw.order_band_lo), 1e-2}}, {"band_energy", {sw.order_band_lo_energy, 1e-1}}};
     m["formal_order"] = formal_order(sw.method);
     m["auto"] = {{"dt", num(sw.auto_dt)},
                  {"tolerance", r.scene.integrator.tolerance},
@@ -413,14 +418,24 @@ std::string precision_report(const PrecisionResult& r) {
       s += fmt::format("    {:>11.4g} {:>9.4g} {:>11.3e} {:>11.3e} {:>12.3e} {:>9.3f} {:>9.3f}{}\n",
                        sw.method == Method::DormandPrince ? p.tolerance : p.dt, p.omega_dt, p.arrival_err, p.energy_err,
                        p.energy_drift_rate, p.cpu_s, p.wall_s, p.status == "completed" ? "" : "  " + p.status);
-    s += fmt::format("    observed order: {:.2f} (arrival times), {:.2f} (energy); formal {}\n", sw.observed_order,
-                     sw.observed_order_energy, formal_order(sw.method));
+    // An order needs two levels whose errors lie in the band where they follow dt (above the
+    // reference's own error, below saturation): say so instead of printing a bare nan.
+    auto order = [&](double o, int levels, double lo, double hi) {
+      if (std::isfinite(o)) return fmt::format("{:.2f}", o);
+      return fmt::format("n/a ({} of {} levels with errors in {:.1e}–{:.0e}; two are needed: add --levels or lower the dt)", levels,
+                         sw.points.size(), lo, hi);
+    };
+    s += fmt::format("    observed order: {} (arrival times), {} (energy); formal {}\n",
+                     order(sw.observed_order, sw.order_levels, sw.order_band_lo, 1e-2),
+                     order(sw.observed_order_energy, sw.order_levels_energy, sw.order_band_lo_energy, 1e-1), formal_order(sw.method));
     if (sw.method == Method::DormandPrince)
       s += fmt::format("    at the scene's tolerance {:g}: arrival error {:.2e}, energy error {:.2e}\n", r.scene.integrator.tolerance,
                        sw.auto_arrival_err, sw.auto_energy_err);
     else
-      s += fmt::format("    at auto dt = {:.4g} (tolerance {:g}): arrival error {:.2e}, energy error {:.2e}\n", sw.auto_dt,
-                       r.scene.integrator.tolerance, sw.auto_arrival_err, sw.auto_energy_err);
+      s += fmt::format("    at auto dt = {:.4g} (tolerance {:g}): {}\n", sw.auto_dt, r.scene.integrator.tolerance,
+                       std::isfinite(sw.auto_arrival_err) || std::isfinite(sw.auto_energy_err)
+                           ? fmt::format("arrival error {:.2e}, energy error {:.2e}", sw.auto_arrival_err, sw.auto_energy_err)
+                           : "errors n/a (auto dt lies outside the dt the sweep ran, which they are interpolated over: add --levels)");
   }
   return s;
 }

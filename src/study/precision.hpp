@@ -63,6 +63,9 @@ struct MethodSweep {
   std::vector<PrecisionPoint> points;
   double observed_order = NAN;         // arrival-time error vs dt
   double observed_order_energy = NAN;  // energy error vs dt
+  // Why an order is NaN: the levels it could use (errors inside the band) and the band itself.
+  int order_levels = 0, order_levels_energy = 0;
+  double order_band_lo = NAN, order_band_lo_energy = 1e-13;
   double auto_dt = NAN;                // the scene's auto dt for this method
   double auto_arrival_err = NAN, auto_energy_err = NAN;  // interpolated at auto_dt
 };

@@ -59,6 +59,23 @@ TEST_CASE("grainpulse precision writes precision.csv, precision.json (dt, errors
   CHECK_THAT(read_text(out.string() + ".txt"), Contains("observed order"));
 }
 
+// Issue 20: with two levels the auto dt lies outside the swept dt, and an order may have too few
+// usable levels; the report says why a number is missing, never a bare "nan".
+TEST_CASE("grainpulse precision --levels 2 prints no bare nan: every missing order or error says why") {
+  const fs::path out = fs::temp_directory_path() / "gp_test_precision_levels2";
+  fs::remove_all(out);
+  const int rc = run_binary("precision --set column.grains=300 --set analysis.fit_from=20 --set analysis.fit_to=150 --depths 50,150 "
+                            "--until-depth 200 --levels 2 --methods verlet yoshida4 --quiet --out " + out.string() + " > " +
+                            (out.string() + ".txt"));
+  REQUIRE(rc == 0);
+  const std::string report = read_text(out.string() + ".txt");
+  INFO(report);
+  CHECK(report.find("nan") == std::string::npos);
+  CHECK_THAT(report, Contains("n/a ("));  // at least one number is missing here, with its reason
+  const auto j = read_json(out / "precision.json");
+  CHECK(j["methods"]["verlet"]["order_levels"]["arrival"].get<int>() <= 2);
+}
+
 TEST_CASE("run --error-estimate: the step-doubling estimate matches the true arrival-time error within a factor 2") {
   const fs::path out = fs::temp_directory_path() / "gp_test_error_estimate";
   fs::remove_all(out);
