@@ -10,8 +10,9 @@ namespace gp {
 
 bool stdout_is_terminal() { return ::isatty(STDOUT_FILENO) == 1; }
 
-ProgressBar::ProgressBar(bool enabled)
-    : enabled_(enabled), start_(std::chrono::steady_clock::now()), last_(start_ - std::chrono::seconds(1)) {}
+ProgressBar::ProgressBar(bool enabled, double start_fraction)
+    : enabled_(enabled), start_fraction_(std::clamp(start_fraction, 0.0, 1.0)), start_(std::chrono::steady_clock::now()),
+      last_(start_ - std::chrono::seconds(1)) {}
 
 void ProgressBar::update(double fraction, const std::string& label) {
   if (!enabled_) return;
@@ -21,7 +22,8 @@ void ProgressBar::update(double fraction, const std::string& label) {
   fraction = std::clamp(fraction, 0.0, 1.0);
   const int width = 30, filled = int(fraction * width);
   const double elapsed = std::chrono::duration<double>(now - start_).count();
-  std::string eta = fraction > 0.01 ? fmt::format("ETA {:.0f} s", elapsed * (1 - fraction) / fraction) : "ETA --";
+  const double done_here = fraction - start_fraction_;
+  std::string eta = done_here > 0.01 ? fmt::format("ETA {:.0f} s", elapsed * (1 - fraction) / done_here) : "ETA --";
   std::string bar(filled, '#');
   bar += std::string(width - filled, '.');
   std::fprintf(stdout, "\r[%s] %3.0f%%  %s  %s   ", bar.c_str(), 100 * fraction, label.c_str(), eta.c_str());

@@ -26,6 +26,7 @@
 #include "sinks/h5md_writer.hpp"
 #include "sinks/summary.hpp"
 #include "study/error_estimate.hpp"
+#include "sweep/run_cost.hpp"
 
 #ifdef GRAINPULSE_HAVE_RENDER
 #include "frame_pipeline.hpp"
@@ -202,6 +203,8 @@ int run_command(const RunOptions& opt) {
   const fs::path& out = start.out;
   Simulation sim(scene);
   if (start.resume) sim.restore(start.resume->checkpoint.checkpoint);
+  // The stepping time the checkpoint carries (the run's rates count it); this process's own is apart.
+  const double step_s_before_resume = start.resume ? sim.stats().wall_step_s : 0.0;
   // --error-estimate: arrival probes on every step of this run, compared after it with a dt/2 rerun.
   const std::vector<double> probe_depths = opt.error_estimate ? error_estimate_depths(scene) : std::vector<double>{};
   std::unique_ptr<ArrivalProbes> probes;
@@ -272,7 +275,12 @@ int run_command(const RunOptions& opt) {
   };
   auto steps_to_next = [&](std::int64_t every) { return every > 0 ? every - sim.state().step % every : INT64_MAX; };
 
-  ProgressBar bar(!opt.quiet && stdout_is_terminal());
+  // The bar and its ETA follow the cost model (sweep/run_cost.hpp): grain-time done and ahead as the
+  // front goes down and the active region grows with it.
+  const bool show_bar = !opt.quiet && stdout_is_terminal();
+  const double total_cost = show_bar ? sweep::front_travel_cost(scene, 0.0, scene.run.until_depth) : 0.0;
+  auto cost_fraction = [&] { return total_cost > 0 ? sweep::front_travel_cost(scene, 0.0, sim.front_depth()) / total_cost : 0.0; };
+  ProgressBar bar(show_bar, show_bar ? cost_fraction() : 0.0);
   if (!start.resume) emit_frame();  // a resumed run's earlier frames were copied above
   ChunkSizer chunk;
   try {
@@ -299,8 +307,9 @@ int run_command(const RunOptions& opt) {
           checkpoints_ok = false;
         }
       }
-      bar.update(sim.front_depth() / scene.run.until_depth,
-                 fmt::format("depth {:.0f}/{:.0f}  t = {:.2f}", sim.front_depth(), scene.run.until_depth, sim.state().time));
+      if (show_bar)
+        bar.update(cost_fraction(),
+                   fmt::format("depth {:.0f}/{:.0f}  t = {:.2f}", sim.front_depth(), scene.run.until_depth, sim.state().time));
     }
   } catch (const NumericalFailure&) {
     status = "failed";
@@ -336,6 +345,7 @@ int run_command(const RunOptions& opt) {
   summary["state_hash"] = fmt::format("{:016x}", state_hash(sim.state()));
   if (start.resume) {
     summary["resumed_from_step"] = start.resumed_from();
+    summary["wall_step_s_before_resume"] = step_s_before_resume;
     if (start.resume->frames_lost > 0) summary["snapshot_frames_lost"] = start.resume->frames_lost;
   }
   if (status == "interrupted") {

@@ -211,10 +211,16 @@ std::string human_summary(const nlohmann::json& j) {
     else if (ee.contains("failed"))
       arrival = ", arrival-time estimate failed";
   }
+  // After a resume, wall_s is this process's while wall_step_s counts the stepping before it too.
+  const std::string stepping =
+      j.contains("wall_step_s_before_resume")
+          ? fmt::format("{:.2f} s wall in this process ({:.2f} s stepping; the whole run {:.2f} s stepping, {:.2f} s of it before the resume)",
+                        d("wall_s"), d("wall_step_s") - d("wall_step_s_before_resume"), d("wall_step_s"), d("wall_step_s_before_resume"))
+          : fmt::format("{:.2f} s wall ({:.2f} s stepping)", d("wall_s"), d("wall_step_s"));
   s += fmt::format("  accuracy: energy error {:.2e} final, {:.2e} max (of the injected energy), ground-state residual {:.1e}{} | "
-                   "cost: {:.2f} s wall ({:.2f} s stepping), {} force evaluations, {:.3g} grain-steps/s ({:.3g} effective)\n",
-                   d("energy_drift_rel"), d("energy_drift_rel_max"), d("ground_state_residual"), arrival, d("wall_s"),
-                   d("wall_step_s"), j.value("force_evaluations", 0L), d("grain_steps_per_s"), d("grain_steps_per_s_effective"));
+                   "cost: {}, {} force evaluations, {:.3g} grain-steps/s ({:.3g} effective)\n",
+                   d("energy_drift_rel"), d("energy_drift_rel_max"), d("ground_state_residual"), arrival, stepping,
+                   j.value("force_evaluations", 0L), d("grain_steps_per_s"), d("grain_steps_per_s_effective"));
   if (j.contains("error_estimate") && j["error_estimate"].is_object() && j["error_estimate"].contains("depths"))
     for (const auto& row : j["error_estimate"]["depths"])
       if (row["t"].is_number() && row["error"].is_number())

@@ -29,7 +29,6 @@ double expected_grain_steps(const Scene& s) {
   const ColumnKind& kind = column_kind(s.column.dimension);
   const double width = kind.grains_per_layer(s.column);
   const double grains = s.column.grains;
-  const double mean_mass = s.physics.mass * (1.0 + s.defects.mass_fraction * (s.defects.mass_ratio - 1.0));
   const double lightest = s.defects.mass_fraction > 0 ? s.physics.mass * std::min(1.0, s.defects.mass_ratio) : s.physics.mass;
 
   // dt as the auto rule would pick it: the stiffest contact is the bottom one (it carries the column)
@@ -48,8 +47,22 @@ double expected_grain_steps(const Scene& s) {
     dt = x / omega;
   }
 
-  // Front travel at c0(z), accumulating ∫ (active grains) dt over log-spaced depths.
+  double cost = front_travel_cost(s, 0.0, s.run.until_depth) / std::max(dt, 1e-300) * force_evaluations_per_step(s.integrator.method);
+  // Building: the ground state is O(N); voids and 2D mass defects are relaxed by damped dynamics first.
+  const bool relaxed = s.defects.void_fraction > 0 || s.defects.void_every_rows > 0 ||
+                       (!kind.exact_with_mass_defects && s.defects.mass_fraction > 0);
+  cost += width * grains * (relaxed ? 2000.0 : 1.0);
+  return cost;
+}
+
+double front_travel_cost(const Scene& s, double z_from, double z_to) {
+  const ContactLaw law = s.physics.law();
+  const double width = column_kind(s.column.dimension).grains_per_layer(s.column);
+  const double grains = s.column.grains;
+  const double mean_mass = s.physics.mass * (1.0 + s.defects.mass_fraction * (s.defects.mass_ratio - 1.0));
+  // Front travel at c0(z), accumulating ∫ (active grains) dt over log-spaced depths (from depth 1: c0(0) = 0).
   const double depth = std::max(2.0, s.run.until_depth);
+  z_from = std::clamp(z_from, 0.0, depth), z_to = std::clamp(z_to, z_from, depth);
   double t = 0, active_time = 0, z_prev = 0;
   const int points = 64;
   for (int i = 0; i <= points; ++i) {
@@ -57,18 +70,15 @@ double expected_grain_steps(const Scene& s) {
     const double c = std::max(c0_pristine(s.column.dimension, law, s.physics.g, mean_mass, z), 1e-12);
     double dt_seg = (z - z_prev) / c;
     if (t + dt_seg > s.run.max_time) dt_seg = std::max(0.0, s.run.max_time - t);
+    // The part of this segment inside [z_from, z_to].
+    const double inside = z > z_prev ? std::max(0.0, std::min(z, z_to) - std::max(z_prev, z_from)) / (z - z_prev) : 0.0;
     // The active region reaches a few dozen rows past the front (stepper's margin).
     const double active = s.run.active_region ? std::min(grains, 0.5 * (z + z_prev) + 48.0) : grains;
-    active_time += active * dt_seg;
+    active_time += inside * active * dt_seg;
     t += dt_seg;
     z_prev = z;
   }
-  double cost = width * active_time / std::max(dt, 1e-300) * force_evaluations_per_step(s.integrator.method);
-  // Building: the ground state is O(N); voids and 2D mass defects are relaxed by damped dynamics first.
-  const bool relaxed = s.defects.void_fraction > 0 || s.defects.void_every_rows > 0 ||
-                       (!kind.exact_with_mass_defects && s.defects.mass_fraction > 0);
-  cost += width * grains * (relaxed ? 2000.0 : 1.0);
-  return cost;
+  return width * active_time;
 }
 
 }  // namespace gp::sweep

@@ -17,4 +17,9 @@ namespace gp::sweep {
 
 double expected_grain_steps(const Scene& scene);
 
+// The stepping part alone, for the front's way from depth z_from to z_to, in units of
+// grain-time (grains integrated × simulation time; divide by dt for grain-steps): what the run
+// has done and has ahead of it, so a progress bar's ETA follows the cost, not the depth.
+double front_travel_cost(const Scene& scene, double z_from, double z_to);
+
 }  // namespace gp::sweep

@@ -83,10 +83,16 @@ TEST_CASE("Resuming after SIGINT ends with the bit-identical final state and dat
   REQUIRE(interrupt_run(out, kChain1D, SIGINT) == 130);
   const long stopped = summary_of(out)["steps"].get<long>();
   CHECK(stopped < summary_of(ref)["steps"].get<long>());
+  const double stepped_before = summary_of(out)["wall_step_s"].get<double>();
   auto r = run_child({{"run", "--quiet", "--resume", out.string()}});
   INFO(r.err);
   REQUIRE(r.code == 0);
-  CHECK(summary_of(out)["resumed_from_step"].get<long>() == stopped);
+  const auto s = summary_of(out);
+  CHECK(s["resumed_from_step"].get<long>() == stopped);
+  // The cost after a resume: the stepping before it, as the interrupted run's summary said, apart
+  // from this process's own, which fits inside this process's wall time.
+  CHECK(s["wall_step_s_before_resume"].get<double>() == stepped_before);
+  CHECK(s["wall_step_s"].get<double>() - s["wall_step_s_before_resume"].get<double>() <= s["wall_s"].get<double>());
   require_same_results(ref, out);
 }
 

@@ -1,7 +1,7 @@
 # `grainpulse sweep`: sweep files in-process, and the command itself through real child
 # processes (local, shards, signals, and mpirun when the build has MPI); `grainpulse figures`
 # on the same engine (its runs' hand-over between ranks, and under mpirun). ctest -R sweep.
-add_executable(sweep_tests process.cpp test_sweep_file.cpp test_sweep_command.cpp test_figures_ranks.cpp)
+add_executable(sweep_tests process.cpp test_sweep_file.cpp test_sweep_command.cpp test_figures_ranks.cpp test_run_cost.cpp)
 target_link_libraries(sweep_tests PRIVATE grainpulse_sweep grainpulse_figures gp_catch_main)
 target_compile_definitions(sweep_tests PRIVATE GP_BINARY="$<TARGET_FILE:grainpulse>")
 add_dependencies(sweep_tests grainpulse)
