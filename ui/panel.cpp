@@ -533,10 +533,12 @@ std::optional<Readout> Panel::readout(const std::string& label) const {
   const ColumnModel& m = sim.model();
   if (label == "time") return num(sim.state().time);
   if (label == "front depth") return num(sim.front_depth());
-  if (label == "c") return num(sim.current_speed());
+  // c and c/c0 as the frame header shows them: one reading, c0 at the depth c is read at.
+  if (label == "c") return num(sim.front_reading().c);
   if (label == "c/c0") {
-    const double c = sim.current_speed(), c0 = sim.c0_at_depth(std::max(1.0, sim.front_depth()));
-    return num(c > 0 && c0 > 0 ? c / c0 : std::nan(""));
+    const FrontReading r = sim.front_reading();
+    const double c0 = r.speed_depth > 0 ? sim.c0_at_depth(r.speed_depth) : 0.0;
+    return num(r.c > 0 && c0 > 0 ? r.c / c0 : std::nan(""));
   }
   if (label == "energy error") {
     Readout r = num(sim.stats().energy_drift_final);

@@ -11,6 +11,7 @@
 #include "cli/run_command.hpp"
 #include "model/column.hpp"
 #include "observers/snapshot.hpp"
+#include "observers/speed_profile.hpp"
 #include "sinks/h5md_writer.hpp"
 #include "run/simulation.hpp"
 #include "scene/scene.hpp"
@@ -22,18 +23,6 @@
 
 namespace gp {
 
-namespace {
-// Linear interpolation in a table sorted by x (clamped at the ends).
-double interpolate(const std::vector<double>& x, const std::vector<double>& y, double at) {
-  if (x.empty()) return 0.0;
-  auto it = std::lower_bound(x.begin(), x.end(), at);
-  if (it == x.begin()) return y.front();
-  if (it == x.end()) return y.back();
-  std::size_t i = std::size_t(it - x.begin());
-  double f = (at - x[i - 1]) / (x[i] - x[i - 1]);
-  return y[i - 1] + f * (y[i] - y[i - 1]);
-}
-}  // namespace
 
 int render_command(const RenderOptions& opt) {
 #ifndef GRAINPULSE_HAVE_RENDER
@@ -63,20 +52,26 @@ int render_command(const RenderOptions& opt) {
   run.read_front(ft, fd);
   ColumnState st = make_rest_state(m);
   std::vector<double> pos, vel;
+  std::vector<FrontSample> track;
   auto stored_snapshot = [&](std::size_t k) {
     run.read_snapshot(k, st.time, st.step, pos, vel);
     unpack_components(m, pos, vel, st);
     ColumnSnapshot snap = make_snapshot(m, st);
     snap.pristine_mass = scene.physics.mass;
-    snap.front_depth = interpolate(ft, fd, st.time);
-    snap.c0 = sim.c0_at_depth(snap.front_depth);
-    // Local speed from the stored track over the last ~2 % of the run time.
-    const double dt_win = std::max(0.02 * (ft.empty() ? 1.0 : ft.back()), 1e-9);
-    if (st.time > dt_win) snap.c = (snap.front_depth - interpolate(ft, fd, st.time - dt_win)) / dt_win;
+    // The front and c as the run's own frame had them: the same reading of the track up to this time.
+    track.clear();
+    for (std::size_t i = 0; i < ft.size() && ft[i] <= st.time; ++i) track.push_back({.time = ft[i], .depth = fd[i]});
+    const FrontReading r = front_reading(track, scene.analysis.window);
+    snap.front_depth = r.front_depth;
+    snap.speed_depth = r.speed_depth;
+    snap.c = r.c;
+    snap.c0 = r.speed_depth > 0 ? sim.c0_at_depth(r.speed_depth) : 0.0;
     return snap;
   };
-  // render.colour_range = "run": a first pass over the stored snapshots finds the run's largest values.
-  render::RunScales run_max;
+  // The scales the run itself drew with (the kinetic-energy bound its impact sets), so a re-drawn
+  // frame is the run's own; under render.colour_range = "run" a first pass over the stored
+  // snapshots adds what no bound gives in advance (the forces' largest values).
+  render::RunScales run_max = render::run_scales_from_impact(scene);
   if (scene.render.colour_range.kind == ColourRangeKind::Run) {
     const render::ViewOptions view = render::view_options(scene.render);
     for (std::size_t k = 0; k < run.snapshot_count() && !stop_requested(); ++k)

@@ -41,8 +41,9 @@ struct ColumnSnapshot {
 
   // Pulse observables at this time (NaN when not known).
   double front_depth = 0.0;  // rows below the surface
-  double c = 0.0;            // current local pulse speed, rows per unit time
-  double c0 = 0.0;           // analytic long-wave speed at the front's depth
+  double c = 0.0;            // local pulse speed at speed_depth, rows per unit time (observers/speed_profile.hpp)
+  double c0 = 0.0;           // analytic long-wave speed at speed_depth
+  double speed_depth = 0.0;  // where c and c0 are read (0: not yet)
 };
 
 // Fills a snapshot from the model and state. Contact forces are recomputed from

@@ -29,6 +29,19 @@ std::vector<double> arrival_times(const std::vector<FrontSample>& track, int max
   return T;
 }
 
+FrontReading front_reading(const std::vector<FrontSample>& track, double window) {
+  FrontReading r;
+  if (track.empty()) return r;
+  r.front_depth = track.back().depth;
+  double deepest = 0;
+  for (const auto& s : track) deepest = std::max(deepest, s.depth);
+  const double z = deepest / (1.0 + window) - 4.0;  // newest depth whose window is covered
+  if (z < 5) return r;
+  const double c = local_speed(track, z, window);
+  if (std::isfinite(c)) r.speed_depth = z, r.c = c;
+  return r;
+}
+
 double local_speed(const std::vector<FrontSample>& track, double z, double window) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double half = std::max(3.0, z * window);

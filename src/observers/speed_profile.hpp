@@ -26,6 +26,13 @@ std::vector<double> arrival_times(const std::vector<FrontSample>& track, int max
 // Local speed at depth z, NaN if the window is not covered by the track.
 double local_speed(const std::vector<FrontSample>& track, double z, double window);
 
+// What a frame header, the panel and `grainpulse render` show of the pulse at one moment, from the
+// front track up to that moment alone (the run's live track, or run.h5's stored one cut at the
+// frame's time: the same samples, so the same numbers). c is the local speed at the newest depth
+// whose window z(1 ± w) the track has passed, `speed_depth`; the caller evaluates c0 there too,
+// so that c/c0 compares one depth (with c0 at the front's depth it was off by the window's lag).
+FrontReading front_reading(const std::vector<FrontSample>& track, double window);
+
 // Depths spaced `per_decade` per decade in [from, to].
 std::vector<double> log_spaced_depths(double from, double to, int per_decade = 16);
 

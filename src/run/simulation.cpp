@@ -434,15 +434,7 @@ void Simulation::set_step_observer(std::function<void(const ColumnState&)> obser
   impl_->step_observer = std::move(observer);
 }
 
-double Simulation::current_speed() const {
-  const auto& tr = impl_->tracker->track();
-  const double deepest = impl_->tracker->deepest();
-  const double w = impl_->scene.analysis.window;
-  const double z = deepest / (1.0 + w) - 4.0;  // newest depth whose window is covered
-  if (z < 5) return 0.0;
-  double c = local_speed(tr, z, w);
-  return std::isfinite(c) ? c : 0.0;
-}
+FrontReading Simulation::front_reading() const { return gp::front_reading(impl_->tracker->track(), impl_->scene.analysis.window); }
 
 std::vector<SpeedPoint> Simulation::speed_profile() const {
   const double deepest = impl_->tracker->deepest();
@@ -516,9 +508,11 @@ void Simulation::restore(const Checkpoint& c) {
 
 ColumnSnapshot Simulation::snapshot(bool with_forces) const {
   ColumnSnapshot s = make_snapshot(impl_->model, impl_->state, with_forces);
+  const FrontReading r = front_reading();
   s.front_depth = front_depth();
-  s.c = current_speed();
-  s.c0 = c0_at_depth(s.front_depth);
+  s.speed_depth = r.speed_depth;
+  s.c = r.c;
+  s.c0 = r.speed_depth > 0 ? c0_at_depth(r.speed_depth) : 0.0;
   s.pristine_mass = impl_->scene.physics.mass;
   return s;
 }

@@ -37,6 +37,14 @@ struct SpeedPoint {
   double arrival; // first time the front reached this depth
 };
 
+// The pulse at one moment as frames, the panel and `grainpulse render` show it
+// (observers/speed_profile.hpp: front_reading).
+struct FrontReading {
+  double front_depth = 0.0;  // the latest sample's depth
+  double speed_depth = 0.0;  // where c is measured (0: not yet)
+  double c = 0.0;            // 0 while unknown
+};
+
 struct EnergySample {
   std::int64_t step;
   double time;
@@ -125,7 +133,7 @@ class Simulation {
   double injected_energy() const;
   double front_depth() const;          // latest front depth (rows): the fastest row
   double leading_edge_depth() const;   // deepest the pulse's leading edge has reached (rows)
-  double current_speed() const;        // latest local c estimate (rows/time), 0 if unknown
+  FrontReading front_reading() const;  // latest local c and the depth it is read at (0 while unknown)
   // Analytic long-wave speed (rows/time) of the pristine column; with mass
   // defects, of a pristine column of grains of the mean mass m̄ (Eq. 18).
   double c0_at_depth(double depth) const;

@@ -2,6 +2,8 @@
 // then re-rendering those snapshots with another colouring, without re-simulating.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -138,4 +140,35 @@ TEST_CASE("run of a small 3D column with render.movie and render.frames writes a
   int colours = 0;
   for (int c : distinct) colours += c;
   CHECK(colours > 30);  // shaded spheres in several colours, not one flat panel
+}
+
+// Issue 20: a frame drawn during the run and the same frame re-drawn by `grainpulse render` from
+// run.h5 showed different c and c/c0 (57.3 / 0.994 against 57.68 / 1.001). Both now read the front
+// track up to the frame's time through one function, c0 at the depth c is read at; with the same
+// fixed colour range every re-drawn frame is the run's own, pixel for pixel — header text included.
+TEST_CASE("A frame re-rendered from run.h5 is the frame the run drew, pixel for pixel, its c and c/c0 included") {
+  const fs::path out = fs::temp_directory_path() / "gp_cli_same_frame";
+  fs::remove_all(out);
+  const std::string fixed = " --set 'render.colour_range=[1e-10, 1e-4]'";
+  REQUIRE(run("run " + kSmall2D + fixed + " --set render.snapshots=true --set 'render.frames=\"live\"' --quiet --out " +
+              out.string()) == 0);
+  REQUIRE(run("render " + (out / "run.h5").string() + fixed + " --frames " + (out / "again").string() + " --quiet") == 0);
+  const std::size_t n = png_count(out / "live");
+  REQUIRE(n > 10);
+  REQUIRE(png_count(out / "again") == n);
+  std::size_t differing = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%06zu.png", k);
+    int w1 = 0, h1 = 0, w2 = 0, h2 = 0, c = 0;
+    unsigned char* a = stbi_load((out / "live" / name).c_str(), &w1, &h1, &c, 3);
+    unsigned char* b = stbi_load((out / "again" / name).c_str(), &w2, &h2, &c, 3);
+    REQUIRE(a);
+    REQUIRE(b);
+    REQUIRE(w1 == w2);
+    REQUIRE(h1 == h2);
+    differing += std::equal(a, a + 3 * w1 * h1, b) ? 0 : 1;
+    stbi_image_free(a), stbi_image_free(b);
+  }
+  CHECK(differing == 0);
 }
