@@ -1,39 +1,24 @@
-// grainpulse: sound and shock pulses in gravity-compacted granular columns.
-#include <cstdio>
-#include <iostream>
-
+// grainpulse-pictures: every grainpulse command, pictures included. Users type `grainpulse`:
+// the lean front (front.cpp) runs what draws nothing itself and execs this program for the rest.
 #include <CLI/CLI.hpp>
-#include <fmt/format.h>
 
+#include "cli/commands.hpp"
 #include "cli/figure_pictures.hpp"
 #include "cli/precision_command.hpp"
 #include "cli/render_command.hpp"
 #include "cli/run_command.hpp"
 #include "cli/sweep_command.hpp"
 #include "figures/figures.hpp"
-#include "sinks/h5md_reader.hpp"
-#include "run/simulation.hpp"
-#include "scene/scene.hpp"
 #ifdef GRAINPULSE_HAVE_UI
 #include "offscreen_app.hpp"
 #endif
 
 int main(int argc, char** argv) {
-  CLI::App app{"grainpulse — pulses in deep, gravity-compacted granular columns (Sen, Sinkovits et al., PRE 1996)"};
+  CLI::App app{gp::kProgramDescription};
   app.require_subcommand(1);
 
   gp::RunOptions run;
-  auto* run_cmd = app.add_subcommand("run", "simulate a scene (default: the embedded 1D Hertz column) and write DIR/run.h5 + DIR/summary.json");
-  run_cmd->add_option("scene", run.scene_path, "scene TOML file (omit for the embedded default)");
-  run_cmd->add_option("--set", run.overrides, "override a scene key: --set physics.n=6 (repeatable)")->take_all();
-  run_cmd->add_option("--out", run.out_dir, "output folder")->capture_default_str();
-  run_cmd->add_option("--movie", run.movie, "write an MP4 movie (shortcut for render.movie)");
-  run_cmd->add_option("--frames", run.frames, "write PNG frames into this folder (shortcut for render.frames)");
-  run_cmd->add_flag("--quiet", run.quiet, "print nothing on success");
-  run_cmd->add_flag("--error-estimate", run.error_estimate,
-                    "rerun at dt/2 (step doubling) and report the arrival-time error at depths 100/300/1000/3000");
-  run_cmd->add_option("--resume", run.resume_dir,
-                      "continue the interrupted (or killed) run in DIR from its newest checkpoint, to the same results");
+  auto* run_cmd = gp::add_run_command(app, run);
 
   gp::PrecisionCliOptions prec;
   auto* prec_cmd = gp::add_precision_command(app, prec);
@@ -55,8 +40,8 @@ int main(int argc, char** argv) {
   gp::SweepOptions sweep;
   auto* sweep_cmd = gp::add_sweep_command(app, sweep);
 
-  auto* keys_cmd = app.add_subcommand("keys", "list every scene key with its type, default and meaning");
-  auto* scene_cmd = app.add_subcommand("scene", "print the embedded default scene with every key, its doc and default (a starting point for your own)");
+  auto* keys_cmd = gp::add_keys_command(app);
+  auto* scene_cmd = gp::add_scene_command(app);
 #ifdef GRAINPULSE_HAVE_UI
   gp::ui::UiOptions ui;
   auto* ui_cmd = gp::ui::add_ui_command(app, ui);
@@ -67,18 +52,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
-  try {
-    if (*keys_cmd) {
-      for (const auto& k : gp::scene_keys())
-        std::cout << fmt::format("{:<26} {:<28} default {:<10} {}\n", k.key, k.type, k.default_value, k.doc);
-      return 0;
-    }
-    if (*scene_cmd) {
-      // Every key (the registry's order), each with its doc, type and default: a complete starting point.
-      std::cout << "# grainpulse default scene: the paper's 1D Hertzian column, weak impulse (every key; `grainpulse keys`)\n"
-                << gp::scene_to_toml(gp::parse_scene(gp::default_scene_text(), "<default scene>"), true);
-      return 0;
-    }
+  return gp::exit_code_of([&] {
+    if (*keys_cmd) return gp::print_keys();
+    if (*scene_cmd) return gp::print_default_scene();
     if (*figures_cmd) {
       figs.render_columns = gp::figure_column_renderer();
       return gp::figures::figures_command(figs);
@@ -99,18 +75,6 @@ int main(int argc, char** argv) {
       gp::install_stop_handlers();
       return gp::sweep_command(sweep);
     }
-  } catch (const gp::SceneError& e) {
-    std::fprintf(stderr, "grainpulse: bad scene: %s\n", e.what());
-    return 2;
-  } catch (const gp::RunFileError& e) {
-    std::fprintf(stderr, "grainpulse: bad run file: %s\n", e.what());
-    return 2;
-  } catch (const gp::NumericalFailure& e) {
-    std::fprintf(stderr, "grainpulse: refused: %s\n", e.what());
-    return 3;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "grainpulse: %s\n", e.what());
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

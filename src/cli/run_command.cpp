@@ -211,7 +211,7 @@ int run_command(const RunOptions& opt) {
   require_free_space(out, min_run_file_bytes(sim, expected_frames));
 
   H5mdWriter h5(out / "run.h5");
-  auto pictures = frame_pipeline(start);  // sinks are created (and may refuse) before the first step
+  [[maybe_unused]] auto pictures = frame_pipeline(start);  // sinks are created (and may refuse) before the first step
   const fs::path checkpoint_file = checkpoint_file_for(out / "run.h5");
   std::string status = "completed";
   nlohmann::json summary;

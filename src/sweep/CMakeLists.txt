@@ -1,5 +1,8 @@
 # `grainpulse sweep`: sweep files, scheduling (local threads, MPI ranks, shards), the sweep table.
-add_library(grainpulse_sweep STATIC
+# Compiled once; grainpulse_sweep adds the MPI transport (when the build has it), and
+# grainpulse_sweep_local the one-process one that the lean `grainpulse` front links
+# (src/cli/front.cpp: under an MPI launcher it hands the sweep to grainpulse-pictures).
+add_library(grainpulse_sweep_objects OBJECT
   toml_lines.cpp
   sweep_file.cpp
   run_cost.cpp
@@ -10,10 +13,13 @@ add_library(grainpulse_sweep STATIC
   local_runner.cpp
   launcher_env.cpp
 )
-target_include_directories(grainpulse_sweep PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(grainpulse_sweep PUBLIC grainpulse_core)
+target_include_directories(grainpulse_sweep_objects PUBLIC ${PROJECT_SOURCE_DIR}/src)
 find_package(Threads REQUIRED)
-target_link_libraries(grainpulse_sweep PUBLIC Threads::Threads)
+target_link_libraries(grainpulse_sweep_objects PUBLIC grainpulse_core Threads::Threads)
+add_library(grainpulse_sweep STATIC)
+target_link_libraries(grainpulse_sweep PUBLIC grainpulse_sweep_objects)
+add_library(grainpulse_sweep_local STATIC no_mpi_ranks.cpp)
+target_link_libraries(grainpulse_sweep_local PUBLIC grainpulse_sweep_objects)
 # The MPI transport only where MPI is (GRAINPULSE_MPI); otherwise one process, --jobs threads.
 if(GRAINPULSE_MPI)
   target_sources(grainpulse_sweep PRIVATE mpi_ranks.cpp)

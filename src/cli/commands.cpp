@@ -1,0 +1,71 @@
+#include "cli/commands.hpp"
+
+#include <cstdio>
+#include <iostream>
+
+#include <fmt/format.h>
+
+#include "run/simulation.hpp"
+#include "scene/scene.hpp"
+#include "sinks/h5md_reader.hpp"
+
+namespace gp {
+
+const char* const kProgramDescription =
+    "grainpulse — pulses in deep, gravity-compacted granular columns (Sen, Sinkovits et al., PRE 1996)";
+
+CLI::App* add_run_command(CLI::App& app, RunOptions& run) {
+  auto* c = app.add_subcommand("run", "simulate a scene (default: the embedded 1D Hertz column) and write DIR/run.h5 + DIR/summary.json");
+  c->add_option("scene", run.scene_path, "scene TOML file (omit for the embedded default)");
+  c->add_option("--set", run.overrides, "override a scene key: --set physics.n=6 (repeatable)")->take_all();
+  c->add_option("--out", run.out_dir, "output folder")->capture_default_str();
+  c->add_option("--movie", run.movie, "write an MP4 movie (shortcut for render.movie)");
+  c->add_option("--frames", run.frames, "write PNG frames into this folder (shortcut for render.frames)");
+  c->add_flag("--quiet", run.quiet, "print nothing on success");
+  c->add_flag("--error-estimate", run.error_estimate,
+              "rerun at dt/2 (step doubling) and report the arrival-time error at depths 100/300/1000/3000");
+  c->add_option("--resume", run.resume_dir,
+                "continue the interrupted (or killed) run in DIR from its newest checkpoint, to the same results");
+  return c;
+}
+
+CLI::App* add_keys_command(CLI::App& app) {
+  return app.add_subcommand("keys", "list every scene key with its type, default and meaning");
+}
+
+CLI::App* add_scene_command(CLI::App& app) {
+  return app.add_subcommand("scene", "print the embedded default scene with every key, its doc and default (a starting point for your own)");
+}
+
+int print_keys() {
+  for (const auto& k : scene_keys())
+    std::cout << fmt::format("{:<26} {:<28} default {:<10} {}\n", k.key, k.type, k.default_value, k.doc);
+  return 0;
+}
+
+int print_default_scene() {
+  // Every key (the registry's order), each with its doc, type and default: a complete starting point.
+  std::cout << "# grainpulse default scene: the paper's 1D Hertzian column, weak impulse (every key; `grainpulse keys`)\n"
+            << scene_to_toml(parse_scene(default_scene_text(), "<default scene>"), true);
+  return 0;
+}
+
+int exit_code_of(const std::function<int()>& command) {
+  try {
+    return command();
+  } catch (const SceneError& e) {
+    std::fprintf(stderr, "grainpulse: bad scene: %s\n", e.what());
+    return 2;
+  } catch (const RunFileError& e) {
+    std::fprintf(stderr, "grainpulse: bad run file: %s\n", e.what());
+    return 2;
+  } catch (const NumericalFailure& e) {
+    std::fprintf(stderr, "grainpulse: refused: %s\n", e.what());
+    return 3;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "grainpulse: %s\n", e.what());
+    return 1;
+  }
+}
+
+}  // namespace gp

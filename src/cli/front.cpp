@@ -1,0 +1,70 @@
+// grainpulse: the lean front. It runs `run`, `sweep`, `keys` and `scene` itself when
+// they draw nothing, linking only the core, and execs grainpulse-pictures (installed next
+// to it) with the same argv for everything else: figures, render, precision, ui, a run or
+// sweep that writes frames or a movie, a sweep under an MPI launcher, --help and usage
+// errors. The exec keeps the process id, the environment and the signal dispositions
+// (a nohup stays in force), and comes before anything is written or printed, so the
+// user sees one program.
+//
+// Why: the full program loads ~170 shared libraries (OSMesa → LLVM, libavcodec and every
+// codec it pulls in, PLplot, cairo, Open MPI); the dynamic loader then takes ~0.18 s,
+// more than a small run's stepping. docs/performance.md, "Start-up", has the figures.
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <string_view>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+
+#include "cli/commands.hpp"
+#include "cli/pictures_needed.hpp"
+#include "cli/run_command.hpp"
+#include "cli/sweep_command.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+[[noreturn]] void hand_over(char** argv) {
+  // /proc/self/exe is this file itself, however it was started (PATH, a symlink, a relative path).
+  std::error_code ec;
+  const fs::path full = fs::read_symlink("/proc/self/exe", ec).parent_path() / "grainpulse-pictures";
+  ::execv(full.c_str(), argv);
+  std::fprintf(stderr, "grainpulse: this command needs grainpulse-pictures, installed next to grainpulse: %s: %s\n",
+               full.c_str(), std::strerror(errno));
+  std::exit(1);
+}
+
+bool run_here(std::string_view command) {
+  return command == "run" || command == "sweep" || command == "keys" || command == "scene";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || !run_here(argv[1])) hand_over(argv);
+
+  CLI::App app{gp::kProgramDescription};
+  app.require_subcommand(1);
+  gp::RunOptions run;
+  auto* run_cmd = gp::add_run_command(app, run);
+  gp::SweepOptions sweep;
+  auto* sweep_cmd = gp::add_sweep_command(app, sweep);
+  auto* keys_cmd = gp::add_keys_command(app);
+  auto* scene_cmd = gp::add_scene_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError&) {
+    hand_over(argv);  // help and usage errors come from the full program's parser, word for word
+  }
+  if ((*run_cmd && gp::run_needs_pictures(run)) || (*sweep_cmd && gp::sweep_needs_pictures(sweep))) hand_over(argv);
+
+  return gp::exit_code_of([&] {
+    if (*keys_cmd) return gp::print_keys();
+    if (*scene_cmd) return gp::print_default_scene();
+    gp::install_stop_handlers();
+    return *run_cmd ? gp::run_command(run) : gp::sweep_command(sweep);
+  });
+}
