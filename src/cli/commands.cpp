@@ -14,6 +14,8 @@ namespace gp {
 const char* const kProgramDescription =
     "grainpulse — pulses in deep, gravity-compacted granular columns (Sen, Sinkovits et al., PRE 1996)";
 
+namespace {
+
 CLI::App* add_run_command(CLI::App& app, RunOptions& run) {
   auto* c = app.add_subcommand("run", "simulate a scene (default: the embedded 1D Hertz column) and write DIR/run.h5 + DIR/summary.json");
   c->add_option("scene", run.scene_path, "scene TOML file (omit for the embedded default)");
@@ -29,14 +31,6 @@ CLI::App* add_run_command(CLI::App& app, RunOptions& run) {
   return c;
 }
 
-CLI::App* add_keys_command(CLI::App& app) {
-  return app.add_subcommand("keys", "list every scene key with its type, default and meaning");
-}
-
-CLI::App* add_scene_command(CLI::App& app) {
-  return app.add_subcommand("scene", "print the embedded default scene with every key, its doc and default (a starting point for your own)");
-}
-
 int print_keys() {
   for (const auto& k : scene_keys())
     std::cout << fmt::format("{:<26} {:<28} default {:<10} {}\n", k.key, k.type, k.default_value, k.doc);
@@ -48,6 +42,25 @@ int print_default_scene() {
   std::cout << "# grainpulse default scene: the paper's 1D Hertzian column, weak impulse (every key; `grainpulse keys`)\n"
             << scene_to_toml(parse_scene(default_scene_text(), "<default scene>"), true);
   return 0;
+}
+
+}  // namespace
+
+void add_core_commands(CLI::App& app, CoreCommands& c, const std::function<void()>& after_run) {
+  app.require_subcommand(1);
+  c.run_cmd = add_run_command(app, c.run);
+  after_run();
+  c.sweep_cmd = add_sweep_command(app, c.sweep);
+  c.keys_cmd = app.add_subcommand("keys", "list every scene key with its type, default and meaning");
+  c.scene_cmd = app.add_subcommand(
+      "scene", "print the embedded default scene with every key, its doc and default (a starting point for your own)");
+}
+
+int run_core_command(const CoreCommands& c) {
+  if (*c.keys_cmd) return print_keys();
+  if (*c.scene_cmd) return print_default_scene();
+  install_stop_handlers();
+  return *c.run_cmd ? run_command(c.run) : sweep_command(c.sweep);
 }
 
 int exit_code_of(const std::function<int()>& command) {

@@ -9,17 +9,25 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/run_command.hpp"
+#include "cli/sweep_command.hpp"
 
 namespace gp {
 
 extern const char* const kProgramDescription;  // the top line of `grainpulse --help`
 
-CLI::App* add_run_command(CLI::App& app, RunOptions& opt);
-CLI::App* add_keys_command(CLI::App& app);
-CLI::App* add_scene_command(CLI::App& app);
+// The commands the front runs itself: run, sweep, keys and scene.
+struct CoreCommands {
+  RunOptions run;
+  SweepOptions sweep;
+  CLI::App *run_cmd = nullptr, *sweep_cmd = nullptr, *keys_cmd = nullptr, *scene_cmd = nullptr;
+};
 
-int print_keys();           // `grainpulse keys`
-int print_default_scene();  // `grainpulse scene`
+// Declares them on `app` (which then takes exactly one command) in the order `grainpulse --help`
+// lists them; `after_run` declares the full program's own commands that it lists between run and sweep.
+void add_core_commands(CLI::App& app, CoreCommands& c, const std::function<void()>& after_run = [] {});
+
+// Runs the one of them that was parsed (stop handlers installed for run and sweep); its exit code.
+int run_core_command(const CoreCommands& c);
 
 // Runs `command` and returns its exit code, or the one its exception maps to, after printing
 // "grainpulse: ..." on stderr: 2 bad scene or run file, 3 refused numerically, 1 anything else.

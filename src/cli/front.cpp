@@ -20,8 +20,6 @@
 
 #include "cli/commands.hpp"
 #include "cli/pictures_needed.hpp"
-#include "cli/run_command.hpp"
-#include "cli/sweep_command.hpp"
 
 namespace {
 
@@ -47,24 +45,14 @@ int main(int argc, char** argv) {
   if (argc < 2 || !run_here(argv[1])) hand_over(argv);
 
   CLI::App app{gp::kProgramDescription};
-  app.require_subcommand(1);
-  gp::RunOptions run;
-  auto* run_cmd = gp::add_run_command(app, run);
-  gp::SweepOptions sweep;
-  auto* sweep_cmd = gp::add_sweep_command(app, sweep);
-  auto* keys_cmd = gp::add_keys_command(app);
-  auto* scene_cmd = gp::add_scene_command(app);
+  gp::CoreCommands core;
+  gp::add_core_commands(app, core);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError&) {
     hand_over(argv);  // help and usage errors come from the full program's parser, word for word
   }
-  if ((*run_cmd && gp::run_needs_pictures(run)) || (*sweep_cmd && gp::sweep_needs_pictures(sweep))) hand_over(argv);
-
-  return gp::exit_code_of([&] {
-    if (*keys_cmd) return gp::print_keys();
-    if (*scene_cmd) return gp::print_default_scene();
-    gp::install_stop_handlers();
-    return *run_cmd ? gp::run_command(run) : gp::sweep_command(sweep);
-  });
+  if ((*core.run_cmd && gp::run_needs_pictures(core.run)) || (*core.sweep_cmd && gp::sweep_needs_pictures(core.sweep)))
+    hand_over(argv);
+  return gp::exit_code_of([&] { return gp::run_core_command(core); });
 }

@@ -6,8 +6,6 @@
 #include "cli/figure_pictures.hpp"
 #include "cli/precision_command.hpp"
 #include "cli/render_command.hpp"
-#include "cli/run_command.hpp"
-#include "cli/sweep_command.hpp"
 #include "figures/figures.hpp"
 #ifdef GRAINPULSE_HAVE_UI
 #include "offscreen_app.hpp"
@@ -15,33 +13,25 @@
 
 int main(int argc, char** argv) {
   CLI::App app{gp::kProgramDescription};
-  app.require_subcommand(1);
-
-  gp::RunOptions run;
-  auto* run_cmd = gp::add_run_command(app, run);
-
+  gp::CoreCommands core;
   gp::PrecisionCliOptions prec;
-  auto* prec_cmd = gp::add_precision_command(app, prec);
-
   gp::figures::FiguresOptions figs;
-  auto* figures_cmd = app.add_subcommand("figures", "regenerate the paper's Figs. 1–11 from fresh runs: DIR/fig*.png + DIR/figures.json");
-  figures_cmd->add_option("--out", figs.out, "output folder")->capture_default_str();
-  figures_cmd->add_flag("--quick", figs.quick, "small columns (about a minute; for tests)");
-  figures_cmd->add_option("--jobs", figs.jobs, "runs at a time (per rank under mpirun -n P: the runs are spread over the ranks, rank 0 draws)")->capture_default_str();
-  figures_cmd->add_flag("--quiet", figs.quiet, "print nothing on success");
   gp::RenderOptions render;
-  auto* render_cmd = app.add_subcommand("render", "re-render the snapshots stored in a run.h5 (scene had render.snapshots = true)");
-  render_cmd->add_option("run_file", render.run_file, "DIR/run.h5 of an earlier run")->required();
-  render_cmd->add_option("--set", render.overrides, "override a render.* key, e.g. --set render.colour=force_dynamic")->take_all();
-  render_cmd->add_option("--movie", render.movie, "MP4 file to write");
-  render_cmd->add_option("--frames", render.frames, "folder for PNG frames");
-  render_cmd->add_flag("--quiet", render.quiet, "print nothing on success");
-
-  gp::SweepOptions sweep;
-  auto* sweep_cmd = gp::add_sweep_command(app, sweep);
-
-  auto* keys_cmd = gp::add_keys_command(app);
-  auto* scene_cmd = gp::add_scene_command(app);
+  CLI::App *prec_cmd = nullptr, *figures_cmd = nullptr, *render_cmd = nullptr;
+  gp::add_core_commands(app, core, [&] {
+    prec_cmd = gp::add_precision_command(app, prec);
+    figures_cmd = app.add_subcommand("figures", "regenerate the paper's Figs. 1–11 from fresh runs: DIR/fig*.png + DIR/figures.json");
+    figures_cmd->add_option("--out", figs.out, "output folder")->capture_default_str();
+    figures_cmd->add_flag("--quick", figs.quick, "small columns (about a minute; for tests)");
+    figures_cmd->add_option("--jobs", figs.jobs, "runs at a time (per rank under mpirun -n P: the runs are spread over the ranks, rank 0 draws)")->capture_default_str();
+    figures_cmd->add_flag("--quiet", figs.quiet, "print nothing on success");
+    render_cmd = app.add_subcommand("render", "re-render the snapshots stored in a run.h5 (scene had render.snapshots = true)");
+    render_cmd->add_option("run_file", render.run_file, "DIR/run.h5 of an earlier run")->required();
+    render_cmd->add_option("--set", render.overrides, "override a render.* key, e.g. --set render.colour=force_dynamic")->take_all();
+    render_cmd->add_option("--movie", render.movie, "MP4 file to write");
+    render_cmd->add_option("--frames", render.frames, "folder for PNG frames");
+    render_cmd->add_flag("--quiet", render.quiet, "print nothing on success");
+  });
 #ifdef GRAINPULSE_HAVE_UI
   gp::ui::UiOptions ui;
   auto* ui_cmd = gp::ui::add_ui_command(app, ui);
@@ -53,8 +43,6 @@ int main(int argc, char** argv) {
     return app.exit(e);
   }
   return gp::exit_code_of([&] {
-    if (*keys_cmd) return gp::print_keys();
-    if (*scene_cmd) return gp::print_default_scene();
     if (*figures_cmd) {
       figs.render_columns = gp::figure_column_renderer();
       return gp::figures::figures_command(figs);
@@ -67,14 +55,6 @@ int main(int argc, char** argv) {
       gp::install_stop_handlers();
       return gp::render_command(render);
     }
-    if (*run_cmd) {
-      gp::install_stop_handlers();
-      return gp::run_command(run);
-    }
-    if (*sweep_cmd) {
-      gp::install_stop_handlers();
-      return gp::sweep_command(sweep);
-    }
-    return 0;
+    return gp::run_core_command(core);
   });
 }
