@@ -26,9 +26,12 @@ namespace {
 namespace fs = std::filesystem;
 
 [[noreturn]] void hand_over(char** argv) {
-  // /proc/self/exe is this file itself, however it was started (PATH, a symlink, a relative path).
+  // /proc/self/exe is this file itself, however it was started (PATH, a symlink, a relative path);
+  // without /proc, argv[0] is right whenever it holds a path.
   std::error_code ec;
-  const fs::path full = fs::read_symlink("/proc/self/exe", ec).parent_path() / "grainpulse-pictures";
+  fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) self = argv[0];
+  const fs::path full = self.parent_path() / "grainpulse-pictures";
   ::execv(full.c_str(), argv);
   std::fprintf(stderr, "grainpulse: this command needs grainpulse-pictures, installed next to grainpulse: %s: %s\n",
                full.c_str(), std::strerror(errno));
