@@ -226,7 +226,7 @@ int run_command(const RunOptions& opt) {
   // written before run.h5 is closed, and standing alone — names what failed and why.
   std::optional<H5mdWriter> h5;
   h5.emplace(out / "run.h5");
-  auto pictures = frame_pipeline(start);  // sinks are created (and may refuse) before the first step
+  [[maybe_unused]] auto pictures = frame_pipeline(start);  // sinks are created (and may refuse) before the first step
   const fs::path checkpoint_file = checkpoint_file_for(out / "run.h5");
   nlohmann::json output_errors = nlohmann::json::array();
   auto failed = [&](const std::string& output, const std::exception& e) {
