@@ -125,6 +125,17 @@ BENCHMARK(BM_ChainBlockedDepth)->ArgsProduct({{1000000}, {2, 3, 4, 8, 16, 32, 64
 BENCHMARK(BM_ChainBlockedDepth)->ArgsProduct({{10000, 100000}, {2}, {1}});
 BENCHMARK(BM_ChainBlockedDepth)->ArgsProduct({{1000000}, {2, 8, 32}, {2}})->UseRealTime()->MeasureProcessCPUTime();
 
+// What a pass costs beside its square roots: the same chain under other force laws
+// (n = 2: linear, no root; 2.5: Hertz, one root per contact; 3: quadratic): /grains/(10 n)
+void BM_ChainBlockedLaw(benchmark::State& st) {
+  std::vector<std::string> keys = chain_keys(st.range(0));
+  keys.push_back("physics.n=" + std::to_string(double(st.range(1)) / 10.0));
+  Column c = make_column(keys);
+  const StepConfig cfg = blocked_config(1);
+  run_steps(st, c, cfg, cfg.chain_pass_steps);
+}
+BENCHMARK(BM_ChainBlockedLaw)->ArgsProduct({{1000000}, {20, 25, 30}});
+
 // 2D lattice, row kernel: /width/rows/threads
 void BM_Lattice(benchmark::State& st) {
   Column c = make_column({"column.dimension=2", "column.width=" + std::to_string(st.range(0)),

@@ -62,7 +62,7 @@ add_subdirectory(sweep)
 
 # Step kernels: errno and FP-trap flags are never read, and dropping them lets
 # sqrt and the contact select vectorise. Neither changes a computed value.
-set_source_files_properties(stepper/chain_kernel.cpp stepper/contact_list_kernel.cpp
+set_source_files_properties(stepper/chain_kernel.cpp stepper/chain_blocked.cpp stepper/contact_list_kernel.cpp
   PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
 # -fno-gcse for the 2D kernel: its entry points inline every force law and width
 # into one large function per SIMD clone, on which GCC's RTL PRE pass alone took

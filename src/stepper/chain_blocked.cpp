@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cstring>
+#include <type_traits>
+
+#include "stepper/kernel_law.hpp"
 
 namespace gp::kernel {
 
@@ -45,20 +48,84 @@ void chain_border_ghosts(const ChainView& c, const ContactLaw& law, double h, do
   }
 }
 
-void chain_verlet_pass_sweep(const ChainView& c, const ContactLaw& law, double h, double dt, int begin, int end,
-                             int steps, const double* below, const double* above) {
+namespace {
+
+// Grains a kick takes at a time in the sweep: its contact forces stay in registers and
+// a stack buffer, and the next block's drift and loads overlap the square roots of this
+// one (bench/chain-blocking.sh --filter BM_ChainSweepShape chose it).
+constexpr int kKickBlock = 64;
+
+GP_INLINE void drift_range(const ChainView& c, double h, double dt, int begin, int end) {
+  double* __restrict u = c.u;
+  double* __restrict v = c.v;
+  const double* __restrict a = c.a;
+  for (int i = begin; i < end; ++i) {
+    v[i] += h * a[i];
+    u[i] += dt * v[i];
+  }
+}
+
+// Forces and kick of grains [b, e) (e − b ≤ kKickBlock) whose neighbours b − 1 and e are
+// grains of this part below the surface, read from memory: chain_kick_part's arithmetic
+// without its edge cases, with the acceleration, residual and kick in one loop.
+template <class Law, bool Residual>
+GP_INLINE void kick_inside(const ChainView& c, const Law& law, double h, int b, int e) {
+  const double* __restrict u = c.u;
+  const double* __restrict d0 = c.delta0;
+  const double* __restrict f0 = c.f0;
+  const double* __restrict im = c.inv_mass;
+  const double* __restrict res = c.residual;
+  double* __restrict a = c.a;
+  double* __restrict v = c.v;
+  double df[kKickBlock + 1];
+  for (int k = b - 1; k < e; ++k) df[k - (b - 1)] = force_of_overlap(law, d0[k] - (u[k + 1] - u[k])) - f0[k];
+  for (int i = b; i < e; ++i) {
+    double ai = (df[i - b] - df[i - b + 1]) * im[i];
+    if constexpr (Residual) ai += res[i] * im[i];
+    a[i] = ai;
+    v[i] += h * ai;
+  }
+}
+
+template <class Law, bool Residual>
+GP_INLINE void sweep(const ChainView& c, const ContactLaw& p, const Law& law, double h, double dt, int begin, int end,
+                     int steps, const double* below, const double* above) {
   // Grains below which step τ (0-based) has drifted and kicked when the sweep is at P.
   auto drifted = [&](long P, int tau) { return int(std::clamp<long>(P - 2L * tau, begin, end)); };
   auto kicked = [&](long P, int tau) { return int(std::clamp<long>(P - 2L * tau - 1, begin, end)); };
   for (long prev = begin, P = begin + kChainSweepBlock;; prev = P, P += kChainSweepBlock) {
     for (int tau = 0; tau < steps; ++tau) {
-      chain_drift(c, h, dt, drifted(prev, tau), drifted(P, tau));
-      const int k0 = kicked(prev, tau), k1 = kicked(P, tau);
-      chain_kick_part(c, law, h, k0, k1, below && k0 == begin ? below + tau : nullptr,
-                      above && k1 == end ? above + tau : nullptr);
+      // Kicks of [k0, k1) in blocks, each after the drift of the grains its forces read.
+      int x = drifted(prev, tau);
+      const int x_end = drifted(P, tau), k0 = kicked(prev, tau), k1 = kicked(P, tau);
+      for (int kb = k0; kb < k1; kb += kKickBlock) {
+        const int ke = std::min(k1, kb + kKickBlock), y = std::min(x_end, ke + 1);
+        drift_range(c, h, dt, x, y);
+        x = y;
+        const bool below_ghost = below && kb == begin, above_ghost = ke == end;  // end: a ghost, or the surface
+        if (below_ghost || above_ghost)
+          chain_kick_part(c, p, h, kb, ke, below_ghost ? below + tau : nullptr, above && above_ghost ? above + tau : nullptr);
+        else
+          kick_inside<Law, Residual>(c, law, h, kb, ke);
+      }
+      drift_range(c, h, dt, x, x_end);
     }
     if (kicked(P, steps - 1) == end) break;
   }
+}
+
+}  // namespace
+
+GP_SIMD_CLONES
+void chain_verlet_pass_sweep(const ChainView& c, const ContactLaw& p, double h, double dt, int begin, int end,
+                             int steps, const double* below, const double* above) {
+  dispatch_kernel_law(p, [&](const auto& law) GP_INLINE_LAMBDA {
+    using Law = std::decay_t<decltype(law)>;
+    if (c.residual)
+      sweep<Law, true>(c, p, law, h, dt, begin, end, steps, below, above);
+    else
+      sweep<Law, false>(c, p, law, h, dt, begin, end, steps, below, above);
+  });
 }
 
 }  // namespace gp::kernel
