@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
 
 namespace gp {
 
@@ -16,19 +19,41 @@ void PulseTracker::restore(std::vector<FrontSample> track, int front_row, double
 }
 
 // Mean squared speed of the grains present in a row.
-double PulseTracker::row_speed2(const ColumnState& s, int row) const {
+double PulseTracker::row_speed2(const Input& in, int row) const {
   const std::size_t b = std::size_t(row) * m_.layer_size(), e = b + m_.layer_size();
   double sum = 0.0;
   int n = 0;
   for (std::size_t i = b; i < e; ++i) {
     if (!m_.present[i]) continue;
-    sum += speed2(s, i);
+    if (in.state) {
+      sum += speed2(*in.state, i);
+    } else {
+      if (long(i) < in.lo || long(i) >= in.hi)
+        throw std::logic_error(fmt::format("PulseTracker: a recorded sample at step {} read grain {}, outside the "
+                                           "recorded grains [{}, {}) (grains_read_by_next is too narrow)",
+                                           in.step, i, in.lo, in.hi));
+      const double v = in.vz[i - in.lo];
+      sum += v * v;  // speed2() of a 1D state: vz² alone
+    }
     ++n;
   }
   return n ? sum / n : 0.0;
 }
 
-double PulseTracker::find_edge(const ColumnState& s) {
+std::optional<std::pair<int, int>> PulseTracker::grains_read_by_next(int samples, int moving) const {
+  if (window_ <= 0 || track_.empty() || m_.layer_size() != 1) return std::nullopt;
+  const int E = m_.depth_of_row(edge_row_), F = m_.depth_of_row(front_row_);
+  // Deepest: the noise band reaches 160 rows past the edge, which never passes a moving row.
+  const int deep = std::max(E, moving) + 161;
+  // Shallowest: each sample may move the edge 16 rows up and the fastest row 16 above that,
+  // and reads one row above its fastest row.
+  const long shallow = long(std::min(E, F)) - 32L * (samples + 1) - 17;
+  const int lo = std::max(0, m_.row_of_depth(std::min(deep, m_.rows - 1)));
+  const int hi = int(std::min<long>(m_.rows, m_.row_of_depth(int(std::max(0L, shallow))) + 1L));
+  return std::make_pair(lo, hi);
+}
+
+double PulseTracker::find_edge(const Input& s) {
   // Depths that can move: rows below active_from are exactly at rest (and row 0 is fixed).
   const int d_max = m_.depth_of_row(std::max(1, s.active_from));
   const int E = m_.depth_of_row(edge_row_);
@@ -87,7 +112,14 @@ double PulseTracker::find_edge(const ColumnState& s) {
   return edge + frac;
 }
 
-FrontSample PulseTracker::sample(const ColumnState& s) {
+FrontSample PulseTracker::sample(const ColumnState& s) { return sample(Input{s.step, s.time, s.active_from, &s}); }
+
+FrontSample PulseTracker::sample_recorded(std::int64_t step, double time, int active_from, const double* vz, int lo,
+                                          int hi) {
+  return sample(Input{step, time, active_from, nullptr, vz, lo, hi});
+}
+
+FrontSample PulseTracker::sample(const Input& s) {
   const double edge = find_edge(s);
   int lo = std::max(1, s.active_from), hi = m_.rows - 1;
   if (window_ > 0) {

@@ -24,6 +24,8 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -53,6 +55,16 @@ class PulseTracker {
   static int max_lag(int edge_depth) { return 64 + int(16.0 * std::cbrt(double(edge_depth))); }
   PulseTracker(const ColumnModel& m, int track_window);
   FrontSample sample(const ColumnState& s);
+  // sample() at a step inside a multi-step pass, from what the pass recorded there
+  // (Stepper::step_many's StepRecording; 1D): vz of grains [lo, hi) at that step, time and
+  // active region. The same sample, bit for bit, as sample() of the state at that step, as
+  // long as the window holds what it reads (grains_read_by_next); a read outside it throws.
+  FrontSample sample_recorded(std::int64_t step, double time, int active_from, const double* vz, int lo, int hi);
+  // Grains [lo, hi) that the next `samples` samples can read at most, provided that no grain
+  // deeper than depth `moving` moves meanwhile; none (whole-column search, or no sample yet):
+  // they may read anything. The bound follows find_edge and sample: the edge moves only to a
+  // moving row or ≤ 16 rows up a sample, the fastest row ≤ 16 rows up from it or the edge.
+  std::optional<std::pair<int, int>> grains_read_by_next(int samples, int moving) const;
   const std::vector<FrontSample>& track() const { return track_; }
   double deepest() const { return deepest_; }            // deepest fastest-row depth seen so far
   double deepest_edge() const { return deepest_edge_; }  // deepest leading-edge depth seen so far
@@ -62,8 +74,18 @@ class PulseTracker {
   void restore(std::vector<FrontSample> track, int front_row, double deepest, double noise_floor);
 
  private:
-  double row_speed2(const ColumnState& s, int row) const;
-  double find_edge(const ColumnState& s);  // updates edge_row_, returns the refined edge depth
+  // What a sample reads: the live state, or a pass's recorded window of velocities.
+  struct Input {
+    std::int64_t step;
+    double time;
+    int active_from;
+    const ColumnState* state = nullptr;
+    const double* vz = nullptr;  // recorded, grains [lo, hi)
+    int lo = 0, hi = 0;
+  };
+  FrontSample sample(const Input& in);
+  double row_speed2(const Input& in, int row) const;
+  double find_edge(const Input& in);  // updates edge_row_, returns the refined edge depth
   const ColumnModel& m_;
   int window_;
   int front_row_;

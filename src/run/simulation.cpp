@@ -85,7 +85,7 @@ struct Simulation::Impl {
       fail(fmt::format("non-finite grain speed at t = {:.6g} (row {}): the integration blew up; lower integrator.dt", f.time,
                        f.row));
     check_lost_front(f);
-    check_progress();
+    check_progress(f.time);  // the sample's own time: a sample replayed after a pass (advance_recorded) is behind the state
   }
 
   // The paper's front (the fastest row) is lost when it lags the leading edge by more than a pulse's
@@ -121,22 +121,22 @@ struct Simulation::Impl {
   bool edge_at_bottom(double edge) const { return edge >= model.rows - 4; }
   // c0(z) in rows per unit time (m̄ with mass defects), kept off zero for the patience divisions.
   double c0(double z) const { return std::max(c0_pristine(model.dimension, model.law, model.g, c0_mass, z), 1e-12); }
-  void check_edge_progress() {
+  void check_edge_progress(double t) {
     const double e = std::floor(tracker->deepest_edge());
     if (e > edge_seen || edge_patience == 0.0) {
       edge_seen = std::max(edge_seen, e);
-      edge_time = state.time;
+      edge_time = t;
       edge_patience = kStallRows / c0(std::max(1.0, edge_seen)) + 0.1 * edge_time;
       return;
     }
     if (edge_at_bottom(edge_seen)) return;
     const double patience = edge_patience, c0_edge = c0(std::max(1.0, edge_seen));
-    if (state.time - edge_time > patience)
+    if (t - edge_time > patience)
       fail(fmt::format("the pulse front stalled at depth {:.0f}: its leading edge has not gone deeper since t = {:.4g} "
                        "(now t = {:.4g}; waited {:.3g}, the time sound at c0 = {:.3g} rows/time needs to cross {:g} rows, "
                        "plus a tenth of the run so far), so it cannot reach run.until_depth = {:g}: the kick's energy is "
                        "trapped or scattered near the surface{}. Lower run.until_depth (c(z) covers the depths reached){}",
-                       edge_seen, edge_time, state.time, patience, c0_edge, kStallRows, scene.run.until_depth,
+                       edge_seen, edge_time, t, patience, c0_edge, kStallRows, scene.run.until_depth,
                        defects.any ? " by the column's defects" : "",
                        defects.mass_defects > 0 ? ", or lower defects.mass_ratio or defects.mass_fraction" : ""));
   }
@@ -147,20 +147,20 @@ struct Simulation::Impl {
   // Progress is a whole row: the sub-row refinement lets a fastest row that wanders behind the edge
   // creep deeper by fractions of a row for ever.
   double deepest_seen = 0.0, progress_time = 0.0;
-  void check_progress() {
-    check_edge_progress();
-    check_time_budget();
+  void check_progress(double t) {
+    check_edge_progress(t);
+    check_time_budget(t);
     const double d = std::floor(tracker->deepest());
     if (d > deepest_seen) {
       deepest_seen = d;
-      progress_time = state.time;
+      progress_time = t;
       return;
     }
     if (edge_at_bottom(edge_seen) && deepest_seen < 50.0) {
       // Something behind the pulse (heavy or rattling grains near the surface) stays faster than the pulse,
       // which has already reached the bottom, in a column too short for the lost-front check (its bound
       // exceeds the column): the fastest row will not get to run.until_depth.
-      if (state.time - std::max(progress_time, edge_time) > 0.5 * edge_time + 50.0 / c0(std::max(1.0, deepest_seen)))
+      if (t - std::max(progress_time, edge_time) > 0.5 * edge_time + 50.0 / c0(std::max(1.0, deepest_seen)))
         fail(fmt::format("the fastest row (the paper's pulse front) has stayed at depth {:.0f} since t = {:.4g} while the "
                          "pulse's leading edge reached the bottom (depth {:.0f}) at t = {:.4g}: grains behind the pulse "
                          "stay faster than it{}, so c(z) cannot be measured to run.until_depth = {:g}; lower "
@@ -173,23 +173,23 @@ struct Simulation::Impl {
     }
     if (deepest_seen < 50.0 || progress_time <= 0.0) return;
     const double patience = 0.5 * progress_time + 50.0 * progress_time / deepest_seen;
-    if (state.time - progress_time > patience)
+    if (t - progress_time > patience)
       fail(fmt::format("the pulse front has not gone deeper than {:.1f} since t = {:.4g} (now t = {:.4g}), so it cannot "
                        "reach run.until_depth = {:g}: it reflected from the bottom (the deepest free grain is at depth {}) or "
                        "the tracker lost it; lower run.until_depth or set analysis.track_window = 0 (whole column)",
-                       deepest_seen, progress_time, state.time, scene.run.until_depth, model.rows - 2));
+                       deepest_seen, progress_time, t, scene.run.until_depth, model.rows - 2));
   }
 
   // The backstop: however the front moves, a run that has taken kTimeBudget times the time sound at
   // c0(z) needs to reach run.until_depth (t_expected; with m̄ in a defective column) is stopped. Shocks
   // are faster than c0 and disordered columns slower by a few times; none comes near this.
   static constexpr double kTimeBudget = 20.0;
-  void check_time_budget() {
-    if (t_expected > 0 && state.time > kTimeBudget * t_expected && scene.run.max_time > kTimeBudget * t_expected)
+  void check_time_budget(double t) {
+    if (t_expected > 0 && t > kTimeBudget * t_expected && scene.run.max_time > kTimeBudget * t_expected)
       fail(fmt::format("the pulse front is at depth {:.1f} (leading edge {:.1f}) after t = {:.4g}, {:g} times the time "
                        "sound at c0(z) needs to reach run.until_depth = {:g} (t = {:.4g}): the pulse is trapped or lost; "
                        "lower run.until_depth (c(z) covers the depths reached)",
-                       tracker->deepest(), tracker->deepest_edge(), state.time, kTimeBudget, scene.run.until_depth,
+                       tracker->deepest(), tracker->deepest_edge(), t, kTimeBudget, scene.run.until_depth,
                        t_expected));
   }
 
@@ -255,6 +255,76 @@ struct Simulation::Impl {
 
   bool done() const {
     return tracker->deepest() >= scene.run.until_depth || state.time >= scene.run.max_time;
+  }
+
+  // Passes longer than the tracker's interval (2 steps at the auto dt): Stepper::step_many records
+  // the velocities of the grains near the front at each sample step of a chunk of up to kRecordedSteps
+  // steps, and the tracker samples those afterwards, in order. A sample that ends the run (the front at
+  // run.until_depth, or a failure) rewinds the state to the chunk's start and steps to it again, so the
+  // run ends at the same step, in the same state, as one sampled between passes. The rewind copy costs
+  // a memcpy of the active region per chunk; 128 steps amortise it (bench/chain-blocking.sh --program).
+  static constexpr std::int64_t kRecordedSteps = 128;
+  StepRecording recording;
+  std::vector<double> rewind_u, rewind_v, rewind_a;
+  bool samples_recorded() const {
+    return model.dimension == 1 && scene.integrator.method == Method::Verlet &&
+           sample_every < stepper->config().chain_pass_steps && tracker->grains_read_by_next(1, 0).has_value();
+  }
+  // Steps to the last sample step within kRecordedSteps (at least the next sample step).
+  std::int64_t steps_to_recorded_end() const {
+    const std::int64_t next = sample_every - state.step % sample_every;
+    return next + sample_every * std::max<std::int64_t>(0, (kRecordedSteps - next) / sample_every);
+  }
+
+  // k steps with the tracker's samples recorded inside; returns the steps taken (fewer when a sample
+  // ended the run). effective: free grains (for stats.grain_steps_effective).
+  std::int64_t advance_recorded(std::int64_t k, std::int64_t effective) {
+    // Grains the samples may read: no grain deeper than the first in motion now, plus k, moves by then.
+    const int first_moving = first_row_in_motion(model, state, std::max(1, state.active_from));
+    const int samples = int((state.step + k) / sample_every - state.step / sample_every);
+    const auto window = tracker->grains_read_by_next(samples, model.depth_of_row(first_moving) + int(k));
+    recording.every = sample_every;
+    recording.lo = window->first, recording.hi = window->second;
+    // What a rewind restores: the rows the steps can touch (the active region may grow by k rows plus a margin).
+    const int from = std::clamp(std::min(state.active_from, first_moving - int(k) - stepper->config().active_margin - 8), 0,
+                                model.rows);
+    rewind_u.assign(state.uz.begin() + from, state.uz.end());
+    rewind_v.assign(state.vz.begin() + from, state.vz.end());
+    rewind_a.assign(state.az.begin() + from, state.az.end());
+    const std::int64_t step0 = state.step;
+    const double time0 = state.time;
+    const int active0 = state.active_from;
+    const Stepper::Counters counters0 = stepper->counters();
+    const long long grain_steps0 = stats.grain_steps;
+    stats.grain_steps += stepper->step_many(state, k, &recording);
+    stats.longest_pass = std::max(stats.longest_pass, stepper->last_pass_steps());
+    // Back to step0, then forward to `to` without a recording: the steps of a run sampled between passes.
+    auto rewind_to = [&](std::int64_t to) {
+      if (to == state.step) return;
+      std::copy(rewind_u.begin(), rewind_u.end(), state.uz.begin() + from);
+      std::copy(rewind_v.begin(), rewind_v.end(), state.vz.begin() + from);
+      std::copy(rewind_a.begin(), rewind_a.end(), state.az.begin() + from);
+      state.step = step0, state.time = time0, state.active_from = active0;
+      stepper->restore_counters(counters0);
+      stats.grain_steps = grain_steps0 + stepper->step_many(state, to - step0);
+    };
+    for (std::size_t j = 0; j < recording.steps.size(); ++j) {
+      const std::int64_t at = recording.steps[j];
+      try {
+        check_sample(tracker->sample_recorded(at, double(at) * dt_choice.dt, recording.active_from[j], recording.at(j),
+                                              recording.lo, recording.hi));
+      } catch (const NumericalFailure&) {
+        rewind_to(at);
+        stats.grain_steps_effective += effective * (at - step0);
+        throw;
+      }
+      ++stats.recorded_samples;
+      if (tracker->deepest() >= scene.run.until_depth) {
+        rewind_to(at);
+        return at - step0;
+      }
+    }
+    return k;
   }
 };
 
@@ -364,16 +434,24 @@ std::int64_t Simulation::advance(std::int64_t max_steps) {
   std::int64_t taken = 0;
   const std::int64_t effective = I.model.free_grain_count();
   while (taken < max_steps && !I.done()) {
-    // The steps no observer looks at go in one multi-step pass (Stepper::step_many).
+    // The steps no observer looks at go in one multi-step pass (Stepper::step_many); the tracker's
+    // samples are taken inside passes from what they record, where it can (advance_recorded).
     const bool each_step = I.step_observer || I.velocities || I.ke_profiles;
-    const std::int64_t k = each_step ? 1 : std::min({max_steps - taken, I.sample_every - I.state.step % I.sample_every,
-                                                     I.energy_every - I.state.step % I.energy_every,
-                                                     steps_until_time(I.state, I.dt_choice.dt, I.scene.run.max_time)});
-    I.stats.grain_steps += I.stepper->step_many(I.state, k);
+    const bool recorded = !each_step && I.samples_recorded();
+    std::int64_t k = each_step ? 1 : std::min({max_steps - taken, I.energy_every - I.state.step % I.energy_every,
+                                               steps_until_time(I.state, I.dt_choice.dt, I.scene.run.max_time),
+                                               recorded ? I.steps_to_recorded_end()
+                                                        : I.sample_every - I.state.step % I.sample_every});
+    if (recorded) {
+      k = I.advance_recorded(k, effective);
+    } else {
+      I.stats.grain_steps += I.stepper->step_many(I.state, k);
+      I.stats.longest_pass = std::max(I.stats.longest_pass, I.stepper->last_pass_steps());
+    }
     taken += k;
     I.stats.grain_steps_effective += effective * k;
     if (I.step_observer) I.step_observer(I.state);
-    if (I.state.step % I.sample_every == 0) I.check_sample(I.tracker->sample(I.state));
+    if (!recorded && I.state.step % I.sample_every == 0) I.check_sample(I.tracker->sample(I.state));
     if (I.velocities) I.velocities->sample(I.state);
     if (I.ke_profiles) I.ke_profiles->sample(I.state);
     if (I.state.step % I.energy_every == 0) I.sample_energy();

@@ -94,6 +94,10 @@ struct SimulationStats {
   double symmetry_broken_time = -1;       // first time sideways KE exceeded its threshold (−1: never)
   std::int64_t force_evaluations = 0;     // calls of the force kernel by the integrator (machine-independent cost)
   std::int64_t substeps_accepted = 0, substeps_rejected = 0;  // adaptive methods (dopri5)
+  // 1D Verlet in passes (Stepper::step_many): front samples taken from what a pass recorded inside
+  // it, and the most steps one pass took.
+  std::int64_t recorded_samples = 0;
+  int longest_pass = 1;
 };
 
 class Simulation {

@@ -87,9 +87,16 @@ GP_INLINE void kick_inside(const ChainView& c, const Law& law, double h, int b, 
   }
 }
 
+// v of the grains [b, e) ∩ [r.lo, r.hi) just kicked at step τ, if that step is recorded.
+GP_INLINE void record_kicked(const ChainView& c, const ChainPassRecord* r, int tau, int b, int e) {
+  if (!r || !r->at[tau]) return;
+  const int x = std::max(b, r->lo), y = std::min(e, r->hi);
+  if (x < y) std::memcpy(r->at[tau] + (x - r->lo), c.v + x, std::size_t(y - x) * sizeof(double));
+}
+
 template <class Law, bool Residual>
 GP_INLINE void sweep(const ChainView& c, const ContactLaw& p, const Law& law, double h, double dt, int begin, int end,
-                     int steps, const double* below, const double* above) {
+                     int steps, const double* below, const double* above, const ChainPassRecord* record) {
   // Grains below which step τ (0-based) has drifted and kicked when the sweep is at P.
   auto drifted = [&](long P, int tau) { return int(std::clamp<long>(P - 2L * tau, begin, end)); };
   auto kicked = [&](long P, int tau) { return int(std::clamp<long>(P - 2L * tau - 1, begin, end)); };
@@ -107,6 +114,7 @@ GP_INLINE void sweep(const ChainView& c, const ContactLaw& p, const Law& law, do
           chain_kick_part(c, p, h, kb, ke, below_ghost ? below + tau : nullptr, above && above_ghost ? above + tau : nullptr);
         else
           kick_inside<Law, Residual>(c, law, h, kb, ke);
+        record_kicked(c, record, tau, kb, ke);
       }
       drift_range(c, h, dt, x, x_end);
     }
@@ -118,13 +126,13 @@ GP_INLINE void sweep(const ChainView& c, const ContactLaw& p, const Law& law, do
 
 GP_SIMD_CLONES
 void chain_verlet_pass_sweep(const ChainView& c, const ContactLaw& p, double h, double dt, int begin, int end,
-                             int steps, const double* below, const double* above) {
+                             int steps, const double* below, const double* above, const ChainPassRecord* record) {
   dispatch_kernel_law(p, [&](const auto& law) GP_INLINE_LAMBDA {
     using Law = std::decay_t<decltype(law)>;
     if (c.residual)
-      sweep<Law, true>(c, p, law, h, dt, begin, end, steps, below, above);
+      sweep<Law, true>(c, p, law, h, dt, begin, end, steps, below, above, record);
     else
-      sweep<Law, false>(c, p, law, h, dt, begin, end, steps, below, above);
+      sweep<Law, false>(c, p, law, h, dt, begin, end, steps, below, above, record);
   });
 }
 

@@ -43,10 +43,19 @@ int chain_pass_steps_fit(int lo, int n, int parts, int steps);
 void chain_border_ghosts(const ChainView& c, const ContactLaw& law, double h, double dt, int lo, int steps, int b,
                          double* ghosts, std::vector<double>& buf);
 
+// Velocities a pass hands to observers that read steps inside it (Stepper::step_many's
+// StepRecording): after step τ's kick, v of grains [lo, hi) to at[τ][0 … hi − lo), unless at[τ]
+// is null. A part records only its own grains.
+struct ChainPassRecord {
+  int lo = 0, hi = 0;
+  double* const* at = nullptr;  // one per step of the pass
+};
+
 // One pass of `steps` Verlet steps over the part [begin, end) of grains [lo, n), in place.
 // below (begin > lo) and above (end < n): the ghosts of the part's lower and upper border
 // (chain_border_ghosts' u of grain begin − 1, and u of grain end); null at the chain's edges.
 void chain_verlet_pass_sweep(const ChainView& c, const ContactLaw& law, double h, double dt, int begin, int end,
-                             int steps, const double* below, const double* above);
+                             int steps, const double* below, const double* above,
+                             const ChainPassRecord* record = nullptr);
 
 }  // namespace gp::kernel

@@ -179,7 +179,20 @@ void Stepper::step(ColumnState& s) {
   s.step += 1;
 }
 
-long long Stepper::step_many(ColumnState& s, std::int64_t k) {
+long long Stepper::step_many(ColumnState& s, std::int64_t k, StepRecording* rec) {
+  // A recording starts as the window's velocities now: grains below the active region, which the
+  // passes do not touch, keep them; every grain a pass or step integrates records its own.
+  std::size_t slot = 0;
+  if (rec) {
+    const std::size_t width = std::size_t(rec->hi - rec->lo);
+    rec->steps.clear();
+    for (std::int64_t t = s.step + 1; t <= s.step + k; ++t)
+      if (t % rec->every == 0) rec->steps.push_back(t);
+    rec->active_from.assign(rec->steps.size(), s.active_from);
+    rec->vz.resize(rec->steps.size() * width);
+    for (std::size_t j = 0; j < rec->steps.size(); ++j)
+      std::copy(s.vz.begin() + rec->lo, s.vz.begin() + rec->hi, rec->vz.begin() + j * width);
+  }
   long long grain_steps = 0;
   while (k > 0) {
     const int steps = chain_pass_length(s, k);
@@ -188,10 +201,23 @@ long long Stepper::step_many(ColumnState& s, std::int64_t k) {
       last_pass_ = 1;
       grain_steps += last_integrated_;
       --k;
+      if (rec && slot < rec->steps.size() && rec->steps[slot] == s.step) {
+        rec->active_from[slot] = s.active_from;
+        std::copy(s.vz.begin() + rec->lo, s.vz.begin() + rec->hi, rec->vz.begin() + slot++ * (rec->hi - rec->lo));
+      }
       continue;
     }
     const int lo = cfg_.active_region ? s.active_from : 1;
-    chain_verlet_pass(s, lo, steps);
+    kernel::ChainPassRecord pass_record;
+    if (rec) {
+      record_at_.assign(steps, nullptr);
+      for (; slot < rec->steps.size() && rec->steps[slot] <= s.step + steps; ++slot) {
+        rec->active_from[slot] = s.active_from;  // a pass grows the region only before it starts
+        record_at_[rec->steps[slot] - s.step - 1] = rec->vz.data() + slot * (rec->hi - rec->lo);
+      }
+      pass_record = {rec->lo, rec->hi, record_at_.data()};
+    }
+    chain_verlet_pass(s, lo, steps, rec ? &pass_record : nullptr);
     force_evals_ += steps;
     last_pass_ = steps;
     last_integrated_ = m_.rows - lo;
@@ -225,13 +251,13 @@ int Stepper::chain_pass_length(ColumnState& s, std::int64_t k) {
 
 // One pass of `steps` Verlet steps over grains [lo, n), each thread of the team sweeping
 // its contiguous part, with its borders' ghosts computed first (stepper/chain_blocked.hpp).
-void Stepper::chain_verlet_pass(ColumnState& s, int lo, int steps) {
+void Stepper::chain_verlet_pass(ColumnState& s, int lo, int steps, const kernel::ChainPassRecord* record) {
   const int T = team_size(lo);
   last_team_ = T;
   const kernel::ChainView c = chain_view(m_, s);
   const double h = 0.5 * cfg_.dt, dt = cfg_.dt;
   if (T == 1) {
-    kernel::chain_verlet_pass_sweep(c, m_.law, h, dt, lo, m_.rows, steps, nullptr, nullptr);
+    kernel::chain_verlet_pass_sweep(c, m_.law, h, dt, lo, m_.rows, steps, nullptr, nullptr, record);
     return;
   }
   // Border t (t ≥ 1) sits at the first grain of part t: u of grains b − 1 and b for each step.
@@ -243,7 +269,7 @@ void Stepper::chain_verlet_pass(ColumnState& s, int lo, int steps) {
     auto [b, e] = kernel::team_part(lo, m_.rows, t, nt);
     const double* below = t > 0 ? &ghosts_[std::size_t(t) * 2 * steps] : nullptr;
     const double* above = t + 1 < nt ? &ghosts_[std::size_t(t + 1) * 2 * steps + steps] : nullptr;
-    kernel::chain_verlet_pass_sweep(c, m_.law, h, dt, int(b), int(e), steps, below, above);
+    kernel::chain_verlet_pass_sweep(c, m_.law, h, dt, int(b), int(e), steps, below, above, record);
   });
 }
 

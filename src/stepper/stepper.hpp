@@ -48,6 +48,18 @@ struct StepConfig {
   int chain_pass_steps = 32;
 };
 
+// What step_many hands to an observer that reads the steps inside its passes (the front
+// tracker, run/simulation.cpp): after each step that is a multiple of `every`, vz of grains
+// [lo, hi). 1D only (the chain is what step_many takes in passes).
+struct StepRecording {
+  std::int64_t every = 1;
+  int lo = 0, hi = 0;
+  std::vector<std::int64_t> steps;  // the steps recorded, in order
+  std::vector<int> active_from;     // the state's active_from at each
+  std::vector<double> vz;           // hi − lo values per recorded step, in the same order
+  const double* at(std::size_t j) const { return vz.data() + j * std::size_t(hi - lo); }
+};
+
 class Stepper {
  public:
   Stepper(const ColumnModel& m, StepConfig cfg);
@@ -59,7 +71,18 @@ class Stepper {
   // Advances k steps, the same bits as k calls of step(). 1D Verlet takes them in passes
   // of several steps, one sweep up the chain each (stepper/chain_blocked.hpp); the active
   // region grows only between passes, as step() would grow it. Returns the grain-steps integrated.
-  long long step_many(ColumnState& s, std::int64_t k);
+  // With record, also records the velocities it asks for at the steps it asks for (1D).
+  long long step_many(ColumnState& s, std::int64_t k, StepRecording* record = nullptr);
+  // The counters below, for a caller that puts the state back to an earlier step and steps again.
+  struct Counters {
+    long long force_evals = 0;
+    long integrated = 0;
+    int team = 1, pass = 1;
+  };
+  Counters counters() const { return {force_evals_, last_integrated_, last_team_, last_pass_}; }
+  void restore_counters(const Counters& c) {
+    force_evals_ = c.force_evals, last_integrated_ = c.integrated, last_team_ = c.team, last_pass_ = c.pass;
+  }
   // Accelerations of the current displacements (rows >= from_row; all when from_row <= 1).
   void compute_accelerations(ColumnState& s, int from_row);
   const StepConfig& config() const { return cfg_; }
@@ -80,7 +103,7 @@ class Stepper {
   void grow_active_region(ColumnState& s);
   void verlet_step(ColumnState& s, int lo);
   int chain_pass_length(ColumnState& s, std::int64_t k);
-  void chain_verlet_pass(ColumnState& s, int lo, int steps);
+  void chain_verlet_pass(ColumnState& s, int lo, int steps, const kernel::ChainPassRecord* record);
   void gear3_step(ColumnState& s, int lo);
   int team_size(int lo) const;
   bool use_lattice() const { return m_.dimension == 2 && bonds_.usable && !cfg_.force_contact_list; }
@@ -101,6 +124,7 @@ class Stepper {
   // step_many, 1D team: ghosts_ holds each border's u per step of the pass, computed on this
   // copy of the grains around the border (chain_border_ghosts).
   std::vector<double> ghost_copy_;
+  std::vector<double*> record_at_;  // step_many with a recording: where each step of a pass records (null: not)
   long long force_evals_ = 0;
   std::unique_ptr<Dopri5Integrator> dopri_;
 };
