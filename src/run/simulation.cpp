@@ -77,6 +77,7 @@ struct Simulation::Impl {
   DefectReport defects;
   std::unique_ptr<VelocityRecorder> velocities;       // only if analysis.spectra_depths is set
   std::unique_ptr<KineticProfileRecorder> ke_profiles;  // only if analysis.ke_profile_times is set
+  std::int64_t free_grains = 0;  // model.free_grain_count(), which counts them
   double c0_mass = 1.0;  // mass in c0(z): the pristine m, or m̄ with mass defects (Eq. 18)
   std::function<void(const ColumnState&)> step_observer;
 
@@ -260,12 +261,26 @@ struct Simulation::Impl {
   // Passes longer than the tracker's interval (2 steps at the auto dt): Stepper::step_many records
   // the velocities of the grains near the front at each sample step of a chunk of up to kRecordedSteps
   // steps, and the tracker samples those afterwards, in order. A sample that ends the run (the front at
-  // run.until_depth, or a failure) rewinds the state to the chunk's start and steps to it again, so the
-  // run ends at the same step, in the same state, as one sampled between passes. The rewind copy costs
-  // a memcpy of the active region per chunk; 128 steps amortise it (bench/chain-blocking.sh --program).
+  // run.until_depth, or a failure) rewinds the state to a rewind point and steps from there to that
+  // sample, so the run ends at the same step, in the same state, as one sampled between passes.
   static constexpr std::int64_t kRecordedSteps = 128;
   StepRecording recording;
-  std::vector<double> rewind_u, rewind_v, rewind_a;
+  // Rows below rest_below are exactly at rest at step rest_below_step (−1: not known yet): a scan for
+  // the first row in motion starts from it less the steps since, as motion spreads a row a step.
+  int rest_below = -1;
+  std::int64_t rest_below_step = 0;
+  // The last rewind point: a copy of the chain's state, taken when the grain-steps since the last one
+  // pass both 64 per grain (the copy then costs ~2 % of the stepping) and 1/32 of the run so far up to
+  // 1e9 (a rewind, once per run, re-steps at most that: a few seconds).
+  struct RewindPoint {
+    bool valid = false;
+    std::int64_t step = 0;
+    double time = 0.0;
+    int active_from = 1;
+    Stepper::Counters counters;
+    std::int64_t grain_steps = 0;
+    GrainArray u, v, a;
+  } rewind;
   bool samples_recorded() const {
     return model.dimension == 1 && scene.integrator.method == Method::Verlet &&
            sample_every < stepper->config().chain_pass_steps && tracker->grains_read_by_next(1, 0).has_value();
@@ -275,39 +290,40 @@ struct Simulation::Impl {
     const std::int64_t next = sample_every - state.step % sample_every;
     return next + sample_every * std::max<std::int64_t>(0, (kRecordedSteps - next) / sample_every);
   }
+  void take_rewind_point_if_due() {
+    const std::int64_t since = stats.grain_steps - rewind.grain_steps;
+    const std::int64_t due = std::max<std::int64_t>(64LL * model.rows, std::min<std::int64_t>(1000000000LL, stats.grain_steps / 32));
+    if (rewind.valid && since < due) return;
+    rewind.valid = true;
+    rewind.step = state.step, rewind.time = state.time, rewind.active_from = state.active_from;
+    rewind.counters = stepper->counters();
+    rewind.grain_steps = stats.grain_steps;
+    rewind.u = state.uz, rewind.v = state.vz, rewind.a = state.az;  // same sizes: copies into place
+  }
+  // Back to the rewind point, then forward to step `to` without a recording.
+  void rewind_to(std::int64_t to) {
+    if (to == state.step) return;
+    state.uz = rewind.u, state.vz = rewind.v, state.az = rewind.a;
+    state.step = rewind.step, state.time = rewind.time, state.active_from = rewind.active_from;
+    stepper->restore_counters(rewind.counters);
+    stats.grain_steps = rewind.grain_steps + stepper->step_many(state, to - rewind.step);
+  }
 
   // k steps with the tracker's samples recorded inside; returns the steps taken (fewer when a sample
   // ended the run). effective: free grains (for stats.grain_steps_effective).
   std::int64_t advance_recorded(std::int64_t k, std::int64_t effective) {
     // Grains the samples may read: no grain deeper than the first in motion now, plus k, moves by then.
-    const int first_moving = first_row_in_motion(model, state, std::max(1, state.active_from));
+    const int scan_from = rest_below < 0 ? 1 : rest_below - int(std::min<std::int64_t>(state.step - rest_below_step, model.rows));
+    rest_below = first_row_in_motion(model, state, std::max({1, state.active_from, scan_from}));
+    rest_below_step = state.step;
     const int samples = int((state.step + k) / sample_every - state.step / sample_every);
-    const auto window = tracker->grains_read_by_next(samples, model.depth_of_row(first_moving) + int(k));
+    const auto window = tracker->grains_read_by_next(samples, model.depth_of_row(rest_below) + int(k));
     recording.every = sample_every;
     recording.lo = window->first, recording.hi = window->second;
-    // What a rewind restores: the rows the steps can touch (the active region may grow by k rows plus a margin).
-    const int from = std::clamp(std::min(state.active_from, first_moving - int(k) - stepper->config().active_margin - 8), 0,
-                                model.rows);
-    rewind_u.assign(state.uz.begin() + from, state.uz.end());
-    rewind_v.assign(state.vz.begin() + from, state.vz.end());
-    rewind_a.assign(state.az.begin() + from, state.az.end());
+    take_rewind_point_if_due();
     const std::int64_t step0 = state.step;
-    const double time0 = state.time;
-    const int active0 = state.active_from;
-    const Stepper::Counters counters0 = stepper->counters();
-    const long long grain_steps0 = stats.grain_steps;
     stats.grain_steps += stepper->step_many(state, k, &recording);
     stats.longest_pass = std::max(stats.longest_pass, stepper->last_pass_steps());
-    // Back to step0, then forward to `to` without a recording: the steps of a run sampled between passes.
-    auto rewind_to = [&](std::int64_t to) {
-      if (to == state.step) return;
-      std::copy(rewind_u.begin(), rewind_u.end(), state.uz.begin() + from);
-      std::copy(rewind_v.begin(), rewind_v.end(), state.vz.begin() + from);
-      std::copy(rewind_a.begin(), rewind_a.end(), state.az.begin() + from);
-      state.step = step0, state.time = time0, state.active_from = active0;
-      stepper->restore_counters(counters0);
-      stats.grain_steps = grain_steps0 + stepper->step_many(state, to - step0);
-    };
     for (std::size_t j = 0; j < recording.steps.size(); ++j) {
       const std::int64_t at = recording.steps[j];
       try {
@@ -355,6 +371,7 @@ Simulation::Simulation(const Scene& scene) : impl_(std::make_unique<Impl>()) {
           I.defects.mass_defects > 0 ? ", defects.mass_ratio or defects.mass_fraction" : ""));
   }
   I.c0_mass = I.defects.mass_defects > 0 ? I.defects.mean_mass : scene.physics.mass;
+  I.free_grains = I.model.free_grain_count();
   I.stats.ground_state_residual = ground_state_residual(I.model);
   I.dt_choice = choose_time_step(I.model, scene);
   if (I.dt_choice.dt >= I.dt_choice.stability_dt)
@@ -432,7 +449,7 @@ std::int64_t Simulation::advance(std::int64_t max_steps) {
   FlushDenormals ftz;
   AddElapsed timed(I.stats.wall_step_s);  // also when a numerical failure ends the run
   std::int64_t taken = 0;
-  const std::int64_t effective = I.model.free_grain_count();
+  const std::int64_t effective = I.free_grains;
   while (taken < max_steps && !I.done()) {
     // The steps no observer looks at go in one multi-step pass (Stepper::step_many); the tracker's
     // samples are taken inside passes from what they record, where it can (advance_recorded).
@@ -583,6 +600,8 @@ void Simulation::restore(const Checkpoint& c) {
   if (I.velocities) I.velocities->restore(c.velocity_traces);
   if (I.ke_profiles) I.ke_profiles->restore(c.kinetic_profiles, c.state);
   I.state = c.state;
+  I.rest_below = -1;
+  I.rewind.valid = false;
   I.tracker->restore(c.front_track, c.front_row, c.deepest, c.edge_noise);
   I.energies = c.energies;
   // Costs keep accumulating across the interruption; the build cost is this process's.
