@@ -50,20 +50,10 @@ void chain_border_ghosts(const ChainView& c, const ContactLaw& law, double h, do
 
 namespace {
 
-// Grains a kick takes at a time in the sweep: its contact forces stay in registers and
-// a stack buffer, and the next block's drift and loads overlap the square roots of this
-// one (bench/chain-blocking.sh --filter BM_ChainSweepShape chose it).
+// Grains a kick takes at a time in the sweep, its contact forces in a stack buffer, so that
+// the next block's loads overlap this one's square roots. 32 measured 25 % slower, 64 to 256
+// the same (N = 1e6, 32 steps a pass, one thread, medians of 9 at load ≈ 7).
 constexpr int kKickBlock = 64;
-
-GP_INLINE void drift_range(const ChainView& c, double h, double dt, int begin, int end) {
-  double* __restrict u = c.u;
-  double* __restrict v = c.v;
-  const double* __restrict a = c.a;
-  for (int i = begin; i < end; ++i) {
-    v[i] += h * a[i];
-    u[i] += dt * v[i];
-  }
-}
 
 // Forces and kick of grains [b, e) (e − b ≤ kKickBlock) whose neighbours b − 1 and e are
 // grains of this part below the surface, read from memory: chain_kick_part's arithmetic
@@ -102,13 +92,11 @@ GP_INLINE void sweep(const ChainView& c, const ContactLaw& p, const Law& law, do
   auto kicked = [&](long P, int tau) { return int(std::clamp<long>(P - 2L * tau - 1, begin, end)); };
   for (long prev = begin, P = begin + kChainSweepBlock;; prev = P, P += kChainSweepBlock) {
     for (int tau = 0; tau < steps; ++tau) {
-      // Kicks of [k0, k1) in blocks, each after the drift of the grains its forces read.
-      int x = drifted(prev, tau);
-      const int x_end = drifted(P, tau), k0 = kicked(prev, tau), k1 = kicked(P, tau);
+      // Drift, then the kicks of [k0, k1) in blocks (drifting block by block measured the same).
+      chain_drift(c, h, dt, drifted(prev, tau), drifted(P, tau));
+      const int k0 = kicked(prev, tau), k1 = kicked(P, tau);
       for (int kb = k0; kb < k1; kb += kKickBlock) {
-        const int ke = std::min(k1, kb + kKickBlock), y = std::min(x_end, ke + 1);
-        drift_range(c, h, dt, x, y);
-        x = y;
+        const int ke = std::min(k1, kb + kKickBlock);
         const bool below_ghost = below && kb == begin, above_ghost = ke == end;  // end: a ghost, or the surface
         if (below_ghost || above_ghost)
           chain_kick_part(c, p, h, kb, ke, below_ghost ? below + tau : nullptr, above && above_ghost ? above + tau : nullptr);
@@ -116,7 +104,6 @@ GP_INLINE void sweep(const ChainView& c, const ContactLaw& p, const Law& law, do
           kick_inside<Law, Residual>(c, law, h, kb, ke);
         record_kicked(c, record, tau, kb, ke);
       }
-      drift_range(c, h, dt, x, x_end);
     }
     if (kicked(P, steps - 1) == end) break;
   }
