@@ -77,6 +77,7 @@ struct Simulation::Impl {
   DefectReport defects;
   std::unique_ptr<VelocityRecorder> velocities;       // only if analysis.spectra_depths is set
   std::unique_ptr<KineticProfileRecorder> ke_profiles;  // only if analysis.ke_profile_times is set
+  std::int64_t free_grains = 0;  // model.free_grain_count(), which counts them
   double c0_mass = 1.0;  // mass in c0(z): the pristine m, or m̄ with mass defects (Eq. 18)
   std::function<void(const ColumnState&)> step_observer;
 
@@ -85,7 +86,7 @@ struct Simulation::Impl {
       fail(fmt::format("non-finite grain speed at t = {:.6g} (row {}): the integration blew up; lower integrator.dt", f.time,
                        f.row));
     check_lost_front(f);
-    check_progress();
+    check_progress(f.time);  // the sample's own time: a sample replayed after a pass (advance_recorded) is behind the state
   }
 
   // The paper's front (the fastest row) is lost when it lags the leading edge by more than a pulse's
@@ -121,22 +122,22 @@ struct Simulation::Impl {
   bool edge_at_bottom(double edge) const { return edge >= model.rows - 4; }
   // c0(z) in rows per unit time (m̄ with mass defects), kept off zero for the patience divisions.
   double c0(double z) const { return std::max(c0_pristine(model.dimension, model.law, model.g, c0_mass, z), 1e-12); }
-  void check_edge_progress() {
+  void check_edge_progress(double t) {
     const double e = std::floor(tracker->deepest_edge());
     if (e > edge_seen || edge_patience == 0.0) {
       edge_seen = std::max(edge_seen, e);
-      edge_time = state.time;
+      edge_time = t;
       edge_patience = kStallRows / c0(std::max(1.0, edge_seen)) + 0.1 * edge_time;
       return;
     }
     if (edge_at_bottom(edge_seen)) return;
     const double patience = edge_patience, c0_edge = c0(std::max(1.0, edge_seen));
-    if (state.time - edge_time > patience)
+    if (t - edge_time > patience)
       fail(fmt::format("the pulse front stalled at depth {:.0f}: its leading edge has not gone deeper since t = {:.4g} "
                        "(now t = {:.4g}; waited {:.3g}, the time sound at c0 = {:.3g} rows/time needs to cross {:g} rows, "
                        "plus a tenth of the run so far), so it cannot reach run.until_depth = {:g}: the kick's energy is "
                        "trapped or scattered near the surface{}. Lower run.until_depth (c(z) covers the depths reached){}",
-                       edge_seen, edge_time, state.time, patience, c0_edge, kStallRows, scene.run.until_depth,
+                       edge_seen, edge_time, t, patience, c0_edge, kStallRows, scene.run.until_depth,
                        defects.any ? " by the column's defects" : "",
                        defects.mass_defects > 0 ? ", or lower defects.mass_ratio or defects.mass_fraction" : ""));
   }
@@ -147,20 +148,20 @@ struct Simulation::Impl {
   // Progress is a whole row: the sub-row refinement lets a fastest row that wanders behind the edge
   // creep deeper by fractions of a row for ever.
   double deepest_seen = 0.0, progress_time = 0.0;
-  void check_progress() {
-    check_edge_progress();
-    check_time_budget();
+  void check_progress(double t) {
+    check_edge_progress(t);
+    check_time_budget(t);
     const double d = std::floor(tracker->deepest());
     if (d > deepest_seen) {
       deepest_seen = d;
-      progress_time = state.time;
+      progress_time = t;
       return;
     }
     if (edge_at_bottom(edge_seen) && deepest_seen < 50.0) {
       // Something behind the pulse (heavy or rattling grains near the surface) stays faster than the pulse,
       // which has already reached the bottom, in a column too short for the lost-front check (its bound
       // exceeds the column): the fastest row will not get to run.until_depth.
-      if (state.time - std::max(progress_time, edge_time) > 0.5 * edge_time + 50.0 / c0(std::max(1.0, deepest_seen)))
+      if (t - std::max(progress_time, edge_time) > 0.5 * edge_time + 50.0 / c0(std::max(1.0, deepest_seen)))
         fail(fmt::format("the fastest row (the paper's pulse front) has stayed at depth {:.0f} since t = {:.4g} while the "
                          "pulse's leading edge reached the bottom (depth {:.0f}) at t = {:.4g}: grains behind the pulse "
                          "stay faster than it{}, so c(z) cannot be measured to run.until_depth = {:g}; lower "
@@ -173,23 +174,23 @@ struct Simulation::Impl {
     }
     if (deepest_seen < 50.0 || progress_time <= 0.0) return;
     const double patience = 0.5 * progress_time + 50.0 * progress_time / deepest_seen;
-    if (state.time - progress_time > patience)
+    if (t - progress_time > patience)
       fail(fmt::format("the pulse front has not gone deeper than {:.1f} since t = {:.4g} (now t = {:.4g}), so it cannot "
                        "reach run.until_depth = {:g}: it reflected from the bottom (the deepest free grain is at depth {}) or "
                        "the tracker lost it; lower run.until_depth or set analysis.track_window = 0 (whole column)",
-                       deepest_seen, progress_time, state.time, scene.run.until_depth, model.rows - 2));
+                       deepest_seen, progress_time, t, scene.run.until_depth, model.rows - 2));
   }
 
   // The backstop: however the front moves, a run that has taken kTimeBudget times the time sound at
   // c0(z) needs to reach run.until_depth (t_expected; with m̄ in a defective column) is stopped. Shocks
   // are faster than c0 and disordered columns slower by a few times; none comes near this.
   static constexpr double kTimeBudget = 20.0;
-  void check_time_budget() {
-    if (t_expected > 0 && state.time > kTimeBudget * t_expected && scene.run.max_time > kTimeBudget * t_expected)
+  void check_time_budget(double t) {
+    if (t_expected > 0 && t > kTimeBudget * t_expected && scene.run.max_time > kTimeBudget * t_expected)
       fail(fmt::format("the pulse front is at depth {:.1f} (leading edge {:.1f}) after t = {:.4g}, {:g} times the time "
                        "sound at c0(z) needs to reach run.until_depth = {:g} (t = {:.4g}): the pulse is trapped or lost; "
                        "lower run.until_depth (c(z) covers the depths reached)",
-                       tracker->deepest(), tracker->deepest_edge(), state.time, kTimeBudget, scene.run.until_depth,
+                       tracker->deepest(), tracker->deepest_edge(), t, kTimeBudget, scene.run.until_depth,
                        t_expected));
   }
 
@@ -256,6 +257,91 @@ struct Simulation::Impl {
   bool done() const {
     return tracker->deepest() >= scene.run.until_depth || state.time >= scene.run.max_time;
   }
+
+  // Passes longer than the tracker's interval (2 steps at the auto dt): Stepper::step_many records
+  // the velocities of the grains near the front at each sample step of a chunk of up to kRecordedSteps
+  // steps, and the tracker samples those afterwards, in order. A sample that ends the run (the front at
+  // run.until_depth, or a failure) rewinds the state to a rewind point and steps from there to that
+  // sample, so the run ends at the same step, in the same state, as one sampled between passes.
+  static constexpr std::int64_t kRecordedSteps = 128;
+  StepRecording recording;
+  // Rows below rest_below are exactly at rest at step rest_below_step (−1: not known yet): a scan for
+  // the first row in motion starts from it less the steps since, as motion spreads a row a step.
+  int rest_below = -1;
+  std::int64_t rest_below_step = 0;
+  // The last rewind point: a copy of the chain's state, taken when the grain-steps since the last one
+  // pass both 64 per grain (the copy then costs ~2 % of the stepping) and 1/32 of the run so far up to
+  // 1e9 (a rewind, once per run, re-steps at most that: a few seconds).
+  struct RewindPoint {
+    bool valid = false;
+    std::int64_t step = 0;
+    double time = 0.0;
+    int active_from = 1;
+    Stepper::Counters counters;
+    std::int64_t grain_steps = 0;
+    GrainArray u, v, a;
+  } rewind;
+  bool samples_recorded() const {
+    return model.dimension == 1 && scene.integrator.method == Method::Verlet &&
+           sample_every < stepper->config().chain_pass_steps && tracker->grains_read_by_next(1, 0).has_value();
+  }
+  // Steps to the last sample step within kRecordedSteps (at least the next sample step).
+  std::int64_t steps_to_recorded_end() const {
+    const std::int64_t next = sample_every - state.step % sample_every;
+    return next + sample_every * std::max<std::int64_t>(0, (kRecordedSteps - next) / sample_every);
+  }
+  void take_rewind_point_if_due() {
+    const std::int64_t since = stats.grain_steps - rewind.grain_steps;
+    const std::int64_t due = std::max<std::int64_t>(64LL * model.rows, std::min<std::int64_t>(1000000000LL, stats.grain_steps / 32));
+    if (rewind.valid && since < due) return;
+    rewind.valid = true;
+    rewind.step = state.step, rewind.time = state.time, rewind.active_from = state.active_from;
+    rewind.counters = stepper->counters();
+    rewind.grain_steps = stats.grain_steps;
+    rewind.u = state.uz, rewind.v = state.vz, rewind.a = state.az;  // same sizes: copies into place
+  }
+  // Back to the rewind point, then forward to step `to` without a recording.
+  void rewind_to(std::int64_t to) {
+    if (to == state.step) return;
+    state.uz = rewind.u, state.vz = rewind.v, state.az = rewind.a;
+    state.step = rewind.step, state.time = rewind.time, state.active_from = rewind.active_from;
+    stepper->restore_counters(rewind.counters);
+    stats.grain_steps = rewind.grain_steps + stepper->step_many(state, to - rewind.step);
+  }
+
+  // k steps with the tracker's samples recorded inside; returns the steps taken (fewer when a sample
+  // ended the run). effective: free grains (for stats.grain_steps_effective).
+  std::int64_t advance_recorded(std::int64_t k, std::int64_t effective) {
+    // Grains the samples may read: no grain deeper than the first in motion now, plus k, moves by then.
+    const int scan_from = rest_below < 0 ? 1 : rest_below - int(std::min<std::int64_t>(state.step - rest_below_step, model.rows));
+    rest_below = first_row_in_motion(model, state, std::max({1, state.active_from, scan_from}));
+    rest_below_step = state.step;
+    const int samples = int((state.step + k) / sample_every - state.step / sample_every);
+    const auto window = tracker->grains_read_by_next(samples, model.depth_of_row(rest_below) + int(k));
+    recording.every = sample_every;
+    recording.lo = window->first, recording.hi = window->second;
+    take_rewind_point_if_due();
+    const std::int64_t step0 = state.step;
+    stats.grain_steps += stepper->step_many(state, k, &recording);
+    stats.longest_pass = std::max(stats.longest_pass, stepper->last_pass_steps());
+    for (std::size_t j = 0; j < recording.steps.size(); ++j) {
+      const std::int64_t at = recording.steps[j];
+      try {
+        check_sample(tracker->sample_recorded(at, double(at) * dt_choice.dt, recording.active_from[j], recording.at(j),
+                                              recording.lo, recording.hi));
+      } catch (const NumericalFailure&) {
+        rewind_to(at);
+        stats.grain_steps_effective += effective * (at - step0);
+        throw;
+      }
+      ++stats.recorded_samples;
+      if (tracker->deepest() >= scene.run.until_depth) {
+        rewind_to(at);
+        return at - step0;
+      }
+    }
+    return k;
+  }
 };
 
 Simulation::Simulation(const Scene& scene) : impl_(std::make_unique<Impl>()) {
@@ -285,6 +371,7 @@ Simulation::Simulation(const Scene& scene) : impl_(std::make_unique<Impl>()) {
           I.defects.mass_defects > 0 ? ", defects.mass_ratio or defects.mass_fraction" : ""));
   }
   I.c0_mass = I.defects.mass_defects > 0 ? I.defects.mean_mass : scene.physics.mass;
+  I.free_grains = I.model.free_grain_count();
   I.stats.ground_state_residual = ground_state_residual(I.model);
   I.dt_choice = choose_time_step(I.model, scene);
   if (I.dt_choice.dt >= I.dt_choice.stability_dt)
@@ -362,18 +449,26 @@ std::int64_t Simulation::advance(std::int64_t max_steps) {
   FlushDenormals ftz;
   AddElapsed timed(I.stats.wall_step_s);  // also when a numerical failure ends the run
   std::int64_t taken = 0;
-  const std::int64_t effective = I.model.free_grain_count();
+  const std::int64_t effective = I.free_grains;
   while (taken < max_steps && !I.done()) {
-    // The steps no observer looks at go in one multi-step pass (Stepper::step_many).
+    // The steps no observer looks at go in one multi-step pass (Stepper::step_many); the tracker's
+    // samples are taken inside passes from what they record, where it can (advance_recorded).
     const bool each_step = I.step_observer || I.velocities || I.ke_profiles;
-    const std::int64_t k = each_step ? 1 : std::min({max_steps - taken, I.sample_every - I.state.step % I.sample_every,
-                                                     I.energy_every - I.state.step % I.energy_every,
-                                                     steps_until_time(I.state, I.dt_choice.dt, I.scene.run.max_time)});
-    I.stats.grain_steps += I.stepper->step_many(I.state, k);
+    const bool recorded = !each_step && I.samples_recorded();
+    std::int64_t k = each_step ? 1 : std::min({max_steps - taken, I.energy_every - I.state.step % I.energy_every,
+                                               steps_until_time(I.state, I.dt_choice.dt, I.scene.run.max_time),
+                                               recorded ? I.steps_to_recorded_end()
+                                                        : I.sample_every - I.state.step % I.sample_every});
+    if (recorded) {
+      k = I.advance_recorded(k, effective);
+    } else {
+      I.stats.grain_steps += I.stepper->step_many(I.state, k);
+      I.stats.longest_pass = std::max(I.stats.longest_pass, I.stepper->last_pass_steps());
+    }
     taken += k;
     I.stats.grain_steps_effective += effective * k;
     if (I.step_observer) I.step_observer(I.state);
-    if (I.state.step % I.sample_every == 0) I.check_sample(I.tracker->sample(I.state));
+    if (!recorded && I.state.step % I.sample_every == 0) I.check_sample(I.tracker->sample(I.state));
     if (I.velocities) I.velocities->sample(I.state);
     if (I.ke_profiles) I.ke_profiles->sample(I.state);
     if (I.state.step % I.energy_every == 0) I.sample_energy();
@@ -497,6 +592,8 @@ void Simulation::restore(const Checkpoint& c) {
   if (I.velocities) I.velocities->restore(c.velocity_traces);
   if (I.ke_profiles) I.ke_profiles->restore(c.kinetic_profiles, c.state);
   I.state = c.state;
+  I.rest_below = -1;
+  I.rewind.valid = false;
   I.tracker->restore(c.front_track, c.front_row, c.deepest, c.edge_noise);
   I.energies = c.energies;
   // Costs keep accumulating across the interruption; the build cost is this process's.
