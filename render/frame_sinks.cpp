@@ -6,7 +6,6 @@
 #include <stdexcept>
 #include <thread>
 
-#include "kinds/column_kind.hpp"
 #include "png_writer.hpp"
 #include "run/wall_clock.hpp"
 
@@ -155,8 +154,7 @@ void RunScales::include(const SceneScales& frame) {
   max.dynamic_max = std::max(max.dynamic_max, frame.dynamic_max);
 }
 
-RunScales run_scales_from_impact(const gp::Scene& scene) {
-  const double top_row = gp::column_kind(scene.column.dimension).grains_per_layer(scene.column);  // a 3D layer: W × B grains
+RunScales run_scales_from_impact(const gp::Scene& scene, double top_row) {
   // A mass defect may sit in the top row: bound with the heavier mass.
   const double ratio = scene.defects.mass_fraction > 0 ? std::max(1.0, scene.defects.mass_ratio) : 1.0;
   const double v = scene.impulse.velocity;

@@ -105,7 +105,8 @@ struct RunScales {
 // default) and the pulse keeps the map's detail. Forces have no such bound:
 // under "run" they follow each frame. (impulse.sideways_noise adds energy the
 // bound leaves out; colours above it clamp to the top.)
-RunScales run_scales_from_impact(const gp::Scene& scene);
+// top_row: the grains the kick moves (the column kind's grains per layer: 1, W, or W × B in 3D).
+RunScales run_scales_from_impact(const gp::Scene& scene, double top_row);
 
 struct SinkOptions {
   std::filesystem::path base_dir;  // relative render.movie / render.frames resolve against it

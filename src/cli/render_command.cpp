@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "cli/run_command.hpp"
+#include "kinds/column_kind.hpp"
 #include "model/column.hpp"
 #include "observers/snapshot.hpp"
 #include "observers/speed_profile.hpp"
@@ -71,7 +72,7 @@ int render_command(const RenderOptions& opt) {
   // The scales the run itself drew with (the kinetic-energy bound its impact sets), so a re-drawn
   // frame is the run's own; under render.colour_range = "run" a first pass over the stored
   // snapshots adds what no bound gives in advance (the forces' largest values).
-  render::RunScales run_max = render::run_scales_from_impact(scene);
+  render::RunScales run_max = render::run_scales_from_impact(scene, column_kind(scene.column.dimension).grains_per_layer(scene.column));
   if (scene.render.colour_range.kind == ColourRangeKind::Run) {
     const render::ViewOptions view = render::view_options(scene.render);
     for (std::size_t k = 0; k < run.snapshot_count() && !stop_requested(); ++k)

@@ -97,14 +97,15 @@ namespace {
   return s;
 }
 
-// Steps per advance() call: as many as take ~50 ms, so a stop request is
-// honoured promptly whatever the column size. Chunking never changes results.
+// Steps per advance() call: as many as take ~0.2 s, so a stop request is honoured
+// promptly whatever the column size, and a 1e6-grain chain's passes still span
+// their 32 steps (stepper: step_many). Chunking never changes results.
 class ChunkSizer {
  public:
   std::int64_t next() const { return steps_; }
   void took(std::int64_t steps, double seconds) {
     if (steps < steps_ || seconds <= 0) return;
-    const double want = double(steps) * 0.05 / seconds;
+    const double want = double(steps) * 0.2 / seconds;
     steps_ = std::clamp<std::int64_t>(std::int64_t(want), 1, 2000);
   }
 
@@ -177,7 +178,7 @@ std::unique_ptr<render::FramePipeline> frame_pipeline(const RunStart& r) {
   if (r.scene.render.movie.empty() && r.scene.render.frames.empty()) return nullptr;
   const RenderDef render = scene_for_frame_sinks(r.scene, r.resumed_from()).render;
   return std::make_unique<render::FramePipeline>(
-      [render, out = r.out, run = render::run_scales_from_impact(r.scene)] {
+      [render, out = r.out, run = render::run_scales_from_impact(r.scene, column_kind(r.scene.column.dimension).grains_per_layer(r.scene.column))] {
         render::SinkOptions o;
         o.base_dir = out;  // scene paths are relative to --out
         o.run = run;       // render.colour_range = "run"

@@ -113,7 +113,11 @@ void dataset(hid_t parent, const std::string& name, const std::vector<T>& data, 
     std::vector<hsize_t> chunk = dims;
     chunk[0] = std::min<hsize_t>(dims[0], std::max<hsize_t>(1, (1 << 16) / std::max<hsize_t>(1, total / dims[0])));
     H5Pset_chunk(dcpl, int(chunk.size()), chunk.data());
-    H5Pset_deflate(dcpl, 4);
+    // Shuffle then the fastest deflate: doubles' bytes grouped by significance compress at level 1
+    // as well as unshuffled ones at level 4, in a fraction of the time (671 → 436 kB and 0.75× the
+    // process time for a 1e4-grain chain, measured): closing run.h5 was a quarter of a small run.
+    H5Pset_shuffle(dcpl);
+    H5Pset_deflate(dcpl, 1);
   }
   Handle ds(checked(H5Dcreate2(parent, name.c_str(), native_type<T>(), space, H5P_DEFAULT, dcpl, H5P_DEFAULT),
                     "create dataset " + name),
@@ -151,7 +155,7 @@ struct SnapshotElement {
     Handle space(H5Screate_simple(int(dims.size()), dims.data(), maxd.data()), H5Sclose);
     Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
     H5Pset_chunk(dcpl, int(chunk.size()), chunk.data());
-    if (dims.size() > 1) H5Pset_deflate(dcpl, 3);
+    if (dims.size() > 1) H5Pset_shuffle(dcpl), H5Pset_deflate(dcpl, 1);
     return checked(H5Dcreate2(g, nm, type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT), std::string("create ") + nm);
   }
   static void append(hid_t ds, hid_t type, const void* data, hsize_t index, std::vector<hsize_t> shape_one) {

@@ -102,13 +102,15 @@ TEST_CASE("the impact bound is the top row's injected kinetic energy, heavier de
   s.column.dimension = 2;
   s.column.width = 8;
   s.impulse.velocity = 0.05;
-  CHECK(run_scales_from_impact(s).max.ke_max == Approx(8 * 0.5 * 1.0 * 0.0025));
+  CHECK(run_scales_from_impact(s, 8).max.ke_max == Approx(8 * 0.5 * 1.0 * 0.0025));
   s.defects.mass_fraction = 0.1;
   s.defects.mass_ratio = 3;
-  CHECK(run_scales_from_impact(s).max.ke_max == Approx(8 * 0.5 * 3.0 * 0.0025));
+  CHECK(run_scales_from_impact(s, 8).max.ke_max == Approx(8 * 0.5 * 3.0 * 0.0025));
   s.column.dimension = 1;
   s.defects.mass_fraction = 0;
-  CHECK(run_scales_from_impact(s).max.row_ke_max == Approx(0.5 * 0.0025));
+  CHECK(run_scales_from_impact(s, 1).max.row_ke_max == Approx(0.5 * 0.0025));
+  s.column.dimension = 3;  // a 3D top layer of 8 × 6 grains takes the kick
+  CHECK(run_scales_from_impact(s, 48).max.ke_max == Approx(48 * 0.5 * 0.0025));
 }
 
 TEST_CASE("the colour bar names the range in use, and 'each frame' where the run knows no bound", "[colour_range]") {
