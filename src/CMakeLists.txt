@@ -22,6 +22,8 @@ add_library(grainpulse_core STATIC
   stepper/chain_blocked.cpp
   stepper/lattice_bonds.cpp
   stepper/lattice_kernel.cpp
+  stepper/layer_bonds.cpp
+  stepper/layer_kernel.cpp
   stepper/contact_list_kernel.cpp
   observers/pulse_tracker.cpp
   observers/energy.cpp
@@ -64,12 +66,12 @@ add_subdirectory(sweep)
 # sqrt and the contact select vectorise. Neither changes a computed value.
 set_source_files_properties(stepper/chain_kernel.cpp stepper/contact_list_kernel.cpp
   PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
-# -fno-gcse for the 2D kernel: its entry points inline every force law and width
+# -fno-gcse for the 2D and 3D kernels: their entry points inline every force law and width
 # into one large function per SIMD clone, on which GCC's RTL PRE pass alone took
 # 5 of the 6.5 minutes the file compiled in; without it (and its after-reload
 # pass) the file compiles in 1.5 minutes and the 2D step runs at the same speed
 # (bench_step, A/B alternated). No effect on results (no reassociation).
-set_source_files_properties(stepper/lattice_kernel.cpp
+set_source_files_properties(stepper/lattice_kernel.cpp stepper/layer_kernel.cpp
   PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-fno-gcse;-fno-gcse-after-reload")
 if(OpenMP_CXX_FOUND)
   target_link_libraries(grainpulse_core PUBLIC OpenMP::OpenMP_CXX)

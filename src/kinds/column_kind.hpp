@@ -29,6 +29,14 @@ struct ShapeProblem {
   std::string key, reason;
 };
 
+// The step kernel a kind's columns run on when their contacts fit its pattern (the
+// stepper falls back to the general contact list otherwise, and says why).
+enum class StepKernel {
+  Chain,    // stepper/chain_kernel.hpp: grain after grain
+  Rows,     // stepper/lattice_kernel.hpp: triangular rows, fixed neighbours
+  Layers,   // stepper/layer_kernel.hpp: close-packed layers, fixed neighbours
+};
+
 struct ColumnKind {
   int dimension = 0;           // column.dimension that selects this kind
   const char* name = "";       // in messages: "1D chain", "2D triangular lattice"
@@ -41,6 +49,7 @@ struct ColumnKind {
   // ω_max ≈ factor·sqrt(k/m) for the stiffest contact k: 2 for a chain, more in a denser lattice
   // (used to estimate a run's cost before its time step is chosen).
   double max_frequency_factor = 2.0;
+  StepKernel kernel = StepKernel::Chain;
   bool drawn = true;           // the renderer draws it (render.movie, render.frames)
   const char* methods = "any integrator.method";       // for the refusal below
   bool (*steps_with)(Method method) = [](Method) { return true; };

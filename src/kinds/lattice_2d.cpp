@@ -64,6 +64,7 @@ extern const ColumnKind kLattice2DKind = [] {
   k.dimension = 2;
   k.name = "2D triangular lattice";
   k.layer = "row";
+  k.kernel = StepKernel::Rows;
   k.bonds_below = 2;
   k.check_shape = [](const ColumnDef& c) -> std::optional<ShapeProblem> {
     if (c.width >= 3) return std::nullopt;

@@ -4,7 +4,8 @@
 // neighbours at zero force (builder/lattice_3d.hpp builds the exact ground state).
 //
 // Voids and mass defects are prepared as in 2D: a layer-wise guess, then the damped
-// relaxation. The kind is stepped by the contact-list kernel with the fixed-step
+// relaxation. The kind is stepped by the layer kernel (stepper/layer_kernel.hpp; the
+// contact-list kernel where its pattern does not fit) with the fixed-step
 // integrators and drawn cut open (render/); the scene parser refuses the rest by name.
 #include <cmath>
 
@@ -58,6 +59,7 @@ extern const ColumnKind kLattice3DKind = [] {
   k.dimension = 3;
   k.name = "3D fcc/hcp lattice";
   k.layer = "layer";
+  k.kernel = StepKernel::Layers;
   k.bonds_below = 3;
   k.moves_sideways = true;
   k.holds_voids = true;

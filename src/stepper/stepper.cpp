@@ -7,6 +7,7 @@
 #include "stepper/chain_kernel.hpp"
 #include "stepper/contact_list_kernel.hpp"
 #include "stepper/dopri5.hpp"
+#include "kinds/column_kind.hpp"
 #include "stepper/gear_start.hpp"
 #include "stepper/thread_team.hpp"
 #include "stepper/yoshida4.hpp"
@@ -57,6 +58,21 @@ kernel::LatticeView lattice_view(const ColumnModel& m, const kernel::LatticeBond
   return L;
 }
 
+kernel::LayerView layer_view(const ColumnModel& m, const kernel::LayerBonds& bonds, ColumnState& s) {
+  kernel::LayerView V;
+  V.breadth = m.breadth;
+  V.layers = m.rows;
+  V.bonds = &bonds;
+  V.inv_mass = m.inv_mass.data();
+  V.residual_x = m.residual_fx.empty() ? nullptr : m.residual_fx.data();
+  V.residual_y = m.residual_fy.empty() ? nullptr : m.residual_fy.data();
+  V.residual_z = m.residual_fz.empty() ? nullptr : m.residual_fz.data();
+  V.ux = s.ux.data(), V.uy = s.uy.data(), V.uz = s.uz.data();
+  V.vx = s.vx.data(), V.vy = s.vy.data(), V.vz = s.vz.data();
+  V.ax = s.ax.data(), V.ay = s.ay.data(), V.az = s.az.data();
+  return V;
+}
+
 }  // namespace
 
 std::int64_t steps_until_time(const ColumnState& s, double dt, double t) {
@@ -79,9 +95,16 @@ Stepper::Stepper(const ColumnModel& m, StepConfig cfg) : m_(m), cfg_(cfg) {
   cfg_.threads = std::clamp(cfg_.threads, 1, 256);
   cfg_.min_grains_per_thread = std::max(1, cfg_.min_grains_per_thread);
   cfg_.chain_pass_steps = std::clamp(cfg_.chain_pass_steps, 1, 1024);
-  if (m_.dimension == 2) {
-    bonds_ = kernel::build_lattice_bonds(m_);
-    scratch_.assign(cfg_.threads, kernel::LatticeScratch(m_.width));
+  switch (column_kind(m_.dimension).kernel) {
+    case StepKernel::Chain: break;
+    case StepKernel::Rows:
+      bonds_ = kernel::build_lattice_bonds(m_);
+      scratch_.assign(cfg_.threads, kernel::LatticeScratch(m_.width));
+      break;
+    case StepKernel::Layers:
+      layer_bonds_ = kernel::build_layer_bonds(m_);
+      layer_scratch_.assign(cfg_.threads, kernel::LayerScratch(m_.breadth));
+      break;
   }
   if (cfg_.method == Method::DormandPrince)
     dopri_ = std::make_unique<Dopri5Integrator>(m_, cfg_.tolerance, cfg_.velocity_scale, cfg_.omega_ref, cfg_.active_region,
@@ -91,7 +114,9 @@ Stepper::~Stepper() = default;
 
 std::string Stepper::kernel_name() const {
   if (m_.dimension == 1) return "chain";
-  if (m_.dimension == 3) return "contact list (3D)";
+  if (use_layers()) return "close-packed layers";
+  if (m_.dimension == 3)
+    return "contact list (3D): " + (cfg_.force_contact_list ? std::string("requested") : layer_bonds_.why_not);
   if (use_lattice()) return "lattice rows";
   return "contact list: " + (cfg_.force_contact_list ? std::string("requested") : bonds_.why_not);
 }
@@ -112,6 +137,9 @@ void Stepper::accelerations_part(ColumnState& s, int lo, int t, int T, bool kick
   if (m_.dimension == 1) {
     auto [b, e] = kernel::team_part(std::max(lo, 1), m_.rows, t, T);
     kernel::chain_accelerations(chain_view(m_, s), m_.law, int(b), int(e), kick, h);
+  } else if (use_layers()) {
+    auto [b, e] = kernel::team_part(std::max(lo - 1, 1), m_.rows, t, T);
+    kernel::layer_accelerations(layer_view(m_, layer_bonds_, s), m_.law, layer_scratch_[t], int(b), int(e), kick, lo, h);
   } else {
     auto [b, e] = kernel::team_part(std::max(lo - 1, 1), m_.rows, t, T);
     if (b < e)
@@ -269,6 +297,10 @@ void Stepper::verlet_step(ColumnState& s, int lo) {
       for (std::size_t i = b; i < N; ++i) s.vy[i] += h * s.ay[i];
     return;
   }
+  if (use_layers()) {
+    layer_verlet_step(s, lo, T);
+    return;
+  }
   if (T == 1) {
     if (m_.dimension == 1)
       kernel::chain_verlet_fused(chain_view(m_, s), m_.law, h, dt, lo);
@@ -309,6 +341,32 @@ void Stepper::verlet_step(ColumnState& s, int lo) {
     auto [b, e] = kernel::team_part(lo, m_.rows, t, nt);
     kernel::chain_verlet_fused_part(c, m_.law, h, dt, int(b), int(e), t > 0 ? &ghosts_[2 * t] : nullptr,
                                     e < m_.rows ? &ghosts_[2 * t + 1] : nullptr);
+  });
+}
+
+// The 3D Verlet step: as the 2D one, by layers. Each thread takes a contiguous block
+// of layers through the whole fused step, reading the two layers bordering it (which
+// its neighbours drift meanwhile) from ghosts drifted here first.
+void Stepper::layer_verlet_step(ColumnState& s, int lo, int T) {
+  const double dt = cfg_.dt, h = 0.5 * cfg_.dt;
+  const kernel::LayerView V = layer_view(m_, layer_bonds_, s);
+  const int l0 = std::max(lo - 1, 1);
+  const std::size_t PL = std::size_t(m_.layer_size());
+  if (T == 1) {
+    kernel::layer_verlet_fused_part(V, m_.law, layer_scratch_[0], l0, m_.rows, lo, h, dt, {});
+    return;
+  }
+  ghosts_.resize(std::size_t(T) * 6 * PL);
+  for (int t = 0; t < T; ++t) {
+    auto [b, e] = kernel::team_part(l0, m_.rows, t, T);
+    if (t > 0) kernel::layer_ghost(V, int(b) - 1, lo, h, dt, &ghosts_[std::size_t(t) * 6 * PL]);
+    if (e < m_.rows) kernel::layer_ghost(V, int(e), lo, h, dt, &ghosts_[std::size_t(t) * 6 * PL + 3 * PL]);
+  }
+  kernel::run_team(T, [&](int t, int nt) {
+    auto [b, e] = kernel::team_part(l0, m_.rows, t, nt);
+    const double* g = &ghosts_[std::size_t(t) * 6 * PL];
+    kernel::layer_verlet_fused_part(V, m_.law, layer_scratch_[t], int(b), int(e), lo, h, dt,
+                                    {t > 0 ? g : nullptr, e < m_.rows ? g + 3 * PL : nullptr});
   });
 }
 

@@ -8,8 +8,9 @@
 //
 // The force kernels live beside this file: chain_kernel (1D), lattice_kernel
 // (2D, using the lattice's rows and fixed neighbours) and contact_list_kernel
-// (any 2D topology; the reference the lattice kernel is tested against). With
-// threads > 1 a step is split by rows over a team; every grain's force sum is
+// (any topology; the reference the lattice and layer kernels are tested against),
+// and layer_kernel (3D close-packed layers). With threads > 1 a step is split by
+// rows (layers) over a team; every grain's force sum is
 // formed in the same order either way, so results are bit-identical whatever
 // the number of threads.
 #pragma once
@@ -21,6 +22,8 @@
 #include "model/column.hpp"
 #include "scene/scene.hpp"
 #include "stepper/chain_blocked.hpp"
+#include "stepper/layer_bonds.hpp"
+#include "stepper/layer_kernel.hpp"
 #include "stepper/lattice_bonds.hpp"
 #include "stepper/lattice_kernel.hpp"
 
@@ -37,7 +40,7 @@ struct StepConfig {
   // Grains per thread below which a step stays on one thread (start-up and join
   // cost more than they save). Tests set it to 1 to exercise threads on small columns.
   int min_grains_per_thread = 4096;
-  // 2D: use the general contact-list kernel even where the lattice kernel applies.
+  // 2D, 3D: use the general contact-list kernel even where the lattice (layer) kernel applies.
   bool force_contact_list = false;
   // Adaptive methods (dopri5): local error target and its scales (see stepper/dopri5.hpp).
   double tolerance = 1e-3, velocity_scale = 1.0, omega_ref = 1.0;
@@ -73,7 +76,8 @@ class Stepper {
   int last_team_size() const { return last_team_; }
   // Steps the last pass of step_many() took at once (1: a plain step()).
   int last_pass_steps() const { return last_pass_; }
-  // Which 2D kernel runs ("lattice rows" or "contact list: <reason>"); "chain" in 1D.
+  // Which kernel runs: "chain" in 1D; "lattice rows" or "contact list: <reason>" in 2D;
+  // "close-packed layers" or "contact list (3D): <reason>" in 3D.
   std::string kernel_name() const;
 
  private:
@@ -83,9 +87,11 @@ class Stepper {
   void chain_verlet_pass(ColumnState& s, int lo, int steps);
   void gear3_step(ColumnState& s, int lo);
   int team_size(int lo) const;
-  bool use_lattice() const { return m_.dimension == 2 && bonds_.usable && !cfg_.force_contact_list; }
-  // 3D, and 2D columns off the lattice pattern: the general serial kernel.
-  bool uses_contact_list() const { return m_.dimension >= 2 && !use_lattice(); }
+  bool use_lattice() const { return bonds_.usable && !cfg_.force_contact_list; }
+  bool use_layers() const { return layer_bonds_.usable && !cfg_.force_contact_list; }
+  // 2D and 3D columns off their kernel's pattern: the general serial kernel.
+  bool uses_contact_list() const { return m_.dimension >= 2 && !use_lattice() && !use_layers(); }
+  void layer_verlet_step(ColumnState& s, int lo, int T);
   // Accelerations of rows [max(lo−1, 1) …) on one thread of a team (t of T).
   void accelerations_part(ColumnState& s, int lo, int t, int T, bool kick);
 
@@ -93,8 +99,10 @@ class Stepper {
   StepConfig cfg_;
   kernel::LatticeBonds bonds_;                  // 2D: the contacts by lattice slot
   std::vector<kernel::LatticeScratch> scratch_;  // one per thread
+  kernel::LayerBonds layer_bonds_;              // 3D: the contacts by layer slot
+  std::vector<kernel::LayerScratch> layer_scratch_;  // one per thread
   std::vector<double> a_pred_z_, a_pred_x_, a_pred_y_;  // Gear: predicted accelerations
-  std::vector<double> ghosts_;                  // team: per thread, the drifted grains (1D) or rows (2D) just below and above its part
+  std::vector<double> ghosts_;                  // team: per thread, the drifted grains (1D), rows (2D) or layers (3D) just below and above its part
   long last_integrated_ = 0;
   int last_team_ = 1;
   int last_pass_ = 1;
