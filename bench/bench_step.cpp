@@ -4,11 +4,13 @@
 //   ./build/bench/bench_step                                  # everything
 //   ./build/bench/bench_step --benchmark_filter='Lattice/8/10000' --benchmark_repetitions=5
 //
-// Arguments: 1D  /grains[/threads];  2D  /width/rows/threads. Single-thread
+// Arguments: 1D  /grains[/threads];  2D  /width/rows/threads;  3D  /width/breadth/layers/threads. Single-thread
 // rates are per CPU second of the benchmark thread (the machine is shared, and
 // wall time would measure the neighbours); team rates are per wall second. The column carries a weak
 // pulse (v = 0.01 on the top grain/row) like the default scene; the cost of a
 // step does not depend on where the pulse is when every grain is integrated.
+// cycles/grain is the same rate at an assumed core clock of 3.2 GHz (issue 21's machine:
+// the clock is not measured here), for comparing with the sqrt/division bound.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -20,6 +22,7 @@
 #endif
 
 #include "builder/ground_state.hpp"
+#include "kinds/column_kind.hpp"
 #include "model/column.hpp"
 #include "scene/scene.hpp"
 #include "stepper/stepper.hpp"
@@ -38,10 +41,10 @@ Column make_column(std::vector<std::string> overrides) {
   Column c;
   overrides.insert(overrides.begin(), {"run.until_depth=10", "analysis.fit_from=2", "analysis.fit_to=8"});
   c.scene = parse_scene(default_scene_text(), "<bench>", overrides);
-  c.model = c.scene.column.dimension == 1 ? build_chain_1d(c.scene) : build_lattice_2d(c.scene);
+  c.model = column_kind(c.scene.column.dimension).build_pristine(c.scene);
   c.state = make_rest_state(c.model);
-  const int W = c.model.width, top = c.model.rows - 1;
-  for (int j = 0; j < W; ++j) c.state.vz[std::size_t(top) * W + j] = -c.scene.impulse.velocity;
+  const int per_layer = c.model.layer_size(), top = c.model.rows - 1;
+  for (int j = 0; j < per_layer; ++j) c.state.vz[std::size_t(top) * per_layer + j] = -c.scene.impulse.velocity;
   return c;
 }
 
@@ -68,6 +71,9 @@ void run_steps(benchmark::State& st, Column& c, StepConfig cfg, int pass_steps =
   }
   const double grains = double(c.model.free_grain_count()) * std::max(1, pass_steps);
   st.counters["grain_steps/s"] = benchmark::Counter(grains * double(st.iterations()), benchmark::Counter::kIsRate);
+  constexpr double kClockHz = 3.2e9;
+  st.counters["cycles/grain"] =
+      benchmark::Counter(grains * double(st.iterations()) / kClockHz, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   st.counters["threads_used"] = stepper.last_team_size();
   st.counters["pass_steps"] = stepper.last_pass_steps();
   st.SetLabel(stepper.kernel_name());
@@ -144,6 +150,27 @@ void BM_LatticeContactList(benchmark::State& st) {
   run_steps(st, c, cfg);
 }
 BENCHMARK(BM_LatticeContactList)->Args({8, 2000});
+
+// 3D fcc column, n = 5/2: the layer kernel (W = 8) or, for other widths, the contact list: /width/breadth/layers/threads
+std::vector<std::string> column_3d_keys(const benchmark::State& st) {
+  return {"column.dimension=3", "column.width=" + std::to_string(st.range(0)), "column.breadth=" + std::to_string(st.range(1)),
+          "column.grains=" + std::to_string(st.range(2))};
+}
+void BM_Layers(benchmark::State& st) {
+  Column c = make_column(column_3d_keys(st));
+  run_steps(st, c, {Method::Verlet, 1e-3, false, 32, int(st.range(3))});
+}
+BENCHMARK(BM_Layers)->Args({8, 8, 1000, 1})->Args({16, 16, 1000, 1});
+BENCHMARK(BM_Layers)->Args({8, 8, 1000, 1})->Args({8, 8, 1000, 2})->UseRealTime()->MeasureProcessCPUTime();
+
+// 3D, the general contact-list kernel (the reference the layer kernel replaced): /width/breadth/layers/threads
+void BM_LayersContactList(benchmark::State& st) {
+  Column c = make_column(column_3d_keys(st));
+  StepConfig cfg{Method::Verlet, 1e-3, false, 32, 1};
+  cfg.force_contact_list = true;
+  run_steps(st, c, cfg);
+}
+BENCHMARK(BM_LayersContactList)->Args({8, 8, 1000, 1});
 
 // Gear predictor–corrector on the default 1D chain and a 2D column.
 void BM_Gear3(benchmark::State& st) {
