@@ -1,30 +1,33 @@
 #!/usr/bin/env bash
 # grainpulse against LAMMPS on the same columns (issue 7).
 #
-#   bench/compare-lammps.sh [--pairs P] [--out DIR] [--only 1d|2d]
+#   bench/compare-lammps.sh [--pairs P] [--out DIR] [--only 1d|2d|3d] [--until-3d D]
 #
 # Both columns: n = 5/2, a = 1e4, g = 0.01, m = 1, velocity Verlet, dt = 1e-3, the top grain (1D)
 # or top row (2D) kicked down at v = 0.01, no damping, bottom grain/row fixed.
 #   1D: 10 000 grains, run until the front passes depth 3000 (+50).
 #   2D: W = 8, H = 2000 rows, periodic in x, until the front passes depth 1000 (+50).
+#   3D: fcc, W = B = 8, H = 1000 layers, periodic in x and y, until the front passes depth D
+#       (--until-3d, default 300; +20): LAMMPS serial takes minutes a hundred layers here.
 # The LAMMPS data file is written by bench/lammps_column.py from grainpulse's own exact ground state
 # (run.h5), the LAMMPS run takes exactly as many steps as grainpulse took. Per pair, in this order:
 #   ours-active (the default, run.active_region=true)  LAMMPS  ours-full (run.active_region=false)
 # so every program runs once per pair, interleaved (A B C A B C …). Both run serially (run.threads=1,
 # one MPI rank). Rates are grain-steps/s over the stepping loop (LAMMPS: "Loop time"; grainpulse:
 # wall_step_s), counting free grains. Arrival times at depths 1000 and 3000 (1D), 300 and 1000 (2D)
-# must agree to 0.5 %; the script exits 1 if they do not. On a shared machine the wall-clock rates
+# must agree to 0.5 %, at depths D/3 and D (3D) to 1e-3; the script exits 1 if they do not. On a shared machine the wall-clock rates
 # follow the neighbours' load, so the report adds a CPU-time ratio: LAMMPS's loop time × its reported
 # CPU use against grainpulse's whole-process CPU time (set-up and output included, so it favours LAMMPS).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-PAIRS=3 OUT=out/compare-lammps ONLY=""
+PAIRS=3 OUT=out/compare-lammps ONLY="" UNTIL3D=300
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --pairs) PAIRS=$2; shift 2 ;;
     --out) OUT=$2; shift 2 ;;
     --only) ONLY=$2; shift 2 ;;
-    *) echo "usage: $0 [--pairs P] [--out DIR] [--only 1d|2d]" >&2; exit 2 ;;
+    --until-3d) UNTIL3D=$2; shift 2 ;;
+    *) echo "usage: $0 [--pairs P] [--out DIR] [--only 1d|2d|3d] [--until-3d D]" >&2; exit 2 ;;
   esac
 done
 GP=${GRAINPULSE:-$PWD/build/grainpulse}
@@ -131,8 +134,10 @@ run_case() {  # run_case NAME UNTIL "DEPTHS" KEYS...
   for z in $depths; do echo "$name $z ${tl[$i]} ${to[$i]}" >>"$ARR"; i=$((i + 1)); done
 }
 
-[[ $ONLY == 2d ]] || run_case 1d 3050 "1000 3000" column.dimension=1 column.grains=10000
-[[ $ONLY == 1d ]] || run_case 2d 1050 "300 1000" column.dimension=2 column.width=8 column.grains=2000
+[[ -z $ONLY || $ONLY == 1d ]] && run_case 1d 3050 "1000 3000" column.dimension=1 column.grains=10000
+[[ -z $ONLY || $ONLY == 2d ]] && run_case 2d 1050 "300 1000" column.dimension=2 column.width=8 column.grains=2000
+[[ -z $ONLY || $ONLY == 3d ]] && run_case 3d $((UNTIL3D + 20)) "$((UNTIL3D / 3)) $UNTIL3D" column.dimension=3 column.width=8 \
+  column.breadth=8 column.grains=1000 'column.stacking="fcc"'
 
 echo
 echo "load after: $(uptime)"

@@ -131,10 +131,11 @@ def report(results, arrivals):
         case, depth, t_lmp, t_ours = l.split()
         t_lmp, t_ours = float(t_lmp), float(t_ours)
         rel = abs(t_ours - t_lmp) / t_lmp if t_lmp == t_lmp and t_lmp > 0 else float("nan")
-        good = rel <= 5e-3
+        tol = 1e-3 if case == "3d" else 5e-3  # issue 14 asks 1e-3 of the 3D column
+        good = rel <= tol
         ok &= good
         print(f"  {case:4s} depth {depth:>5s}: LAMMPS t = {t_lmp:10.4f}   grainpulse t = {t_ours:10.4f}   "
-              f"rel. diff {rel:.2e}  {'ok (<= 0.5 %)' if good else 'DISAGREE (> 0.5 %)'}")
+              f"rel. diff {rel:.2e}  {f'ok (<= {tol:g})' if good else f'DISAGREE (> {tol:g})'}")
     return 0 if ok else 1
 
 

@@ -3,6 +3,8 @@
 
     lammps_column.py RUN.h5 OUTDIR --steps S [--sample-every K] [--trace] [--trace-rows]
 
+1D, 2D and 3D columns (3D: H5MD dimension 3, periodic in x and y, gravity along −z).
+
 The positions are grainpulse's exact ground state (/particles/column/ground_state/position),
 written with 17 significant digits, and every physical parameter (n, a, g, mass, dt, impulse)
 is read from the scene stored in run.h5 (/parameters attribute `scene`), so both programs run
@@ -71,34 +73,52 @@ def main():
     if isinstance(dt, str):
         sys.exit("lammps_column.py: integrator.dt must be a number (the same dt for both programs)")
     v = float(sc["impulse"]["velocity"])
-    W = int(col["width"]) if dim == 2 else 1
+    # A layer: 1 grain (1D), a row of W (2D), W × B grains (3D, H5MD dimension 3: x, y, z).
+    W = int(col["width"]) if dim >= 2 else 1
+    B = int(col["breadth"]) if dim == 3 else 1
+    per_layer = W * B
     N = pos.shape[0]
-    rows = N // W
-    x = pos[:, 0] if dim == 2 else np.zeros(N)
+    rows = N // per_layer
+    x = pos[:, 0] if dim >= 2 else np.zeros(N)
+    y = pos[:, 1] if dim == 3 else np.zeros(N)
     z = pos[:, -1]
 
     os.makedirs(args.outdir, exist_ok=True)
     # Box: periodic in x (width W r_c) for the lattice; the 1D chain sits at x = 0 in a wide box.
     # LAMMPS 2D needs a periodic z; y is fixed with a margin the weak pulse never reaches.
-    if dim == 2:
+    # 3D: periodic in x and y (the builder's box W r_c × B (√3/2) r_c), gravity along −z as in grainpulse.
+    if dim >= 2:
         xlo, xhi, xb = 0.0, float(W), "p"
         x = np.mod(x, W)
     else:
         xlo, xhi, xb = -2.0, 2.0, "f"
-    ylo, yhi = float(z.min()) - 2.0, float(z.max()) + 2.0
+    if dim == 3:
+        box_y = B * (0.5 * math.sqrt(3.0))
+        y = np.mod(y, box_y)
+        lo_hi = [(xlo, xhi), (0.0, box_y), (float(z.min()) - 2.0, float(z.max()) + 2.0)]
+        coords = np.stack([x, y, z], axis=1)
+        bounds = f"boundary p p f"
+    else:
+        lo_hi = [(xlo, xhi), (float(z.min()) - 2.0, float(z.max()) + 2.0), (-0.5, 0.5)]
+        coords = np.stack([x, z, np.zeros(N)], axis=1)
+        bounds = f"boundary {xb} f p"
+    down = 2 if dim == 3 else 1  # the vertical axis: LAMMPS z in 3D, y in its 2D runs
 
     data = os.path.join(args.outdir, "column.data")
     with open(data + ".tmp", "w") as out:
-        out.write(f"grainpulse ground state: dim {dim}, W {W}, rows {rows}, n {n}, a {a}, g {g}\n\n")
+        out.write(f"grainpulse ground state: dim {dim}, W {W}, B {B}, rows {rows}, n {n}, a {a}, g {g}\n\n")
         out.write(f"{N} atoms\n1 atom types\n\n")
-        out.write(f"{xlo:.17g} {xhi:.17g} xlo xhi\n{ylo:.17g} {yhi:.17g} ylo yhi\n-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n")
+        for (lo, hi), ax in zip(lo_hi, "xyz"):
+            out.write(f"{lo:.17g} {hi:.17g} {ax}lo {ax}hi\n")
+        out.write("\nAtoms # sphere\n\n")
         for i in range(N):
             # id type diameter density x y z; mass is set per atom afterwards (set ... mass)
-            out.write(f"{i + 1} 1 1.0 1.0 {x[i]:.17g} {z[i]:.17g} 0.0\n")
+            out.write(f"{i + 1} 1 1.0 1.0 {coords[i, 0]:.17g} {coords[i, 1]:.17g} {coords[i, 2]:.17g}\n")
         out.write("\nVelocities\n\n")
         for i in range(N):
-            vy = -v if i // W == rows - 1 else 0.0
-            out.write(f"{i + 1} 0.0 {vy:.17g} 0.0 0.0 0.0 0.0\n")
+            vel = [0.0, 0.0, 0.0]
+            vel[down] = -v if i // per_layer == rows - 1 else 0.0
+            out.write(f"{i + 1} {vel[0]:.17g} {vel[1]:.17g} {vel[2]:.17g} 0.0 0.0 0.0\n")
     os.replace(data + ".tmp", data)
 
     masses = np.unique(mass)
@@ -106,21 +126,25 @@ def main():
         sys.exit("lammps_column.py: mass defects are not compared")
     kn = 2.0 * a * n  # (Kn/2) δ^1.5 = a n δ^1.5 for unit diameters
     K = args.sample_every
+    kind = {1: "1D chain", 2: f"2D triangular column W = {W}", 3: f"3D {col.get('stacking', 'fcc')} column {W} x {B}"}[dim]
+    gravity = "0 0 -1" if dim == 3 else "0 -1 0"
     lines = [
-        f"# grainpulse column for LAMMPS: {'1D chain' if dim == 1 else f'2D triangular column W = {W}'}, {rows} rows",
-        "units lj", "dimension 2", f"boundary {xb} f p", "atom_style sphere", "atom_modify map array",
+        f"# grainpulse column for LAMMPS: {kind}, {rows} layers",
+        "units lj", f"dimension {3 if dim == 3 else 2}", bounds, "atom_style sphere", "atom_modify map array",
         "comm_modify vel yes", f"read_data {os.path.basename(data)}", f"set type 1 mass {masses[0]:.17g}",
-        f"group bottom id <= {W}", "group free subtract all bottom",
+        f"group bottom id <= {per_layer}", "group free subtract all bottom",
         f"pair_style gran/hertz/history {kn:.17g} 0.0 0.0 0.0 0.0 0", "pair_coeff * *",
         f"neighbor {args.neighbor_skin} bin", "neigh_modify delay 0 every 1 check yes",
         # bottom grain(s) fixed: not integrated, no gravity; velocity Verlet on the rest
-        "fix integrate free nve", f"fix weight free gravity {g:.17g} vector 0 -1 0",
+        "fix integrate free nve", f"fix weight free gravity {g:.17g} vector {gravity}",
         f"timestep {dt:.17g}",
     ]
     if args.trace:
-        lines += ["variable gid atom id", "variable speed2 atom vx*vx+vy*vy",
+        lines += ["variable gid atom id", "variable speed2 atom vx*vx+vy*vy" + ("+vz*vz" if dim == 3 else ""),
                   "compute front free reduce max v_gid v_speed2 replace 1 2",
                   f"fix front all ave/time {K} 1 {K} c_front[1] c_front[2] file front.txt"]
+    if args.trace_rows and dim == 3:
+        sys.exit("lammps_column.py: --trace-rows is written for 1D and 2D columns")
     if args.trace_rows:
         # Rows numbered 1..rows from the bottom (LAMMPS chunk ids start at 1); ids are grainpulse's
         # indices + 1, so row = floor((id - 1)/W) + 1, assigned once ("ids once"). Compiled computes
@@ -141,7 +165,8 @@ def main():
     with open(os.path.join(args.outdir, "in.column"), "w") as out:
         out.write("\n".join(lines) + "\n")
     with open(os.path.join(args.outdir, "meta.txt"), "w") as out:
-        out.write(f"dim {dim}\nW {W}\nrows {rows}\nfree {N - W}\ndt {dt!r}\nmass {float(masses[0])!r}\n")
+        # W: grains per layer, as the arrival helpers count ids into layers.
+        out.write(f"dim {dim}\nW {per_layer}\nrows {rows}\nfree {N - per_layer}\ndt {dt!r}\nmass {float(masses[0])!r}\n")
 
 
 if __name__ == "__main__":
