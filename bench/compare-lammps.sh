@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # grainpulse against LAMMPS on the same columns (issue 7).
 #
-#   bench/compare-lammps.sh [--pairs P] [--out DIR] [--only 1d|2d|3d] [--until-3d D]
+#   bench/compare-lammps.sh [--pairs P] [--out DIR] [--only 1d|2d|3d] [--until-3d D] [--sample-every K]
 #
 # Both columns: n = 5/2, a = 1e4, g = 0.01, m = 1, velocity Verlet, dt = 1e-3, the top grain (1D)
 # or top row (2D) kicked down at v = 0.01, no damping, bottom grain/row fixed.
@@ -9,6 +9,8 @@
 #   2D: W = 8, H = 2000 rows, periodic in x, until the front passes depth 1000 (+50).
 #   3D: fcc, W = B = 8, H = 1000 layers, periodic in x and y, until the front passes depth D
 #       (--until-3d, default 300; +20): LAMMPS serial takes minutes a hundred layers here.
+# LAMMPS writes its fastest grain every K steps (--sample-every, default 10); an arrival time is
+# read to about K·dt, so the 3D check at 1e-3 needs K·dt ≤ 1e-3 of the shallower arrival time.
 # The LAMMPS data file is written by bench/lammps_column.py from grainpulse's own exact ground state
 # (run.h5), the LAMMPS run takes exactly as many steps as grainpulse took. Per pair, in this order:
 #   ours-active (the default, run.active_region=true)  LAMMPS  ours-full (run.active_region=false)
@@ -20,14 +22,15 @@
 # CPU use against grainpulse's whole-process CPU time (set-up and output included, so it favours LAMMPS).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-PAIRS=3 OUT=out/compare-lammps ONLY="" UNTIL3D=300
+PAIRS=3 OUT=out/compare-lammps ONLY="" UNTIL3D=300 SAMPLE=10
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --pairs) PAIRS=$2; shift 2 ;;
     --out) OUT=$2; shift 2 ;;
     --only) ONLY=$2; shift 2 ;;
     --until-3d) UNTIL3D=$2; shift 2 ;;
-    *) echo "usage: $0 [--pairs P] [--out DIR] [--only 1d|2d|3d] [--until-3d D]" >&2; exit 2 ;;
+    --sample-every) SAMPLE=$2; shift 2 ;;
+    *) echo "usage: $0 [--pairs P] [--out DIR] [--only 1d|2d|3d] [--until-3d D] [--sample-every K]" >&2; exit 2 ;;
   esac
 done
 GP=${GRAINPULSE:-$PWD/build/grainpulse}
@@ -114,7 +117,7 @@ run_case() {  # run_case NAME UNTIL "DEPTHS" KEYS...
     if [[ -z $steps ]]; then
       steps=$s
       # LAMMPS input from this run's ground state and scene; the same number of steps
-      $PY "$HERE/lammps_column.py" "$d/ours-active-1/run.h5" "$d/lammps" --steps "$steps" --trace
+      $PY "$HERE/lammps_column.py" "$d/ours-active-1/run.h5" "$d/lammps" --steps "$steps" --trace --sample-every "$SAMPLE"
     fi
     [[ $s == "$steps" ]] || { echo "compare-lammps: step count changed between runs ($s vs $steps)" >&2; exit 3; }
     (cd "$d/lammps" && "$LMP" -in in.column -log "log.$p" -echo none -screen none)
