@@ -75,12 +75,15 @@ struct FigureConfig {
   // change c(z) (4 × 4 and 8 × 8 give the same c(z) to every printed digit at 400 layers, measured),
   // and a 4 × 4 layer costs a quarter of an 8 × 8 one. Voids need the wider column to average over:
   // W = B = width_3d_voids, at each void fraction with placements defects.seed = 1 … seeds_3d.
-  int layers_3d = 2000;
-  double fit_from_3d = 100, fit_to_3d = 1500;
-  int width_3d_voids = 8, layers_3d_voids = 600;
-  double fit_from_3d_voids = 30, fit_to_3d_voids = 440;  // c(z) over z(1 ± 0.2) needs the front at 1.2 z ≤ 0.9 H
-  std::vector<double> void_fractions_3d{0.025, 0.05, 0.10, 0.125};
-  int seeds_3d = 3;
+  // The void columns are the set's dearest runs per grain: their damped relaxation runs ~40 time units
+  // (8 × 8 × 150: 9.5 s at ε = 5 %, 16 s at 12.5 % on the layer kernel, measured), so the full set
+  // keeps them at 300 layers.
+  int layers_3d = 1500;
+  double fit_from_3d = 100, fit_to_3d = 1100;
+  int width_3d_voids = 8, layers_3d_voids = 300;
+  double fit_from_3d_voids = 30, fit_to_3d_voids = 220;  // c(z) over z(1 ± 0.2) needs the front at 1.2 z ≤ 0.9 H
+  std::vector<double> void_fractions_3d{0.05, 0.10, 0.125};
+  int seeds_3d = 2;
   // 2D runs use integrator.tolerance = 1e-2 (dt ≈ 3× the default; c changes by ≤ 0.1 %, measured).
   double tolerance_2d = 1e-2;
   int jobs = 2;

@@ -48,8 +48,8 @@ MeanSe mean_se(const std::vector<double>& x) {
 
 FigureResult figure_3d(const FigureConfig& cfg, const RunSet& runs, const std::filesystem::path& dir) {
   FigureResult out;
-  out.key = "fig_3d";
-  out.file = "fig_3d_c_vs_z_prefactors_voids.png";
+  out.key = "columns_3d";
+  out.file = "columns_3d_c_vs_z_prefactors_voids.png";
   json numbers = json::object();
 
   // (a) c(z) in 3D, n = 5/2 and 6, with A z^p at the predicted p and c0(z).

@@ -50,7 +50,7 @@ int make_figures(const FiguresOptions& opt, const sweep::Ranks& ranks) {
       {"noise_2d", [&] { return figure_noise_2d(cfg, runs, opt.out); }},
       {"fig9_noise", [&] { return figure_voids_noise(cfg, runs, opt.out); }},
       {"mass_ratios", [&] { return figure_mass_ratios(cfg, runs, opt.out); }},
-      {"fig_3d", [&] { return figure_3d(cfg, runs, opt.out); }},
+      {"columns_3d", [&] { return figure_3d(cfg, runs, opt.out); }},
   };
   for (const auto& [key, make] : makers) {
     try {
@@ -78,8 +78,8 @@ int make_figures(const FiguresOptions& opt, const sweep::Ranks& ranks) {
             {"measured", r["measured"]}, {"err", r["err"]}, {"predicted", r["predicted"]}, {"a", r["a"]}};
   j["void_prefactor"] = pick("fig9", "void_prefactor");
   // The 3D figure: {measured, err, predicted, …} as for Figs. 3–6, and the 3D void prefactor.
-  if (figs.contains("fig_3d")) {
-    const json& f3 = figs["fig_3d"];
+  if (figs.contains("columns_3d")) {
+    const json& f3 = figs["columns_3d"];
     j["slope_3d_n2.5"] = f3["slopes"].value("n2.5", json(nullptr));
     j["slope_3d_n6"] = f3["slopes"].value("n6", json(nullptr));
     j["void_prefactor_3d"] = f3["void_prefactor"];

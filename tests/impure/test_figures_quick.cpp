@@ -781,7 +781,7 @@ TEST_CASE("figures --quick: every plot (Figs. 2–9, 11) has its data colours in
 // Green 3844, Orange 2960; (b) 2109, 1522. Noise: (a) lines 440 / 400 px; (b) 682 / 582 (spans 0.16 /
 // 0.20); (c) 533 / 541 (0.17 / 0.20). Fig. 9 noise: (a) 122 (0.15) / 4427 (0.46); (b) Blue 947
 // (0.19), Vermilion 265. Mass ratios: 717, 374; 551, 386 (a few markers each).
-TEST_CASE("figures --quick: the figures beyond the paper's (1D and 2D in one unit, slopes against n, sideways noise, mass ratios) have their data colours in every panel") {
+TEST_CASE("figures --quick: the figures beyond the paper's (1D and 2D in one unit, slopes against n, sideways noise, mass ratios, 3D columns) have their data colours in every panel") {
   const json& j = figures_json();
   const std::vector<std::pair<const char*, std::vector<PanelExpect>>> figs = {
       {"speed_1d_vs_2d",
@@ -801,6 +801,12 @@ TEST_CASE("figures --quick: the figures beyond the paper's (1D and 2D in one uni
       {"mass_ratios",
        {{{"μ = 0.5 (Vermilion)", C::Vermilion, 240, 0.05, 0}, {"μ = 2 (Green)", C::Green, 120, 0.05, 0}},
         {{"μ = 0.1 (Blue)", C::Blue, 180, 0.05, 0}, {"μ = 2 (Green)", C::Green, 130, 0.05, 0}}}},
+      {"columns_3d",  // (a) c(z) in 3D, (c) A/A0 against ε, (b) c/z^(1/6) by dimension. Measured (quick): (a) Blue
+                      // 1205 px (span 0.27), Vermilion 4364; (c) Blue 330 (two markers, span 0.03); (b) Green 3826,
+                      // Orange 3433, Blue 1539 (spans ≥ 0.3, 0.3, 0.2)
+       {{{"n = 5/2 (Blue)", C::Blue, 400, 0.18, 0}, {"n = 6 (Vermilion)", C::Vermilion, 1400, 0.2, 0}},
+        {{"A/A0 means (Blue)", C::Blue, 110, 0.01, 0}},
+        {{"1D (Green)", C::Green, 1200, 0.2, 0}, {"2D (Orange)", C::Orange, 1100, 0.2, 0}, {"3D (Blue)", C::Blue, 500, 0.13, 0}}}},
   };
   for (const auto& [key, expect] : figs) {
     INFO(key);
