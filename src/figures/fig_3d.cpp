@@ -10,6 +10,7 @@
 #include "builder/defects.hpp"
 #include "figures/catalogue.hpp"
 #include "figures/figures.hpp"
+#include "figures/void_study.hpp"
 
 namespace gp::figures {
 
@@ -24,24 +25,6 @@ FixedExponentPrefactor held_prefactor(const Simulation& s, double from, double t
   std::vector<double> z, c;
   profile_in_range(s, from, std::min(to, s.fit().to), z, c);
   return prefactor_at_fixed_exponent(z, c, p);
-}
-
-struct MeanSe {
-  double mean = NAN, se = NAN;
-  int n = 0;
-};
-MeanSe mean_se(const std::vector<double>& x) {
-  MeanSe m;
-  m.n = int(x.size());
-  if (x.empty()) return m;
-  double s = 0;
-  for (double v : x) s += v;
-  m.mean = s / m.n;
-  if (m.n < 2) return m;
-  double ss = 0;
-  for (double v : x) ss += (v - m.mean) * (v - m.mean);
-  m.se = std::sqrt(ss / (m.n - 1) / m.n);
-  return m;
 }
 
 }  // namespace

@@ -9,9 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-extern "C" {
-#include <libavformat/avformat.h>
-}
+#include "../mp4_frames.hpp"
 
 #include "child_process.hpp"
 #include "h5_compare.hpp"
@@ -22,21 +20,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Video packets in an MP4 (-1 when it does not open: not playable).
-long video_frames(const fs::path& mp4) {
-  AVFormatContext* fmt = nullptr;
-  if (avformat_open_input(&fmt, mp4.c_str(), nullptr, nullptr) < 0) return -1;
-  avformat_find_stream_info(fmt, nullptr);
-  long frames = 0;
-  AVPacket* pkt = av_packet_alloc();
-  while (av_read_frame(fmt, pkt) >= 0) {
-    if (fmt->streams[pkt->stream_index]->codecpar->codec_type == AVMEDIA_TYPE_VIDEO) ++frames;
-    av_packet_unref(pkt);
-  }
-  av_packet_free(&pkt);
-  avformat_close_input(&fmt);
-  return frames;
-}
 
 nlohmann::json summary_of(const fs::path& dir) {
   std::ifstream in(dir / "summary.json");
@@ -56,7 +39,7 @@ TEST_CASE("An interrupted run's movie is finished and playable, and resuming wri
   for (const char* s : {"render.movie=m.mp4", "render.size=[320,180]"}) sets.push_back(s);
   const fs::path ref = fresh_dir("movie_ref"), out = fresh_dir("movie_int");
   REQUIRE(run_child({with_sets({"run", "--quiet", "--out", ref.string()}, sets)}).code == 0);
-  const long all_frames = video_frames(ref / "m.mp4");
+  const long all_frames = gp::test::mp4_video_frames(ref / "m.mp4");
   REQUIRE(all_frames > 10);
 
   {
@@ -65,7 +48,7 @@ TEST_CASE("An interrupted run's movie is finished and playable, and resuming wri
     c.signal(SIGINT);
     REQUIRE(c.wait() == 130);
   }
-  const long first = video_frames(out / "m.mp4");
+  const long first = gp::test::mp4_video_frames(out / "m.mp4");
   INFO("frames before the interruption: " << first << " of " << all_frames);
   CHECK(first > 0);
   CHECK(first < all_frames);
@@ -77,8 +60,8 @@ TEST_CASE("An interrupted run's movie is finished and playable, and resuming wri
   const long step = summary_of(out)["resumed_from_step"].get<long>();
   const fs::path second = out / ("m.resumed-" + std::to_string(step) + ".mp4");
   REQUIRE(fs::exists(second));
-  CHECK(video_frames(out / "m.mp4") == first);  // the first movie is kept as it was
+  CHECK(gp::test::mp4_video_frames(out / "m.mp4") == first);  // the first movie is kept as it was
   // Together the two movies hold every frame of the uninterrupted run once.
-  CHECK(first + video_frames(second) == all_frames);
+  CHECK(first + gp::test::mp4_video_frames(second) == all_frames);
   CHECK(compare_datasets(ref / "run.h5", out / "run.h5") == "");
 }

@@ -9,9 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-extern "C" {
-#include <libavformat/avformat.h>
-}
+#include "../mp4_frames.hpp"
 
 #include "child_process.hpp"
 #include "h5_compare.hpp"
@@ -32,20 +30,6 @@ std::vector<std::string> run_args(const fs::path& out) {
                     "render.size=[320,180]"});
 }
 
-long video_frames(const fs::path& mp4) {  // -1: does not open (not playable)
-  AVFormatContext* fmt = nullptr;
-  if (avformat_open_input(&fmt, mp4.c_str(), nullptr, nullptr) < 0) return -1;
-  avformat_find_stream_info(fmt, nullptr);
-  long frames = 0;
-  AVPacket* pkt = av_packet_alloc();
-  while (av_read_frame(fmt, pkt) >= 0) {
-    if (fmt->streams[pkt->stream_index]->codecpar->codec_type == AVMEDIA_TYPE_VIDEO) ++frames;
-    av_packet_unref(pkt);
-  }
-  av_packet_free(&pkt);
-  avformat_close_input(&fmt);
-  return frames;
-}
 
 long png_files(const fs::path& dir) {
   long n = 0;
@@ -79,9 +63,9 @@ TEST_CASE("A PNG frame that cannot be written stops the frames alone: the movie,
   CHECK_THAT(output_of(s, "png")["error"].get<std::string>(), Contains("Is a directory"));
   CHECK(png_files(out / "fr") == 5);  // frames 0–4, written before the failure, are kept
   // The movie has every frame of the run without failures.
-  const long all = video_frames(ref / "m.mp4");
+  const long all = gp::test::mp4_video_frames(ref / "m.mp4");
   REQUIRE(all > 100);
-  CHECK(video_frames(out / "m.mp4") == all);
+  CHECK(gp::test::mp4_video_frames(out / "m.mp4") == all);
   CHECK_FALSE(output_of(s, "mp4").contains("error"));
   // run.h5 is complete and ends where the reference ends.
   CHECK_NOTHROW(gp::validate_run_file(out / "run.h5"));

@@ -14,9 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <stb/stb_image.h>
 
-extern "C" {
-#include <libavformat/avformat.h>
-}
+#include "../mp4_frames.hpp"
 
 namespace fs = std::filesystem;
 
@@ -24,20 +22,6 @@ namespace {
 int run(const std::string& args) {
   int status = std::system((std::string(GP_BINARY) + " " + args).c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-long count_video_frames(const fs::path& mp4) {
-  AVFormatContext* fmt = nullptr;
-  if (avformat_open_input(&fmt, mp4.c_str(), nullptr, nullptr) < 0) return -1;
-  avformat_find_stream_info(fmt, nullptr);
-  long frames = 0;
-  AVPacket* pkt = av_packet_alloc();
-  while (av_read_frame(fmt, pkt) >= 0) {
-    if (fmt->streams[pkt->stream_index]->codecpar->codec_type == AVMEDIA_TYPE_VIDEO) ++frames;
-    av_packet_unref(pkt);
-  }
-  av_packet_free(&pkt);
-  avformat_close_input(&fmt);
-  return frames;
 }
 std::size_t png_count(const fs::path& dir) {
   std::size_t n = 0;
@@ -71,7 +55,7 @@ TEST_CASE("run --movie writes a playable MP4 with one frame per render.every, an
   // Frames at t = 0, 0.25, 0.5, … up to the end of the run.
   const double t_end = j["time"];
   CHECK(frames == long(t_end / 0.25) + 1);
-  CHECK(count_video_frames(out / "m.mp4") == frames);
+  CHECK(gp::test::mp4_video_frames(out / "m.mp4") == frames);
 
   SECTION("render re-draws the stored snapshots with another colouring") {
     fs::path fr = out / "again";
@@ -121,7 +105,7 @@ TEST_CASE("run of a small 3D column with render.movie and render.frames writes a
   const double t_end = j["time"];
   const long frames = long(t_end / 0.25) + 1;  // t = 0, 0.25, … up to the end of the run
   for (const auto& o : j["outputs"]) CHECK(long(o["frames"]) == frames);
-  CHECK(count_video_frames(out / "m.mp4") == frames);
+  CHECK(gp::test::mp4_video_frames(out / "m.mp4") == frames);
   REQUIRE(long(png_count(out / "frames")) == frames);
   // A middle frame: 320×180, and its close-up is not blank (320×180 with a 4-wide column: the close-up spans
   // x ≈ 188…243, y ≈ 40…165).
