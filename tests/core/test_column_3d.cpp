@@ -80,6 +80,32 @@ TEST_CASE("3D weak pulse, n = 5/2, fcc and hcp: c/c0 within 0.5 percent at depth
   }
 }
 
+// n = 6 needs depth: a v = 0.01 kick is not yet weak near the surface (c/c0 − 1 = +1.3 % at z = 100),
+// and c/c0 approaches 1 from above. In 4 × 4 × 1500 (a = 1e10, fit z = 100–1100, one run, bit-
+// reproducible) it measured slope 0.3954 and c/c0 = 1.0048 / 1.0016 at z = 300 / 1000: the
+// deliverable's bands (±0.01, 0.5 % from z = 300) hold, at z = 300 by a margin of 0.02 %.
+TEST_CASE("3D weak pulse, n = 6, in a deep column: the slope within 0.01 of 2/5, c/c0 within 0.5 percent at depths 300 and 1000, approaching 1 from above") {
+  auto o = column_3d("fcc", 1500);
+  for (const char* k : {"physics.n=6", "physics.a=1e10", "analysis.fit_from=100", "analysis.fit_to=1100"}) o.push_back(k);
+  Simulation sim(test::scene_with(o));
+  while (!sim.finished()) sim.advance(100000);
+  REQUIRE(sim.status() == RunStatus::Completed);
+  double previous = INFINITY;
+  for (double z : {300.0, 1000.0}) {
+    const SpeedPoint p = sim.speed_at(z);
+    const double ratio = p.c / c0_3d(6, 1e10, 0.01, 1.0, z);
+    INFO("z = " << z << ": c/c0 = " << ratio);
+    CHECK(std::fabs(ratio - 1) < 5e-3);
+    CHECK(ratio > 1);
+    CHECK(ratio < previous);
+    previous = ratio;
+  }
+  const PowerLawFit f = sim.fit();
+  INFO("slope " << f.slope << " ± " << f.slope_err);
+  CHECK(std::fabs(f.slope - 0.4) < 0.01);
+  CHECK(sim.stats().sideways_ke_max == 0.0);
+}
+
 TEST_CASE("A 3D run resumed from its checkpoint ends bit-identical to the uninterrupted run") {
   auto o = column_3d("fcc", 120);
   o.push_back("analysis.fit_from=10");
