@@ -61,7 +61,11 @@ TEST_CASE("A PNG frame that cannot be written stops the frames alone: the movie,
   REQUIRE(s["output_errors"].size() == 1);
   CHECK_THAT(s["output_errors"][0]["error"].get<std::string>(), Contains("frame_000005.png"));
   CHECK_THAT(output_of(s, "png")["error"].get<std::string>(), Contains("Is a directory"));
-  CHECK(png_files(out / "fr") == 5);  // frames 0–4, written before the failure, are kept
+  // Frames 0–4, written before the failure, are kept; frame 5 is not there. (Frames the encoder
+  // pool had in hand beside frame 5 may also be written: it encodes several at once.)
+  for (int k = 0; k < 5; ++k) CHECK(fs::exists(out / "fr" / ("frame_00000" + std::to_string(k) + ".png")));
+  CHECK_FALSE(fs::exists(out / "fr" / "frame_000005.png"));
+  CHECK(png_files(out / "fr") < png_files(ref / "fr"));
   // The movie has every frame of the run without failures.
   const long all = gp::test::mp4_video_frames(ref / "m.mp4");
   REQUIRE(all > 100);
