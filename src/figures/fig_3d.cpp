@@ -43,7 +43,7 @@ FigureResult figure_3d(const FigureConfig& cfg, const RunSet& runs, const std::f
   a.xlabel = "depth z (layers below the surface)";
   a.ylabel = "pulse speed c (layers per τ)";
   a.title = fmt::format("(a) c(z), 3D fcc, W = B = 4, {} layers", cfg.layers_3d);
-  a.room_top = 1.2, a.room_bottom = 0.9;  // the legend above the data, the notes below it
+  a.room_top = 2.2, a.room_bottom = 0.9;  // the legend above the data (1500 layers reach c ≈ 60), the notes below it
   json slopes = json::object();
   int k = 0;
   for (double n : {2.5, 6.0}) {
@@ -188,7 +188,7 @@ FigureResult figure_3d(const FigureConfig& cfg, const RunSet& runs, const std::f
       l.x = {0.0, 1.1 * emax}, l.y = {1.0, 1.0 - kk * 1.1 * emax};
       c.series.push_back(l);
     };
-    if (std::isfinite(k_fit)) line(k_fit, 1, plot::Black, fmt::format("1 − k ε, k = {:.2f} ± {:.2f} (3D, fitted)", k_fit, k_err));
+    if (std::isfinite(k_fit)) line(k_fit, 1, plot::Black, fmt::format("1 − k ε, k = {:.3f} ± {:.3f} (3D, fitted)", k_fit, k_err));
     line(1.0, 2, plot::Grey, "1 − ε (the paper's 2D claim)");
     line(1.2, 3, plot::Purple, "1 − 1.2 ε (2D, physics.md)");
     c.series.push_back(pts), c.series.push_back(mean_pts);
