@@ -178,16 +178,6 @@ StoredCheckpoint read_group(hid_t root) {
   return out;
 }
 
-void write_string(hid_t obj, const char* name, const std::string& value) {
-  Id type(H5Tcopy(H5T_C_S1));
-  H5Tset_size(type, value.empty() ? 1 : value.size());
-  H5Tset_strpad(type, H5T_STR_NULLTERM);
-  H5Tset_cset(type, H5T_CSET_UTF8);
-  Id space(H5Screate(H5S_SCALAR));
-  Id a(h5::checked(H5Acreate2(obj, name, type, space, H5P_DEFAULT, H5P_DEFAULT), fmt::format("attribute {}", name)));
-  h5::check(H5Awrite(a, type, value.empty() ? "" : value.c_str()), fmt::format("write attribute {}", name));
-}
-
 // Forces a closed file's bytes (or a folder's entries) to the disk.
 void sync_path(const std::filesystem::path& p, int flags) {
   const int fd = ::open(p.c_str(), flags);
@@ -270,12 +260,12 @@ void write_checkpoint_file(const std::filesystem::path& path, const Scene& scene
     try {
       Id h5md(h5::checked(H5Gcreate2(f, "h5md", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "create /h5md"));
       Id creator(h5::checked(H5Gcreate2(h5md, "creator", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "create /h5md/creator"));
-      write_string(creator, "name", "grainpulse");
-      write_string(creator, "version", "0.1.0");
+      h5::write_string_attr(creator, "name", "grainpulse");
+      h5::write_string_attr(creator, "version", "0.1.0");
       Id params(h5::checked(H5Gcreate2(f, "parameters", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "create /parameters"));
-      write_string(params, "scene", scene_to_toml(scene));
-      write_string(params, "scene_name", scene.source_name);
-      write_string(params, "scene_source", scene.source_text);
+      h5::write_string_attr(params, "scene", scene_to_toml(scene));
+      h5::write_string_attr(params, "scene_name", scene.source_name);
+      h5::write_string_attr(params, "scene_source", scene.source_text);
       write_checkpoint_group(f, c, snapshot_frames);
     } catch (...) {
       H5Fclose(f);

@@ -101,6 +101,21 @@ template int read_attr<int>(hid_t, const std::string&);
 template std::int64_t read_attr<std::int64_t>(hid_t, const std::string&);
 template std::uint64_t read_attr<std::uint64_t>(hid_t, const std::string&);
 
+Id utf8_string_type(const std::string& value) {
+  Id type(H5Tcopy(H5T_C_S1));
+  H5Tset_size(type, value.empty() ? 1 : value.size());
+  H5Tset_strpad(type, H5T_STR_NULLTERM);
+  H5Tset_cset(type, H5T_CSET_UTF8);
+  return type;
+}
+
+void write_string_attr(hid_t obj, const std::string& name, const std::string& value) {
+  const Id type = utf8_string_type(value);
+  Id space(H5Screate(H5S_SCALAR));
+  Id a(checked(H5Acreate2(obj, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT), "attribute " + name));
+  check(H5Awrite(a, type, value.empty() ? "" : value.c_str()), "write attribute " + name);
+}
+
 std::string read_string_attr(hid_t obj, const std::string& name) {
   if (H5Aexists(obj, name.c_str()) <= 0) throw std::runtime_error(fmt::format("attribute '{}' is missing", name));
   Id a(checked(H5Aopen(obj, name.c_str(), H5P_DEFAULT), "open attribute " + name));

@@ -71,6 +71,10 @@ void write_attr(hid_t obj, const std::string& name, const T& value);
 template <class T>
 T read_attr(hid_t obj, const std::string& name);  // throws naming the attribute if absent or of another shape
 std::string read_string_attr(hid_t obj, const std::string& name);
+// A scalar string attribute as read_string_attr reads it: fixed length, NUL-terminated, UTF-8.
+void write_string_attr(hid_t obj, const std::string& name, const std::string& value);
+// That string type, sized for value (also for a scalar string dataset).
+Id utf8_string_type(const std::string& value);
 std::vector<int> read_int_array_attr(hid_t obj, const std::string& name);
 
 // Whole 1-D datasets.

@@ -48,23 +48,12 @@ Handle group(hid_t parent, const std::string& name) {
   return Handle(checked(H5Gcreate2(parent, name.c_str(), lcpl, H5P_DEFAULT, H5P_DEFAULT), "create group " + name), H5Gclose);
 }
 
-void attr_string(hid_t obj, const std::string& name, const std::string& value) {
-  Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
-  H5Tset_size(type, value.empty() ? 1 : value.size());
-  H5Tset_strpad(type, H5T_STR_NULLTERM);
-  H5Tset_cset(type, H5T_CSET_UTF8);
-  Handle space(H5Screate(H5S_SCALAR), H5Sclose);
-  Handle a(checked(H5Acreate2(obj, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT), "attribute " + name), H5Aclose);
-  check(H5Awrite(a, type, value.empty() ? "" : value.c_str()), "write attribute " + name);
-}
+void attr_string(hid_t obj, const std::string& name, const std::string& value) { h5::write_string_attr(obj, name, value); }
 
 // A string as a scalar dataset: attributes live in the object header, which caps what they hold;
 // a record that grows with the column (the summary with its kinetic-energy profiles) goes here.
 void dataset_string(hid_t parent, const std::string& name, const std::string& value) {
-  Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
-  H5Tset_size(type, value.empty() ? 1 : value.size());
-  H5Tset_strpad(type, H5T_STR_NULLTERM);
-  H5Tset_cset(type, H5T_CSET_UTF8);
+  const h5::Id type = h5::utf8_string_type(value);
   Handle space(H5Screate(H5S_SCALAR), H5Sclose);
   Handle d(checked(H5Dcreate2(parent, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "dataset " + name), H5Dclose);
   check(H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, value.empty() ? "" : value.c_str()), "write dataset " + name);

@@ -64,15 +64,6 @@ std::vector<double> numbers_of(const std::vector<SweepRow>& rows, double (*get)(
 
 // ---- HDF5 -------------------------------------------------------------------
 
-void write_string_attr(hid_t obj, const std::string& name, const std::string& value) {
-  h5::Id type(H5Tcopy(H5T_C_S1));
-  h5::check(H5Tset_size(type, std::max<std::size_t>(1, value.size())), "string type");
-  h5::check(H5Tset_cset(type, H5T_CSET_UTF8), "string type");
-  h5::Id space(H5Screate(H5S_SCALAR));
-  h5::Id a(h5::checked(H5Acreate2(obj, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT), "create attribute " + name));
-  h5::check(H5Awrite(a, type, value.c_str()), "write attribute " + name);
-}
-
 void write_doubles(hid_t group, const std::string& name, const std::vector<double>& v) {
   const hsize_t n = v.size();
   h5::Id space(H5Screate_simple(1, &n, nullptr));
@@ -199,15 +190,15 @@ void write_table_h5(const fs::path& path, const SweepFile& sweep, const std::vec
     const auto cols = table_columns(sweep);
     std::string col_list;
     for (const auto& c : cols) col_list += (col_list.empty() ? "" : ",") + c;
-    write_string_attr(file, "creator", "grainpulse sweep");
-    write_string_attr(file, "sweep_file", sweep.text);
-    write_string_attr(file, "sweep_path", sweep.path);
-    write_string_attr(file, "mode", sweep.mode == SweepMode::Zip ? "zip" : "product");
-    write_string_attr(file, "columns", col_list);
+    h5::write_string_attr(file, "creator", "grainpulse sweep");
+    h5::write_string_attr(file, "sweep_file", sweep.text);
+    h5::write_string_attr(file, "sweep_path", sweep.path);
+    h5::write_string_attr(file, "mode", sweep.mode == SweepMode::Zip ? "zip" : "product");
+    h5::write_string_attr(file, "columns", col_list);
     h5::write_attr<std::int64_t>(file, "rows", std::int64_t(rows.size()));
     h5::write_attr<std::int64_t>(file, "completed", std::int64_t(completed));
     h5::Id g(h5::checked(H5Gcreate2(file, "rows", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "create group rows"));
-    write_string_attr(g, "columns", col_list);
+    h5::write_string_attr(g, "columns", col_list);
 
     std::vector<std::string> text;
     for (const auto& r : rows) text.push_back(r.id);
