@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "../reference/c0_reference.hpp"
 #include "helpers.hpp"
 #include "model/column.hpp"
 #include "run/checkpoint.hpp"
@@ -22,22 +23,8 @@ std::vector<std::string> column_3d(const char* stacking, int layers = 400) {
           std::string("column.stacking=\"") + stacking + "\"", "analysis.fit_from=30", "analysis.fit_to=300"};
 }
 
-// physics.md, 3D: per bond a n δ^(n−1) cos θ = g m z / 3 with sin θ = (1/√3)/(1 − δ) (r_c = 1);
-// K = 3 (k cos²θ − (f/r) sin²θ); c0 = sqrt(K/m) layers per unit time. δ by bisection.
-double c0_3d(double n, double a, double g, double m, double z) {
-  auto vertical = [&](double d) {
-    const double s = (1 / std::sqrt(3.0)) / (1 - d);
-    return a * n * std::pow(d, n - 1) * std::sqrt(1 - s * s);
-  };
-  double lo = 0, hi = 0.2;  // the capacity peaks far beyond the overlaps used here
-  for (int i = 0; i < 200; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (vertical(mid) < g * m * z / 3 ? lo : hi) = mid;
-  }
-  const double d = 0.5 * (lo + hi), r = 1 - d, s2 = 1.0 / 3.0 / (r * r), c2 = 1 - s2;
-  const double k = a * n * (n - 1) * std::pow(d, n - 2), f = a * n * std::pow(d, n - 1);
-  return std::sqrt(3 * (k * c2 - f / r * s2) / m);
-}
+// physics.md's 3D plane-wave c0 (tests/reference/c0_reference.hpp, written out from the formula).
+double c0_3d(double n, double a, double g, double m, double z) { return ref::c0_3d(ref::Law{n, a}, g, m, z); }
 
 }  // namespace
 

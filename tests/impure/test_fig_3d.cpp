@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "../reference/c0_reference.hpp"
 #include "quick_figures.hpp"
 
 using nlohmann::json;
@@ -21,33 +22,17 @@ const json& figures_json() {
   return q.j;
 }
 
-// physics.md, "Sound speed predictions": a grain at depth z rests on `bonds` grains of the layer
-// below at horizontal distance s0 r_c (1D: one bond straight down; 2D: two at r_c/2; 3D: three at
-// r_c/√3), each bond carrying m g z / bonds vertically: n a δ^(n−1) cos θ = m g z / bonds with
-// sin θ = s0 / (1 − δ). The plane wave's stiffness per grain is K = bonds (k cos²θ − (f/r) sin²θ),
-// k = n(n−1) a δ^(n−2), f = n a δ^(n−1), r = 1 − δ, and c0 = sqrt(K/m) grains (rows, layers) per τ.
-// m = r_c = 1, g = 0.01, as in every figure run. δ by bisection to round-off.
+// physics.md's plane-wave c0 for 1D, 2D and 3D (tests/reference/c0_reference.hpp, written out
+// from the formulas, not the program's function), m = r_c = 1, g = 0.01 as in every figure run,
+// with the load of z grains per lattice column.
 double plane_wave_c0(int dim, double z, double n, double a) {
-  const double g = 0.01;
-  const int bonds = dim;
-  const double s0 = dim == 1 ? 0.0 : dim == 2 ? 0.5 : 1.0 / std::sqrt(3.0);
-  auto vertical = [&](double d) {
-    const double st = s0 / (1 - d);
-    return n * a * std::pow(d, n - 1) * std::sqrt(1 - st * st);
-  };
-  double lo = 0, hi = 0.4;
-  for (int i = 0; i < 200; ++i) {
-    const double d = 0.5 * (lo + hi);
-    (vertical(d) < g * z / bonds ? lo : hi) = d;
-  }
-  const double d = 0.5 * (lo + hi), r = 1 - d, st = s0 / r, ct2 = 1 - st * st;
-  const double k = n * (n - 1) * a * std::pow(d, n - 2), f = n * a * std::pow(d, n - 1);
-  return std::sqrt(bonds * (k * ct2 - (f / r) * st * st));
+  const gp::ref::Law L{n, a};
+  return dim == 1 ? gp::ref::c0_1d(L, 0.01, 1.0, z) : dim == 2 ? gp::ref::c0_2d(L, 0.01, 1.0, z) : gp::ref::c0_3d(L, 0.01, 1.0, z);
 }
 
 }  // namespace
 
-// The formula above reproduces physics.md's table (n = 5/2, a = 1e4, z = 300: 43.01, 48.03, 52.34) —
+// The reference reproduces physics.md's table (n = 5/2, a = 1e4, z = 300: 43.01, 48.03, 52.34) —
 // a check on the test's own calculation before it is used against the program.
 TEST_CASE("The test's plane-wave c0 reproduces the c0 table of physics.md for 1D, 2D and 3D") {
   CHECK(plane_wave_c0(1, 300, 2.5, 1e4) == Approx(43.01).margin(0.005));

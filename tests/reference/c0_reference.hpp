@@ -18,6 +18,8 @@
 //   2D:  a n δ^(n−1) cos θ = m g load / 2,  sin θ = (r_c/2)/(r_c − δ)   (per bond; solved by bisection)
 //        K = 2 (k cos²θ − (f/r) sin²θ),  r = r_c − δ
 //        c0 = sqrt(K/m) rows per unit time;  h sqrt(K/m) in distance per time, h = r cos θ.
+//   3D:  the same with three bonds below each grain at horizontal distance r_c/√3:
+//        a n δ^(n−1) cos θ = m g load / 3,  sin θ = (r_c/√3)/(r_c − δ),  K = 3 (k cos²θ − (f/r) sin²θ).
 //
 // The long-wave limit of the dispersion relation (long_wave_speed) takes the program's
 // prepared column as data — the overlaps δ0, static forces f0 and bond vectors of its
@@ -63,21 +65,23 @@ struct Bond2D {
   double r = 0;      // bond length r_c − δ
   double sin_t = 0, cos_t = 0;
   double f = 0, k = 0;
-  double h = 0;  // row spacing r cos θ = sqrt(r² − r_c²/4)
+  double h = 0;  // row (layer) spacing r cos θ = sqrt(r² − reach²)
 };
 
-// Per-bond sum rule a n δ^(n−1) cos θ = m g load / 2, sin θ = 1/(2(1 − δ)), solved by
-// bisection (the program uses Newton on the log form). The left side is increasing in
-// δ between δ1 = (T/(a n))^(1/(n−1)) (where it is T cos θ < T) and δ2 = 2^(1/(n−1)) δ1
-// (where it is 2 T cos θ > T while cos θ > 1/2, i.e. δ < 0.42): bisect to the last bit.
-inline Bond2D bond_2d(const Law& L, double g, double m, double load) {
-  const double T = m * g * load / 2.0;
+// Per-bond sum rule of a lattice whose grains rest on `bonds` grains below at horizontal
+// distance `reach` (2D: 2 at r_c/2; 3D: 3 at r_c/√3): a n δ^(n−1) cos θ = m g load / bonds,
+// sin θ = reach/(1 − δ), solved by bisection (the program uses Newton on the log form). The
+// left side is increasing in δ between δ1 = (T/(a n))^(1/(n−1)) (where it is T cos θ < T) and
+// δ2 = 2^(1/(n−1)) δ1 (where it is 2 T cos θ > T while cos θ > 1/2, i.e. δ < 1 − 2 reach/√3):
+// bisect to the last bit.
+inline Bond2D lattice_bond(const Law& L, double g, double m, double load, int bonds, double reach) {
+  const double T = m * g * load / bonds;
   auto lhs = [&](double d) {
-    const double s = 0.5 / (1.0 - d);
+    const double s = reach / (1.0 - d);
     return L.a * L.n * std::pow(d, L.n - 1.0) * std::sqrt(1.0 - s * s);
   };
   double lo = std::pow(T / (L.a * L.n), 1.0 / (L.n - 1.0)), hi = std::pow(2.0, 1.0 / (L.n - 1.0)) * lo;
-  if (!(lhs(lo) <= T && lhs(hi) >= T)) throw std::domain_error("bond_2d: root not bracketed (overlap too large)");
+  if (!(lhs(lo) <= T && lhs(hi) >= T)) throw std::domain_error("lattice_bond: root not bracketed (overlap too large)");
   for (int it = 0; it < 200; ++it) {
     const double mid = 0.5 * (lo + hi);
     if (mid <= lo || mid >= hi) break;
@@ -86,12 +90,17 @@ inline Bond2D bond_2d(const Law& L, double g, double m, double load) {
   Bond2D b;
   b.delta = std::fabs(lhs(lo) - T) <= std::fabs(lhs(hi) - T) ? lo : hi;
   b.r = 1.0 - b.delta;
-  b.sin_t = 0.5 / b.r;
+  b.sin_t = reach / b.r;
   b.cos_t = std::sqrt(1.0 - b.sin_t * b.sin_t);
   b.f = L.force(b.delta);
   b.k = L.stiffness(b.delta);
-  b.h = std::sqrt(b.r * b.r - 0.25);
+  b.h = std::sqrt(b.r * b.r - reach * reach);
   return b;
+}
+
+inline Bond2D bond_2d(const Law& L, double g, double m, double load) { return lattice_bond(L, g, m, load, 2, 0.5); }
+inline Bond2D bond_3d(const Law& L, double g, double m, double load) {
+  return lattice_bond(L, g, m, load, 3, 1.0 / std::sqrt(3.0));
 }
 
 // Vertical stiffness of one bond for a plane wave: the zz component of the bond tensor
@@ -105,6 +114,12 @@ inline double vertical_bond_stiffness(const Bond2D& b, bool tangential = true) {
 inline double c0_2d(const Law& L, double g, double m, double load, bool tangential = true) {
   const Bond2D b = bond_2d(L, g, m, load);
   return std::sqrt(2.0 * vertical_bond_stiffness(b, tangential) / m);
+}
+
+// c0 in layers per unit time of a 3D fcc/hcp column (three bonds below each grain).
+inline double c0_3d(const Law& L, double g, double m, double load) {
+  const Bond2D b = bond_3d(L, g, m, load);
+  return std::sqrt(3.0 * vertical_bond_stiffness(b) / m);
 }
 
 // ---- The bond stiffness tensor --------------------------------------------------------
