@@ -3,6 +3,7 @@ add_library(grainpulse_core STATIC
   scene/scene.cpp
   scene/utf8.cpp
   scene/text.cpp
+  scene/key_table.cpp
   model/column.cpp
   kinds/registry.cpp
   kinds/chain_1d.cpp
@@ -33,6 +34,7 @@ add_library(grainpulse_core STATIC
   run/time_step.cpp
   run/simulation.cpp
   run/checkpoint.cpp
+  run/program_version.cpp
   sinks/h5md_writer.cpp
   sinks/h5md_reader.cpp
   sinks/summary.cpp
@@ -47,6 +49,15 @@ add_library(grainpulse_core STATIC
   sinks/run_file.cpp
 )
 target_include_directories(grainpulse_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The build's version and git commit (run/program_version.hpp), refreshed on every build.
+set(GP_VERSION_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/program_version_info.hpp)
+add_custom_target(grainpulse_version_info
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${GP_VERSION_HEADER} -DVERSION=${PROJECT_VERSION}
+          -P ${PROJECT_SOURCE_DIR}/cmake/program_version.cmake
+  BYPRODUCTS ${GP_VERSION_HEADER}
+  COMMENT "" VERBATIM)
+add_dependencies(grainpulse_core grainpulse_version_info)
+target_include_directories(grainpulse_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_include_directories(grainpulse_core SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(grainpulse_core PUBLIC ${HDF5_C_LIBRARIES} fmt::fmt nlohmann_json::nlohmann_json Eigen3::Eigen)
 # Power spectra (analysis/spectrum.cpp).

@@ -5,7 +5,9 @@
 
 #include <fmt/format.h>
 
+#include "run/program_version.hpp"
 #include "run/simulation.hpp"
+#include "scene/key_table.hpp"
 #include "scene/scene.hpp"
 #include "sinks/h5md_reader.hpp"
 
@@ -31,7 +33,11 @@ CLI::App* add_run_command(CLI::App& app, RunOptions& run) {
   return c;
 }
 
-int print_keys() {
+int print_keys(bool markdown) {
+  if (markdown) {
+    std::cout << scene_keys_markdown();
+    return 0;
+  }
   for (const auto& k : scene_keys())
     std::cout << fmt::format("{:<26} {:<28} default {:<10} {}\n", k.key, k.type, k.default_value, k.doc);
   return 0;
@@ -48,16 +54,18 @@ int print_default_scene() {
 
 void add_core_commands(CLI::App& app, CoreCommands& c, const std::function<void()>& after_run) {
   app.require_subcommand(1);
+  app.set_version_flag("--version", fmt::format("grainpulse {} (commit {})", program_version(), program_commit()));
   c.run_cmd = add_run_command(app, c.run);
   after_run();
   c.sweep_cmd = add_sweep_command(app, c.sweep);
   c.keys_cmd = app.add_subcommand("keys", "list every scene key with its type, default and meaning");
+  c.keys_cmd->add_flag("--markdown", c.keys_markdown, "as the Markdown table of the README");
   c.scene_cmd = app.add_subcommand(
       "scene", "print the embedded default scene with every key, its doc and default (a starting point for your own)");
 }
 
 int run_core_command(const CoreCommands& c) {
-  if (*c.keys_cmd) return print_keys();
+  if (*c.keys_cmd) return print_keys(c.keys_markdown);
   if (*c.scene_cmd) return print_default_scene();
   install_stop_handlers();
   return *c.run_cmd ? run_command(c.run) : sweep_command(c.sweep);

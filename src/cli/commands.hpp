@@ -20,6 +20,7 @@ struct CoreCommands {
   RunOptions run;
   SweepOptions sweep;
   CLI::App *run_cmd = nullptr, *sweep_cmd = nullptr, *keys_cmd = nullptr, *scene_cmd = nullptr;
+  bool keys_markdown = false;  // keys --markdown: the README's table
 };
 
 // Declares them on `app` (which then takes exactly one command) in the order `grainpulse --help`

@@ -56,6 +56,8 @@ void fnv_vec(std::uint64_t& h, std::span<const double> v) {
 }  // namespace
 
 std::uint64_t state_hash(const ColumnState& s) {
+  // Not FNV-1a's offset basis (14695981039346656037, one digit longer): a typo of the first version,
+  // kept because every pinned state hash and stored checkpoint depends on it. Any fixed start works.
   std::uint64_t h = 1469598103934665603ull;
   fnv(h, &s.time, sizeof s.time);
   fnv(h, &s.step, sizeof s.step);

@@ -9,6 +9,7 @@ namespace gp {
 namespace {
 
 struct Fnv {
+  // The state hash's start value, not FNV-1a's (model/column.cpp): checkpoints already written depend on it.
   std::uint64_t h = 1469598103934665603ull;
   void bytes(const void* p, std::size_t n) {
     const auto* b = static_cast<const unsigned char*>(p);

@@ -226,16 +226,16 @@ const std::vector<KeyDef>& registry() {
                         3, 2000000, [](Scene& s) -> int& { return s.column.grains; }));
     k.push_back(integer("column.width", "2D/3D: grains per row along x, W (≥ 3, periodic in x)", 1, 4096,
                         [](Scene& s) -> int& { return s.column.width; }));
-    k.push_back(integer("column.breadth", "3D: rows of grains along y per layer, B (even, ≥ 4, periodic in y)", 1, 4096,
+    k.push_back(integer("column.breadth", "3D: rows of grains along y per layer, B (even, ≥ 4, periodic in y; the box is W r_c × B (√3/2) r_c)", 1, 4096,
                         [](Scene& s) -> int& { return s.column.breadth; }));
     k.push_back(choice<Stacking>("column.stacking", "3D: how the triangular layers stack (fcc = ABC, hcp = ABAB)",
                                  {{"fcc", Stacking::Fcc}, {"hcp", Stacking::Hcp}},
                                  [](Scene& s) -> Stacking& { return s.column.stacking; }));
     // physics
-    k.push_back(num("physics.n", "exponent of V(δ) = a δ^n; n ≥ 2 (2.5 Hertz spheres, 3 cones)",
+    k.push_back(num("physics.n", "exponent of V(δ) = a δ^n, 2 ≤ n ≤ 64 (2.5 Hertz spheres, 3 cones)",
                     [](double x) { return (x >= 2 && x <= 64) ? "" : std::string("must be in [2, 64]"); },
                     [](Scene& s) -> double& { return s.physics.n; }));
-    k.push_back(num("physics.a", "prefactor a of V(δ) = a δ^n (> 0)", positive(),
+    k.push_back(num("physics.a", "prefactor a of V(δ) = a δ^n (> 0); must keep the bottom overlap (m g N/(a n))^(1/(n−1)) below r_c/2", positive(),
                     [](Scene& s) -> double& { return s.physics.a; }));
     k.push_back(num("physics.g", "gravity (≥ 0)", non_negative(), [](Scene& s) -> double& { return s.physics.g; }));
     k.push_back(num("physics.mass", "mass of a pristine grain (> 0)", positive(),
@@ -248,7 +248,8 @@ const std::vector<KeyDef>& registry() {
                     "marginal stability; seed defects.seed)",
                     in_range(0, 1e-3), [](Scene& s) -> double& { return s.impulse.sideways_noise; }));
     // integrator
-    k.push_back(choice<Method>("integrator.method", "time integrator",
+    k.push_back(choice<Method>("integrator.method", "velocity Verlet (symplectic, 2nd order), the paper's Gear predictor–corrector, "
+                               "Yoshida's 4th-order symplectic composition, or adaptive Dormand–Prince 5(4) (1D/2D)",
                                {{"verlet", Method::Verlet},
                                 {"gear3", Method::Gear3},
                                 {"yoshida4", Method::Yoshida4},
@@ -256,7 +257,8 @@ const std::vector<KeyDef>& registry() {
                                [](Scene& s) -> Method& { return s.integrator.method; }));
     {
       KeyDef d{{"integrator.dt", "number or \"auto\"", "",
-                "time step; \"auto\" picks it from the stiffest contact (static and inside the impulse)"},
+                "time step; \"auto\" = the largest dt at which the fastest mode's error per radian is ≤ integrator.tolerance, "
+                "from the stiffest contact (static and inside the impulse)"},
                nullptr, nullptr};
       d.get = [](const Scene& s) { return s.integrator.dt ? number_literal(*s.integrator.dt) : toml_string("auto"); };
       d.set = [](Scene& s, const toml::value& v, const Origin& o) {
@@ -283,8 +285,8 @@ const std::vector<KeyDef>& registry() {
     // run
     {
       KeyDef d{{"run.until_depth", "number or \"auto\"", "",
-                fmt::format("stop when the pulse front reaches this depth (grains/rows); \"auto\" = {:g} × column.grains "
-                            "(rounded down)",
+                fmt::format("stop when the pulse front reaches this depth (grains/rows/layers); \"auto\" = {:g} × column.grains "
+                            "(rounded down), so a column you shorten or deepen keeps a reachable end; a depth beyond the column is refused",
                             kAutoUntilDepthFraction)},
                nullptr, nullptr};
       d.get = [](const Scene& s) { return s.run.until_depth_auto ? toml_string("auto") : number_literal(s.run.until_depth); };
@@ -304,7 +306,7 @@ const std::vector<KeyDef>& registry() {
     }
     k.push_back(num("run.max_time", "stop at this simulation time", positive(),
                     [](Scene& s) -> double& { return s.run.max_time; }));
-    k.push_back(integer("run.sample_every", "front sampling interval in steps (0 = auto)", 0, 1000000,
+    k.push_back(integer("run.sample_every", "front sampling interval in steps; 0 = auto (the front moves ≤ 0.2 rows per sample)", 0, 1000000,
                         [](Scene& s) -> int& { return s.run.sample_every; }));
     k.push_back(boolean("run.active_region", "integrate only the region the disturbance has reached (bitwise identical result)",
                         [](Scene& s) -> bool& { return s.run.active_region; }));
@@ -321,11 +323,15 @@ const std::vector<KeyDef>& registry() {
                     [](Scene& s) -> double& { return s.analysis.fit_to; }));
     k.push_back(num("analysis.window", "c(z) = median secant slope of front depth vs time inside z·(1 ± window)",
                     in_range(0.005, 0.5), [](Scene& s) -> double& { return s.analysis.window; }));
-    k.push_back(integer("analysis.track_window", "front search: rows ahead of the last front (and at most 16 behind it); 0 = whole column",
+    k.push_back(integer("analysis.track_window", "the front is searched this many rows ahead of the last front and at most 16 behind it, so grains left rattling "
+                        "behind the pulse (near voids, at the surface) cannot capture it (0 = whole column)",
                         0, 1000000, [](Scene& s) -> int& { return s.analysis.track_window; }));
-    k.push_back(number_list("analysis.spectra_depths", "record these depths' velocities for power spectra",
+    k.push_back(number_list("analysis.spectra_depths", "record the vertical velocity of the grain (1D) or row/layer (2D/3D) at these depths for power spectra, e.g. [100, 200, 400]; "
+                            "summary.json `spectra` gives per depth ω0 and 2ω0 (1D pristine), the frequencies holding 90 / 99 % of the "
+                            "pulse's power and its fraction above 2ω0, and the same for the wake after it; nothing is recorded when empty",
                             [](Scene& s) -> std::vector<double>& { return s.analysis.spectra_depths; }));
-    k.push_back(number_list("analysis.ke_profile_times", "kinetic-energy-vs-depth profiles at these times",
+    k.push_back(number_list("analysis.ke_profile_times", "store kinetic energy per grain vs depth (mean over each row/layer) at these times (Fig. 2): summary.json "
+                            "`ke_profiles[].ke_by_depth`, index = depth",
                             [](Scene& s) -> std::vector<double>& { return s.analysis.ke_profile_times; }));
     // render
     k.push_back(string_key("render.movie", "MP4 file to write (\"\" = none)",
@@ -398,15 +404,18 @@ const std::vector<KeyDef>& registry() {
     k.push_back(integer("render.crf", "MP4 quality (x264 constant rate factor): 0 lossless … 51 worst", 0, 51,
                         [](Scene& s) -> int& { return s.render.crf; }));
     // defects
-    k.push_back(num("defects.void_fraction", "2D: fraction ε of grains removed (semirandom), ≤ 0.125", in_range(0, 0.125),
+    k.push_back(num("defects.void_fraction", "2D/3D: fraction ε ≤ 0.125 of the free grains removed, one per block of 1/(εW) rows at a random site; at most one "
+                    "void per 8 grains of a row, never two touching, none in the top 3 rows; the column is then relaxed with a decaying "
+                    "damping F = −b(t) v, and refused with the relaxation report when it cannot hold the voids", in_range(0, 0.125),
                     [](Scene& s) -> double& { return s.defects.void_fraction; }));
-    k.push_back(integer("defects.void_every_rows", "2D: one void every i rows (alternative to void_fraction; 0 = off)", 0,
+    k.push_back(integer("defects.void_every_rows", "2D/3D: one void every i rows (layers) instead of void_fraction (ε = 1/(iW)); 0 = off; ε above 0.125 is refused", 0,
                         1000000, [](Scene& s) -> int& { return s.defects.void_every_rows; }));
-    k.push_back(integer("defects.seed", "random seed for void sites and mass defects", 0, (1LL << 62),
+    k.push_back(integer("defects.seed", "random seed for the void sites and the mass defects (same seed, same column everywhere)", 0, (1LL << 62),
                         [](Scene& s) -> std::uint64_t& { return s.defects.seed; }));
-    k.push_back(num("defects.mass_fraction", "fraction of grains replaced by grains of mass mass_ratio·m", in_range(0, 1),
+    k.push_back(num("defects.mass_fraction", "fraction of the free grains replaced by grains of the same size and mass mass_ratio·m (1D: exact ground "
+                    "state; 2D/3D: relaxed); the run reports m̄ and c0 uses it (Eq. 18)", in_range(0, 1),
                     [](Scene& s) -> double& { return s.defects.mass_fraction; }));
-    k.push_back(num("defects.mass_ratio", "mass of a defect grain / pristine mass", in_range(1e-6, 1e6),
+    k.push_back(num("defects.mass_ratio", "mass of a defect grain over the pristine mass (any ratio, bimodal)", in_range(1e-6, 1e6),
                     [](Scene& s) -> double& { return s.defects.mass_ratio; }));
     // Every default is what Scene{} holds: scene.hpp's member initialisers are the one place defaults live.
     const Scene defaults;
@@ -703,5 +712,7 @@ std::string scene_to_toml(const Scene& s, bool with_docs) {
   }
   return t;
 }
+
+std::string scene_hash(const Scene& s) { return fnv1a_hex(scene_to_toml(s)); }
 
 }  // namespace gp

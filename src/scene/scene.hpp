@@ -149,6 +149,10 @@ const std::vector<SceneKeyInfo>& scene_keys();
 // complete; with_docs puts each key's doc, type and default above it (`grainpulse scene`).
 std::string scene_to_toml(const Scene& s, bool with_docs = false);
 
+// What the run is, in 16 hex digits: the FNV-1a hash of scene_to_toml(s), so scenes equal key by key
+// hash equal however they were written (summary.json's scene_hash, a sweep's skip-if-done test).
+std::string scene_hash(const Scene& s);
+
 // The ground state's largest overlap, that of the bottom contact carrying every grain above (mass
 // defects at their expected share), from the kind's closed forms; +inf when the bonds cannot carry
 // that load (no ground state). Validation refuses it at r_c/2; run-cost estimates read it too.

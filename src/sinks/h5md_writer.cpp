@@ -8,6 +8,7 @@
 
 #include "model/column.hpp"
 #include "run/checkpoint.hpp"
+#include "run/program_version.hpp"
 #include "run/simulation.hpp"
 #include "sinks/atomic_file.hpp"
 #include "sinks/checkpoint_io.hpp"
@@ -240,7 +241,7 @@ void H5mdWriter::write_static_impl(const Simulation& sim) {
     attr_string(author, "name", "grainpulse user");
     Handle creator = group(h5md, "creator");
     attr_string(creator, "name", "grainpulse");
-    attr_string(creator, "version", "0.1.0");
+    attr_string(creator, "version", fmt::format("{} ({})", program_version(), program_commit()));
   }
   {
     Handle params = group(f, "parameters");

@@ -1,13 +1,16 @@
 #include "sinks/summary.hpp"
 #include "kinds/column_kind.hpp"
 
+#include <chrono>
 #include <cmath>
 
+#include <fmt/chrono.h>
 #include <fmt/format.h>
 
 #include "builder/defects.hpp"
 #include "analysis/spectrum.hpp"
 #include "builder/ground_state.hpp"
+#include "run/program_version.hpp"
 #include "run/simulation.hpp"
 
 namespace gp {
@@ -15,6 +18,18 @@ namespace gp {
 namespace {
 // JSON has no NaN: unknown numbers are written as null.
 nlohmann::json num(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
+
+// The units every number in the summary is in (the scene's; scene/scene.hpp's header).
+nlohmann::json summary_units(const char* layer) {
+  return {{"length", "grain diameter (contact distance r_c = 1)"},
+          {"mass", "the scene's mass unit (a pristine grain has physics.mass)"},
+          {"time", "the scene's time unit (gravity physics.g in length/time^2; the paper's g = 0.01)"},
+          {"depth", fmt::format("{}s below the surface (the top {} has depth 0)", layer, layer)},
+          {"velocity", "length/time"},
+          {"energy", "mass length^2/time^2"},
+          {"force", "mass length/time^2"},
+          {"wall_s", "seconds of wall-clock time"}};
+}
 }  // namespace
 
 nlohmann::json make_summary(const Simulation& sim, const std::string& status, double wall_s,
@@ -26,6 +41,11 @@ nlohmann::json make_summary(const Simulation& sim, const std::string& status, do
   const auto& dt = sim.time_step();
   nlohmann::json j;
   j["status"] = status;
+  j["program"] = {{"name", "grainpulse"}, {"version", program_version()}, {"commit", program_commit()}};
+  j["written_utc"] = fmt::format("{:%Y-%m-%dT%H:%M:%SZ}", fmt::gmtime(std::chrono::system_clock::to_time_t(
+                                                              std::chrono::system_clock::now())));
+  j["scene_hash"] = scene_hash(sc);
+  j["units"] = summary_units(column_kind(m.dimension).layer);
   if (!sim.failure_reason().empty()) j["failure"] = sim.failure_reason();
   j["dimension"] = m.dimension;
   j["grains"] = m.grain_count();

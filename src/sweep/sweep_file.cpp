@@ -241,12 +241,6 @@ std::string locate_run_error(const std::string& msg, const SweepFile& sw, const 
 
 }  // namespace
 
-std::string fnv1a_hex(std::string_view bytes) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : bytes) h = (h ^ c) * 1099511628211ull;
-  return fmt::format("{:016x}", h);
-}
-
 std::string point_label(const SweepFile& sweep, const SweepPoint& run) {
   std::string out;
   for (std::size_t a = 0; a < sweep.axes.size(); ++a)
@@ -336,7 +330,7 @@ SweepFile parse_sweep(const std::string& text, const std::string& path) {
     try {
       const Scene scene = parse_scene(sw.scene_text, path, p.overrides);
       p.scene_toml = scene_to_toml(scene);
-      p.scene_hash = fnv1a_hex(p.scene_toml);
+      p.scene_hash = scene_hash(scene);
       p.expected_cost = expected_grain_steps(scene);
       p.warnings = scene.warnings;
     } catch (const SceneError& e) {

@@ -35,7 +35,7 @@ struct SweepPoint {
   std::vector<std::string> values;     // one TOML literal per axis
   std::vector<std::string> overrides;  // "key=literal", exactly what `grainpulse run --set` takes
   std::string scene_toml;              // the complete canonical scene (scene_to_toml): what the run is
-  std::string scene_hash;              // FNV-1a of scene_toml: a completed run is skipped only if it matches
+  std::string scene_hash;              // gp::scene_hash (of scene_toml): a completed run is skipped only if it matches
   double expected_cost = 0;            // expected grain-steps (sweep/run_cost.hpp): dearest runs go first
   std::vector<std::string> warnings;   // the scene parser's warnings for this run
 };
@@ -59,9 +59,6 @@ std::string read_sweep_text(const std::string& path);  // throws SceneError when
 
 // "physics.n = 2.5, impulse.velocity = 0.01": the run's point, for messages.
 std::string point_label(const SweepFile& sweep, const SweepPoint& run);
-
-// 16 hex digits of the 64-bit FNV-1a hash.
-std::string fnv1a_hex(std::string_view bytes);
 
 // Most runs a sweep file may expand to.
 inline constexpr std::size_t kMaxSweepRuns = 1000000;
