@@ -234,9 +234,12 @@ DefectiveColumn build_defective_column(const Scene& s, const RelaxationSchedule&
                                    : "defects.mass_fraction";
     if (rx.void_closed || rx.reorganised)
       defect_error(s, key,
-                   fmt::format("the column cannot hold {} voids (ε = {:.4g}): {}; lower the void fraction or stiffen "
-                               "the grains (physics.a)",
-                               nv, double(nv) / (kind.grains_per_layer(s.column) * (s.column.grains - 1)), rx.summary()));
+                   nv > 0 ? fmt::format("the column cannot hold {} voids (ε = {:.4g}): {}; lower the void fraction or "
+                                        "stiffen the grains (physics.a)",
+                                        nv, double(nv) / (kind.grains_per_layer(s.column) * (s.column.grains - 1)), rx.summary())
+                          : fmt::format("the column cannot carry its mass defects at rest: {}; stiffen the grains (physics.a) "
+                                        "or lower the mass ratio",
+                                        rx.summary()));
     if (!rx.converged)
       defect_error(s, key, fmt::format("the damped column did not settle into a rest state: {}", rx.summary()));
   }

@@ -335,10 +335,10 @@ std::string RelaxationReport::summary() const {
   return fmt::format(
       "damped with b0 = {:.3g} for t = {:.4g} ({}, {} row-rigid corrections), then b → 0 over {:.3g} (dt = {:.3g}); net force {:.2e} → {:.2e} of the "
       "largest contact force (rebased: {:.2e}); KE peak {:.3e}, at damping off {:.3e}, undamped watch ({:g}) max {:.3e}; "
-      "largest bond change {:.3e} r_c; smallest void gap {:.4g} r_c{}{}",
+      "largest bond change {:.3e} r_c; {}{}{}",
       b0, hold_time, converged ? "converged" : "NOT converged", row_corrections, ramp_time, dt, force_before, force_after_damping,
       force_residual, ke_peak, ke_at_damping_off, watch_time, ke_watch_max, max_bond_change,
-      min_void_gap > 1e299 ? NAN : min_void_gap,
+      min_void_gap > 1e299 ? std::string("no voids") : fmt::format("smallest void gap {:.4g} r_c", min_void_gap),
       void_closed ? "; A VOID CLOSED" : "", reorganised ? "; THE COLUMN REORGANISED" : "");
 }
 

@@ -15,7 +15,9 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-// The prepared model of a 3D scene (voids and mass defects relaxed by the builder).
+// The prepared model of a 3D scene (voids and mass defects relaxed by the builder). n = 6 grains
+// get a = 1e10 (overlaps ~1e-3, as in the deep n = 6 tests): at the default a = 1e4 their bottom
+// overlaps reach 0.07 r_c and a voided column genuinely reorganises, which the builder refuses.
 ColumnModel model_3d(const char* stacking, const char* n, std::vector<std::string> extra, int width = 8) {
   std::vector<std::string> o = {"column.dimension=3",
                                 "column.width=" + std::to_string(width),
@@ -23,40 +25,13 @@ ColumnModel model_3d(const char* stacking, const char* n, std::vector<std::strin
                                 "column.grains=40",
                                 std::string("column.stacking=\"") + stacking + "\"",
                                 std::string("physics.n=") + n,
+                                std::string("physics.a=") + (std::string(n) == "6" ? "1e10" : "1e4"),
                                 "run.until_depth=10",
                                 "analysis.fit_from=2",
                                 "analysis.fit_to=8"};
   o.insert(o.end(), extra.begin(), extra.end());
   Simulation sim(parse_scene(default_scene_text(), "<test>", o));
   return sim.model();
-}
-
-// Every 23rd grain above layer 2 removed with its contacts, the rest of the model as built:
-// the relative force form keeps the ground state an exact rest state (as test::punch_voids
-// does in 2D). For n = 6, whose 3D voided columns the damped relaxation does not settle.
-ColumnModel punch_voids_3d(const ColumnModel& m) {
-  ColumnModel k = m;
-  for (std::size_t g = 3 * m.layer_size(); g < m.grain_count(); g += 23) k.present[g] = 0, k.inv_mass[g] = 0.0;
-  for (auto* v : {&k.d0x, &k.d0y, &k.d0z, &k.r0, &k.delta0, &k.f0, &k.f0x, &k.f0y, &k.f0z}) v->clear();
-  k.ca.clear(), k.cb.clear();
-  for (std::size_t c = 0; c < m.contact_count(); ++c) {
-    if (!k.present[m.ca[c]] || !k.present[m.cb[c]]) continue;
-    k.ca.push_back(m.ca[c]), k.cb.push_back(m.cb[c]);
-    k.d0x.push_back(m.d0x[c]), k.d0y.push_back(m.d0y[c]), k.d0z.push_back(m.d0z[c]), k.r0.push_back(m.r0[c]);
-    k.delta0.push_back(m.delta0[c]), k.f0.push_back(m.f0[c]);
-    k.f0x.push_back(m.f0x[c]), k.f0y.push_back(m.f0y[c]), k.f0z.push_back(m.f0z[c]);
-  }
-  k.contact_row_begin.assign(k.rows + 1, 0);
-  for (auto a : k.ca) k.contact_row_begin[a / k.layer_size() + 1]++;
-  for (int r = 0; r < k.rows; ++r) k.contact_row_begin[r + 1] += k.contact_row_begin[r];
-  return k;
-}
-
-// Every 7th free grain twice as heavy, the ground state kept (forces at rest are zero in
-// the relative form whatever the masses): per-grain inverse masses for the kernels.
-ColumnModel heavy_grains_3d(ColumnModel m) {
-  for (std::size_t g = m.layer_size(); g < m.grain_count(); g += 7) m.mass[g] *= 2, m.inv_mass[g] = 1.0 / m.mass[g];
-  return m;
 }
 
 // A kick that breaks every symmetry of the top layer: each grain moves down at its own
@@ -90,13 +65,8 @@ TEST_CASE("The 3D layer kernel's trajectory equals the contact list's bit for bi
     for (const char* n : {"2.5", "6"})
       for (const std::vector<std::string>& extra :
            {std::vector<std::string>{}, {"defects.void_fraction=0.05"}, {"defects.mass_fraction=0.3", "defects.mass_ratio=2"}}) {
-        // n = 6: defects put into the exact ground state (the damped relaxation does not settle
-        // 3D n = 6 columns with defects: "the column reorganised").
-        const bool unrelaxed = n[0] == '6' && !extra.empty();
-        const ColumnModel m = !unrelaxed ? model_3d(st, n, extra)
-                              : extra.size() == 1 ? punch_voids_3d(model_3d(st, n, {}))
-                                                  : heavy_grains_3d(model_3d(st, n, {}));
-        INFO(st << " n = " << n << (extra.empty() ? " pristine" : " " + extra[0]) << (unrelaxed ? " (unrelaxed)" : ""));
+        const ColumnModel m = model_3d(st, n, extra);
+        INFO(st << " n = " << n << (extra.empty() ? " pristine" : " " + extra[0]));
         REQUIRE(Stepper(m, StepConfig{}).kernel_name() == "close-packed layers");
         const ColumnState a = run_3d(m, Method::Verlet, false, 1), b = run_3d(m, Method::Verlet, true, 1);
         CHECK(state_hash(a) == state_hash(b));
