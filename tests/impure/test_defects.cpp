@@ -136,6 +136,24 @@ TEST_CASE("A void fraction the column cannot hold is refused with an error namin
   }
 }
 
+TEST_CASE("Mass defects a soft 3D column cannot carry at rest are refused naming defects.mass_fraction, not as voids") {
+  // n = 6 at a = 1e4: bottom overlaps of 0.07 r_c; heavy grains make the layers slide (bonds change by > 0.25 r_c).
+  Scene s = scene_with({"column.dimension=3", "column.width=8", "column.breadth=8", "column.grains=40", "physics.n=6",
+                        "run.until_depth=10", "analysis.fit_from=2", "analysis.fit_to=8", "defects.mass_fraction=0.3",
+                        "defects.mass_ratio=2"});
+  try {
+    build_defective_column(s);
+    FAIL("a reorganising column was accepted");
+  } catch (const SceneError& e) {
+    const std::string what = e.what();
+    INFO(what);
+    CHECK(what.find("key 'defects.mass_fraction'") != std::string::npos);
+    CHECK(what.find("cannot carry its mass defects") != std::string::npos);
+    CHECK(what.find("cannot hold") == std::string::npos);  // the void-fraction wording
+    CHECK(what.find("nan") == std::string::npos);
+  }
+}
+
 TEST_CASE("1D mass defects: the sum rule with per-grain masses is exact, with the fraction and m̄ asked for") {
   Scene s = scene_with({"column.grains=3001", "run.until_depth=2000", "defects.mass_fraction=0.3", "defects.mass_ratio=3"});
   DefectiveColumn dc = build_defective_column(s);
