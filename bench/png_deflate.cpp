@@ -1,6 +1,7 @@
 // Which PNG encoder settings write our frames fastest at an acceptable size:
-// stb_image_write (compression level × filter) against libpng/zlib (level ×
-// strategy × filter), each encoding the given frames into memory (no disk),
+// stb_image_write (compression level × filter), libpng/zlib (level × strategy ×
+// filter) and the frames' own writer on libdeflate (level; render/png_writer.cpp),
+// each encoding the given frames into memory (no disk),
 // REPEAT times, on one thread. Prints the median ms per frame and the mean
 // size, fastest first.
 //
@@ -9,6 +10,8 @@
 #include <stb/stb_image.h>
 #include <stb/stb_image_write.h>
 #include <zlib.h>
+
+#include "png_writer.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -114,6 +117,16 @@ int main(int argc, char** argv) {
   for (int bits : {9, 11, 13})
     cases.push_back({"libpng level 1 default filter none window " + std::to_string(bits),
                      [=](const Frame& f) { return png_encode(f, 1, Z_DEFAULT_STRATEGY, PNG_FILTER_NONE, bits); }});
+
+  for (int level : {1, 2, 4, 6})
+    cases.push_back({"libdeflate level " + std::to_string(level) + " filter none (the frames' writer)", [=](const Frame& f) {
+                       gp::render::RgbaImage img;
+                       img.width = f.w, img.height = f.h;
+                       img.pixels.resize(static_cast<std::size_t>(f.w) * f.h * 4);
+                       for (std::size_t i = 0; i < static_cast<std::size_t>(f.w) * f.h; ++i)
+                         for (int c = 0; c < 3; ++c) img.pixels[4 * i + c] = f.rgb[3 * i + c];
+                       return gp::render::encode_png_rgb(img, level).size();
+                     }});
 
   struct Result {
     std::string name;

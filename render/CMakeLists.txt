@@ -6,12 +6,12 @@
 #   draw_list, colour_map, scales, camera, layout ...  pure C++, no GL (unit tested)
 #   gl_context + osmesa_context / egl_context          the only platform-specific code
 #   gl_backend                                          legacy GL 2 rasteriser of a DrawList
-#   png_writer, mp4_encoder                             outputs (libpng, libav*)
+#   png_writer, mp4_encoder                             outputs (libdeflate, libav*)
 #   frame_renderer, frame_sinks                         what the run driver uses
 
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET GLOBAL libavformat libavcodec libavutil)
-find_package(PNG REQUIRED)  # libpng-dev: frames (~2.5× faster than stb_image_write at the same size)
-set_target_properties(PNG::PNG PROPERTIES IMPORTED_GLOBAL TRUE)  # static library: its users link it too
+# libdeflate-dev: the frames' deflate in one call (png_writer.cpp; bench/png_deflate has the figures).
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET GLOBAL libdeflate)
 
 # Off-screen GL: OSMesa (Mesa < 25.1) and/or EGL surfaceless (any Mesa).
 # "auto" builds OSMesa when found, else EGL. Both libraries export the gl*
@@ -71,7 +71,7 @@ target_include_directories(grainpulse_render PUBLIC
 target_compile_definitions(grainpulse_render PRIVATE GL_GLEXT_PROTOTYPES ${gl_defs})
 find_package(Threads REQUIRED)
 target_link_libraries(grainpulse_render PUBLIC Threads::Threads)
-target_link_libraries(grainpulse_render PRIVATE ${gl_libs} PkgConfig::LIBAV PNG::PNG stb)
+target_link_libraries(grainpulse_render PRIVATE ${gl_libs} PkgConfig::LIBAV PkgConfig::LIBDEFLATE stb)
 
 # Google Benchmark target (bench/CMakeLists.txt belongs to the bench module).
 if(GRAINPULSE_BENCH)
@@ -85,9 +85,12 @@ if(GRAINPULSE_BENCH)
   # A 3D frame's cost against a 2D one, medians and ratios from one run (no Google Benchmark needed).
   add_executable(render_3d_bench ${PROJECT_SOURCE_DIR}/bench/render_3d.cpp)
   target_link_libraries(render_3d_bench PRIVATE grainpulse_render)
-  # PNG encoder settings on real frames (stb vs libpng), to choose the frames' deflate.
-  add_executable(png_deflate ${PROJECT_SOURCE_DIR}/bench/png_deflate.cpp)
-  target_link_libraries(png_deflate PRIVATE PNG::PNG stb)
+  # PNG encoder settings on real frames (stb, libpng, and the frames' own libdeflate writer).
+  find_package(PNG)
+  if(PNG_FOUND)
+    add_executable(png_deflate ${PROJECT_SOURCE_DIR}/bench/png_deflate.cpp)
+    target_link_libraries(png_deflate PRIVATE PNG::PNG stb grainpulse_render)
+  endif()
 endif()
 
 # Example frames of synthetic columns, to inspect the pictures by eye.

@@ -1,12 +1,12 @@
 #include "png_writer.hpp"
 
-#include <png.h>
+#include <libdeflate.h>
 #include <stb/stb_image.h>
 
 #include <cerrno>
-#include <csetjmp>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 #include <system_error>
 
 // stb_image (reading) comes from libstb (Debian's libstb-dev), so no
@@ -15,63 +15,70 @@
 namespace gp::render {
 namespace {
 
-// libpng reports errors by longjmp; this C-style function keeps every object
-// with a destructor outside the jump's reach.
-struct PngStatus {
-  std::jmp_buf jump;
-  char message[256] = "";
+void put_u32(std::vector<std::uint8_t>& out, std::uint32_t x) {
+  for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<std::uint8_t>(x >> shift));
+}
+
+// A PNG chunk: length, type, data, and the CRC-32 of type and data.
+void put_chunk(std::vector<std::uint8_t>& out, const char type[4], const std::uint8_t* data, std::size_t n) {
+  put_u32(out, static_cast<std::uint32_t>(n));
+  const std::size_t type_at = out.size();
+  out.insert(out.end(), type, type + 4);
+  out.insert(out.end(), data, data + n);
+  put_u32(out, static_cast<std::uint32_t>(libdeflate_crc32(0, out.data() + type_at, n + 4)));
+}
+
+struct CompressorDeleter {
+  void operator()(libdeflate_compressor* c) const { libdeflate_free_compressor(c); }
 };
 
-void on_png_error(png_structp png, png_const_charp msg) {
-  auto* st = static_cast<PngStatus*>(png_get_error_ptr(png));
-  std::snprintf(st->message, sizeof st->message, "%s", msg);
-  std::longjmp(st->jump, 1);
-}
-void on_png_warning(png_structp, png_const_charp) {}
-
-// Deflate level 1, no row filter, default strategy: our frames are mostly flat
-// colour, so the filter search and deeper matching buy little. On 1280×720
-// frames of 2d_hertz_weak this encodes in ~12–15 ms against ~37 ms for
-// stb_image_write (level 8, filter 0) at the same size (~212 KB against
-// ~215 KB); bench/png_deflate compares all the settings.
-bool encode(std::FILE* file, const RgbaImage& img, PngStatus& st) {
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &st, on_png_error, on_png_warning);
-  if (!png) return false;
-  png_infop info = png_create_info_struct(png);
-  if (setjmp(st.jump)) {
-    png_destroy_write_struct(&png, &info);
-    return false;
-  }
-  if (!info) png_error(png, "out of memory");
-  png_init_io(png, file);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(img.width), static_cast<png_uint_32>(img.height), 8,
-               PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_set_compression_level(png, 1);
-  png_set_filter(png, 0, PNG_FILTER_NONE);
-  png_write_info(png, info);
-  // RGB: the frames are opaque; libpng drops the alpha byte of each pixel as it writes.
-  png_set_filler(png, 0, PNG_FILLER_AFTER);
-  const std::size_t stride = static_cast<std::size_t>(img.width) * 4;
-  for (int y = 0; y < img.height; ++y) png_write_row(png, img.pixels.data() + static_cast<std::size_t>(y) * stride);
-  png_write_end(png, info);
-  png_destroy_write_struct(&png, &info);
-  return true;
-}
-
 }  // namespace
+
+// The PNG container is a few fixed chunks; the work is the deflate of the scanlines, done here by
+// libdeflate in one call (whole-buffer compression, no streaming state), which zlib and so libpng
+// cannot use. Filter none: our frames are mostly flat colour, where filters buy little
+// (bench/png_deflate compares).
+std::vector<std::uint8_t> encode_png_rgb(const RgbaImage& img, int level) {
+  const std::size_t w = static_cast<std::size_t>(img.width), h = static_cast<std::size_t>(img.height);
+  // Scanlines: a filter byte (0) and the RGB bytes of each pixel (the frames are opaque: alpha dropped).
+  std::vector<std::uint8_t> raw(h * (1 + 3 * w));
+  std::uint8_t* o = raw.data();
+  for (std::size_t y = 0; y < h; ++y) {
+    *o++ = 0;
+    const std::uint8_t* p = img.pixels.data() + y * w * 4;
+    for (std::size_t x = 0; x < w; ++x, p += 4, o += 3) o[0] = p[0], o[1] = p[1], o[2] = p[2];
+  }
+  std::unique_ptr<libdeflate_compressor, CompressorDeleter> comp(libdeflate_alloc_compressor(level));
+  if (!comp) throw PngError("PNG: out of memory for the compressor");
+  std::vector<std::uint8_t> idat(libdeflate_zlib_compress_bound(comp.get(), raw.size()));
+  const std::size_t n = libdeflate_zlib_compress(comp.get(), raw.data(), raw.size(), idat.data(), idat.size());
+  if (n == 0) throw PngError("PNG: deflate failed");  // cannot happen with the bound's buffer
+
+  std::vector<std::uint8_t> out = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  out.reserve(n + 64);
+  std::vector<std::uint8_t> ihdr;
+  put_u32(ihdr, static_cast<std::uint32_t>(w));
+  put_u32(ihdr, static_cast<std::uint32_t>(h));
+  ihdr.insert(ihdr.end(), {8, 2, 0, 0, 0});  // 8 bits, RGB, deflate, filter method 0, no interlace
+  put_chunk(out, "IHDR", ihdr.data(), ihdr.size());
+  put_chunk(out, "IDAT", idat.data(), n);
+  put_chunk(out, "IEND", nullptr, 0);
+  return out;
+}
 
 void write_png(const std::filesystem::path& path, const RgbaImage& img) {
   if (img.width <= 0 || img.height <= 0 || img.pixels.size() < static_cast<std::size_t>(img.width) * img.height * 4)
     throw PngError("PNG " + path.string() + ": empty or inconsistent image");
+  const std::vector<std::uint8_t> bytes = encode_png_rgb(img, kFramePngLevel);
   std::filesystem::path tmp = path;
   tmp += ".tmp";
   std::FILE* file = std::fopen(tmp.c_str(), "wb");
   if (!file) throw PngError("could not write PNG " + tmp.string() + ": " + std::strerror(errno));
-  PngStatus st;
-  const bool encoded = encode(file, img, st);
+  const bool written = std::fwrite(bytes.data(), 1, bytes.size(), file) == bytes.size();
+  const int write_errno = errno;
   const bool closed = std::fclose(file) == 0;  // a full disk may only show here
-  if (!encoded || !closed) {
-    const std::string why = encoded ? std::strerror(errno) : st.message;
+  if (!written || !closed) {
+    const std::string why = std::strerror(written ? errno : write_errno);
     std::error_code ec;
     std::filesystem::remove(tmp, ec);
     throw PngError("could not write PNG " + tmp.string() + ": " + why);

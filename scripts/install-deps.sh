@@ -9,7 +9,7 @@ set -eu
 PACKAGES="
   cmake g++ make pkg-config ccache
   libhdf5-dev libeigen3-dev libfmt-dev nlohmann-json3-dev libtoml11-dev libcli11-dev
-  libosmesa6-dev libimgui-dev libstb-dev libglfw3-dev libpng-dev
+  libosmesa6-dev libimgui-dev libstb-dev libglfw3-dev libpng-dev libdeflate-dev
   libavcodec-dev libavformat-dev libavutil-dev
   libfftw3-dev libplplot-dev plplot-driver-cairo libboost-dev
   catch2 libbenchmark-dev

@@ -18,8 +18,10 @@ add_executable(render_tests
   test_bounded_worker.cpp
   test_colour_range.cpp
   test_draw_3d.cpp
+  test_png_writer.cpp
 )
-target_link_libraries(render_tests PRIVATE grainpulse_render gp_catch_main PkgConfig::TEST_LIBAV)
+find_package(ZLIB REQUIRED)  # an independent PNG decoder for test_png_writer.cpp
+target_link_libraries(render_tests PRIVATE grainpulse_render gp_catch_main PkgConfig::TEST_LIBAV ZLIB::ZLIB)
 target_compile_definitions(render_tests PRIVATE GP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 catch_discover_tests(render_tests TEST_PREFIX "render: " PROPERTIES TIMEOUT 120)
 
