@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
     figures_cmd->add_flag("--quick", figs.quick, "small columns (about a minute; for tests)");
     figures_cmd->add_option("--jobs", figs.jobs, "runs at a time (per rank under mpirun -n P: the runs are spread over the ranks, rank 0 draws)")->capture_default_str();
     figures_cmd->add_flag("--quiet", figs.quiet, "print nothing on success");
-    render_cmd = app.add_subcommand("render", "re-render the snapshots stored in a run.h5 (scene had render.snapshots = true)");
+    render_cmd = app.add_subcommand("render", "re-render the snapshots stored in a run.h5 (scene had store.snapshots = true)");
     render_cmd->add_option("run_file", render.run_file, "DIR/run.h5 of an earlier run")->required();
     render_cmd->add_option("--set", render.overrides, "override a render.* key, e.g. --set render.colour=force_dynamic")->take_all();
     render_cmd->add_option("--movie", render.movie, "MP4 file to write");

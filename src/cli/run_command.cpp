@@ -219,7 +219,10 @@ int run_command(const RunOptions& opt) {
   const std::int64_t frame_steps = std::max<std::int64_t>(1, std::llround(frame_dt / dt));
   const std::int64_t checkpoint_steps =
       scene.run.checkpoint_every > 0 ? std::max<std::int64_t>(1, std::llround(scene.run.checkpoint_every / dt)) : 0;
-  const std::int64_t expected_frames = scene.render.snapshots ? std::int64_t(sim.expected_duration() / frame_dt) + 2 : 0;
+  // Snapshots for run.h5 at their own interval ([store]): store.every, else the frame interval.
+  const double snapshot_dt = scene.store.every > 0 ? scene.store.every : frame_dt;
+  const std::int64_t snapshot_steps = scene.store.snapshots ? std::max<std::int64_t>(1, std::llround(snapshot_dt / dt)) : 0;
+  const std::int64_t expected_frames = scene.store.snapshots ? std::int64_t(sim.expected_duration() / snapshot_dt) + 2 : 0;
   require_free_space(out, min_run_file_bytes(sim, expected_frames));
 
   // Each output fails alone (issue 20): a full disk under run.h5, or a movie that cannot be
@@ -263,8 +266,10 @@ int run_command(const RunOptions& opt) {
                          "run.h5 will start its snapshots there\n",
                  (long long)start.resume->frames_lost, (long long)start.resumed_from());
 
+  auto store_snapshot = [&] {
+    if (scene.store.snapshots) to_h5([&](H5mdWriter& w) { w.append_snapshot(sim); });
+  };
   auto emit_frame = [&] {
-    if (scene.render.snapshots) to_h5([&](H5mdWriter& w) { w.append_snapshot(sim); });
 #ifdef GRAINPULSE_HAVE_RENDER
     if (pictures) try {
         pictures->submit(sim.snapshot(colouring_info(scene.render.colour).needs_forces));
@@ -282,7 +287,7 @@ int run_command(const RunOptions& opt) {
   const double total_cost = show_bar ? sweep::front_travel_cost(scene, 0.0, scene.run.until_depth) : 0.0;
   auto cost_fraction = [&] { return total_cost > 0 ? sweep::front_travel_cost(scene, 0.0, sim.front_depth()) / total_cost : 0.0; };
   ProgressBar bar(show_bar, show_bar ? cost_fraction() : 0.0);
-  if (!start.resume) emit_frame();  // a resumed run's earlier frames were copied above
+  if (!start.resume) emit_frame(), store_snapshot();  // a resumed run's earlier frames were copied above
   ChunkSizer chunk;
   try {
     while (!sim.finished()) {
@@ -290,12 +295,14 @@ int run_command(const RunOptions& opt) {
         sim.mark_interrupted();
         break;
       }
-      const std::int64_t n = std::min({steps_to_next(frame_steps), steps_to_next(checkpoint_steps), chunk.next()});
+      const std::int64_t n = std::min(
+          {steps_to_next(frame_steps), steps_to_next(snapshot_steps), steps_to_next(checkpoint_steps), chunk.next()});
       const auto c0 = WallClock::now();
       const std::int64_t taken = sim.advance(n);
       chunk.took(taken, seconds_since(c0));
       if (taken == 0) continue;  // the run ended exactly at a boundary already handled
       if (sim.state().step % frame_steps == 0) emit_frame();
+      if (snapshot_steps > 0 && sim.state().step % snapshot_steps == 0) store_snapshot();
       if (checkpoints_ok && sim.state().step % checkpoint_steps == 0 && !sim.finished()) {
         // Snapshot frames so far reach the disk before the checkpoint that counts them. A
         // checkpoint that cannot be written leaves the one before it (written atomically) in place.

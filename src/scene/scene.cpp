@@ -211,6 +211,18 @@ KeyDef number_list(std::string key, std::string doc, F field) {
   return k;
 }
 
+// An old name kept so earlier scenes still run: it sets target's field, with a warning naming the
+// new key. It has no get(): stored scenes and `grainpulse scene` carry the new key only.
+KeyDef alias(const std::string& old_key, const KeyDef& target) {
+  KeyDef k{{old_key, target.info.type, "-", fmt::format("old name of {} (accepted, with a warning)", target.info.key)},
+           nullptr, nullptr};
+  k.set = [old_key, new_key = target.info.key, set = target.set](Scene& s, const toml::value& v, const Origin& o) {
+    set(s, v, o);
+    s.warnings.push_back(fmt::format("{}: {} is now {}; the old name still works", o.where, old_key, new_key));
+  };
+  return k;
+}
+
 const std::vector<KeyDef>& registry() {
   static const std::vector<KeyDef> keys = [] {
     std::vector<KeyDef> k;
@@ -386,8 +398,6 @@ const std::vector<KeyDef>& registry() {
                     [](Scene& s) -> double& { return s.render.every; }));
     k.push_back(integer("render.window_rows", "rows shown by the camera that follows the front", 4, 100000,
                         [](Scene& s) -> int& { return s.render.window_rows; }));
-    k.push_back(boolean("render.snapshots", "store position/velocity snapshots in run.h5 at the frame interval",
-                        [](Scene& s) -> bool& { return s.render.snapshots; }));
     {
       std::vector<std::pair<std::string, std::string>> presets;
       for (const char* p : {"ultrafast", "superfast", "veryfast", "faster", "fast", "medium", "slow", "slower", "veryslow"})
@@ -397,6 +407,19 @@ const std::vector<KeyDef>& registry() {
     }
     k.push_back(integer("render.crf", "MP4 quality (x264 constant rate factor): 0 lossless … 51 worst", 0, 51,
                         [](Scene& s) -> int& { return s.render.crf; }));
+    // store: what run.h5 keeps besides the observables
+    const KeyDef snapshots = boolean("store.snapshots", "store position/velocity snapshots in run.h5 (what `grainpulse render` and `export` read)",
+                                     [](Scene& s) -> bool& { return s.store.snapshots; });
+    k.push_back(snapshots);
+    k.push_back(num("store.every", "simulation time between snapshots (0 = the frame interval: render.every, or auto ~300 per run)",
+                    non_negative(), [](Scene& s) -> double& { return s.store.every; }));
+    k.push_back(boolean("store.contact_forces", "with each snapshot, every contact's force (needs store.snapshots)",
+                        [](Scene& s) -> bool& { return s.store.contact_forces; }));
+    k.push_back(boolean("store.kinetic_energy", "with each snapshot, every grain's kinetic energy (needs store.snapshots)",
+                        [](Scene& s) -> bool& { return s.store.kinetic_energy; }));
+    k.push_back(boolean("store.sensors", "sensor traces (when the scene has sensors)",
+                        [](Scene& s) -> bool& { return s.store.sensors; }));
+    k.push_back(alias("render.snapshots", snapshots));  // its name until [store] came
     // defects
     k.push_back(num("defects.void_fraction", "2D: fraction ε of grains removed (semirandom), ≤ 0.125", in_range(0, 0.125),
                     [](Scene& s) -> double& { return s.defects.void_fraction; }));
@@ -410,7 +433,8 @@ const std::vector<KeyDef>& registry() {
                     [](Scene& s) -> double& { return s.defects.mass_ratio; }));
     // Every default is what Scene{} holds: scene.hpp's member initialisers are the one place defaults live.
     const Scene defaults;
-    for (auto& key : k) key.info.default_value = key.get(defaults);
+    for (auto& key : k)
+      if (key.get) key.info.default_value = key.get(defaults);
     return k;
   }();
   return keys;
@@ -584,6 +608,8 @@ void validate(Scene& s) {
       require(r.lo == -r.hi, o, "render.colour_range",
               fmt::format("the dynamic force's scale is symmetric about 0: give [-hi, hi] (got {})", range));
   }
+  for (const auto& [on, key] : {std::pair{s.store.contact_forces, "store.contact_forces"}, {s.store.kinetic_energy, "store.kinetic_energy"}})
+    require(!on || s.store.snapshots, o, key, "is stored with each snapshot: set store.snapshots = true as well");
   if (s.integrator.dt)
     require(*s.integrator.dt < 1.0, o, "integrator.dt", fmt::format("is implausibly large ({})", *s.integrator.dt));
 }
@@ -695,6 +721,7 @@ const std::vector<SceneKeyInfo>& scene_keys() {
 std::string scene_to_toml(const Scene& s, bool with_docs) {
   std::string t, table;
   for (const auto& k : registry()) {
+    if (!k.get) continue;  // an alias: its target is written
     const auto dot = k.info.key.find('.');
     const std::string tbl = k.info.key.substr(0, dot), name = k.info.key.substr(dot + 1);
     if (tbl != table) t += fmt::format("{}[{}]\n", table.empty() ? "" : "\n", tbl), table = tbl;

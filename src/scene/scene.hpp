@@ -97,9 +97,18 @@ struct RenderDef {
   ColourRange colour_range;     // default "run": a movie's frames share one scale
   double every = 0.0;           // simulation time between frames (0 = auto: 300 frames per run)
   int window_rows = 120;        // rows shown by the camera following the front
-  bool snapshots = false;       // store position/velocity snapshots in run.h5 at the frame interval
   std::string x264_preset = "ultrafast";  // encoder speed: ultrafast (fastest, largest file) … veryslow
   int crf = 20;                 // encoder quality: 0 lossless … 51 worst; lower = larger file
+};
+
+// What run.h5 keeps beyond the observables, apart from what is drawn ([store]). Nothing is stored
+// that the scene does not ask for: snapshots are the bulk of a run file.
+struct StoreDef {
+  bool snapshots = false;       // position/velocity snapshots in /particles/column
+  double every = 0.0;           // simulation time between snapshots (0 = the frame interval: render.every or auto)
+  bool contact_forces = false;  // with each snapshot, every contact's force (/observables/contacts/force)
+  bool kinetic_energy = false;  // with each snapshot, every grain's kinetic energy (/particles/column/kinetic_energy)
+  bool sensors = true;          // sensor traces (when the scene has sensors)
 };
 
 struct DefectsDef {
@@ -118,6 +127,7 @@ struct Scene {
   RunDef run;
   AnalysisDef analysis;
   RenderDef render;
+  StoreDef store;
   DefectsDef defects;
 
   std::string source_name = "<default>";  // file name (for messages)

@@ -7,11 +7,13 @@
 #include <hdf5.h>
 
 #include "model/column.hpp"
+#include "observers/snapshot.hpp"
 #include "run/checkpoint.hpp"
 #include "run/simulation.hpp"
 #include "sinks/atomic_file.hpp"
 #include "sinks/checkpoint_io.hpp"
 #include "sinks/h5_util.hpp"
+#include "sinks/units.hpp"
 
 namespace gp {
 
@@ -91,8 +93,10 @@ void attr_ints(hid_t obj, const std::string& name, const std::vector<int>& value
   check(H5Awrite(a, H5T_NATIVE_INT, values.data()), "write attribute " + name);
 }
 
+// unit: the H5MD `unit` attribute (sinks/units.hpp) of a dimensionful quantity; none for indices and flags.
 template <class T>
-void dataset(hid_t parent, const std::string& name, const std::vector<T>& data, std::vector<hsize_t> dims = {}) {
+void dataset(hid_t parent, const std::string& name, const std::vector<T>& data, std::vector<hsize_t> dims = {},
+             const char* unit = nullptr) {
   if (dims.empty()) dims = {hsize_t(data.size())};
   Handle space(H5Screate_simple(int(dims.size()), dims.data(), nullptr), H5Sclose);
   Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
@@ -112,33 +116,40 @@ void dataset(hid_t parent, const std::string& name, const std::vector<T>& data, 
                     "create dataset " + name),
             H5Dclose);
   if (total > 0) check(H5Dwrite(ds, native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), "write " + name);
+  if (unit) attr_string(ds, "unit", unit);
 }
 
 // An H5MD time-series element: group with step, time and value datasets.
 template <class T>
 void element(hid_t parent, const std::string& name, const std::vector<std::int64_t>& step, const std::vector<double>& time,
-             const std::vector<T>& value) {
+             const std::vector<T>& value, const char* unit) {
   Handle g = group(parent, name);
   dataset(g, "step", step);
-  dataset(g, "time", time);
-  dataset(g, "value", value);
+  dataset(g, "time", time, {}, units::kTime);
+  dataset(g, "value", value, {}, unit);
 }
 
-// An extendable [T][N][dim] element for snapshots, appended one frame at a time.
+// An extendable [T][frame shape] element for snapshots ([T][N][dim] positions, [T][N] energies,
+// [T][C] contact forces), appended one frame at a time.
 struct SnapshotElement {
   hid_t group = -1, step = -1, time = -1, value = -1;
-  hsize_t frames = 0, n = 0, dim = 0;
+  hsize_t frames = 0;
+  std::vector<hsize_t> shape;  // of one frame
 
-  void create(hid_t parent, const std::string& name, hsize_t n_, hsize_t dim_) {
-    n = n_;
-    dim = dim_;
+  void create(hid_t parent, const std::string& name, std::vector<hsize_t> frame_shape, const char* unit) {
+    shape = frame_shape;
     Handle lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose);
     H5Pset_create_intermediate_group(lcpl, 1);
     group = checked(H5Gcreate2(parent, name.c_str(), lcpl, H5P_DEFAULT, H5P_DEFAULT), "create " + name);
     step = make(group, "step", {0}, {H5S_UNLIMITED}, {1024}, H5T_NATIVE_INT64);
     time = make(group, "time", {0}, {H5S_UNLIMITED}, {1024}, H5T_NATIVE_DOUBLE);
-    value = make(group, "value", {0, n, dim}, {H5S_UNLIMITED, n, dim}, {1, n, dim}, H5T_NATIVE_DOUBLE);
+    std::vector<hsize_t> dims{0}, maxd{H5S_UNLIMITED}, chunk{1};
+    for (hsize_t d : shape) dims.push_back(d), maxd.push_back(d), chunk.push_back(std::max<hsize_t>(d, 1));
+    value = make(group, "value", dims, maxd, chunk, H5T_NATIVE_DOUBLE);
+    attr_string(time, "unit", units::kTime);
+    attr_string(value, "unit", unit);
   }
+  bool open() const { return group >= 0; }
   static hid_t make(hid_t g, const char* nm, std::vector<hsize_t> dims, std::vector<hsize_t> maxd, std::vector<hsize_t> chunk,
                     hid_t type) {
     Handle space(H5Screate_simple(int(dims.size()), dims.data(), maxd.data()), H5Sclose);
@@ -161,7 +172,9 @@ struct SnapshotElement {
   void append(std::int64_t st, double t, const std::vector<double>& v) {
     append(step, H5T_NATIVE_INT64, &st, frames, {1});
     append(time, H5T_NATIVE_DOUBLE, &t, frames, {1});
-    append(value, H5T_NATIVE_DOUBLE, v.data(), frames, {1, n, dim});
+    std::vector<hsize_t> one{1};
+    one.insert(one.end(), shape.begin(), shape.end());
+    append(value, H5T_NATIVE_DOUBLE, v.data(), frames, one);
     ++frames;
   }
   void close() {
@@ -176,8 +189,13 @@ struct SnapshotElement {
 struct H5mdWriter::Impl {
   std::filesystem::path final_path, tmp_path;
   hid_t file = -1;
-  SnapshotElement position, velocity;
+  SnapshotElement position, velocity, kinetic_energy, contact_force;  // the last two as [store] asks
   bool snapshots_open = false;
+  const ColumnModel* model = nullptr;  // the run's column, for the per-grain and per-contact values of a frame
+
+  void close_snapshots() {
+    for (SnapshotElement* e : {&position, &velocity, &kinetic_energy, &contact_force}) e->close();
+  }
 
   // Runs f, naming this file in any error.
   template <class F>
@@ -213,13 +231,24 @@ void H5mdWriter::append_snapshot_frame(std::int64_t step, double time, const std
   impl_->guarded([&] {
     impl_->position.append(step, time, position);
     impl_->velocity.append(step, time, velocity);
+    if (!impl_->kinetic_energy.open() && !impl_->contact_force.open()) return;
+    // Derived from the stored state the way a reader would derive them: the same unpacking, the
+    // model's masses, the snapshot's force law (observers/snapshot.hpp).
+    const ColumnModel& m = *impl_->model;
+    ColumnState s = make_rest_state(m);
+    unpack_components(m, position, velocity, s);
+    if (impl_->kinetic_energy.open()) {
+      std::vector<double> ke(m.grain_count());
+      for (std::size_t i = 0; i < ke.size(); ++i) ke[i] = 0.5 * m.mass[i] * speed2(s, i);
+      impl_->kinetic_energy.append(step, time, ke);
+    }
+    if (impl_->contact_force.open()) impl_->contact_force.append(step, time, make_snapshot(m, s, true).force_total);
   });
 }
 
 H5mdWriter::~H5mdWriter() {
   if (impl_ && impl_->file >= 0) {
-    impl_->position.close();
-    impl_->velocity.close();
+    impl_->close_snapshots();
     H5Fclose(impl_->file);
     std::error_code ec;
     std::filesystem::remove(impl_->tmp_path, ec);
@@ -241,6 +270,9 @@ void H5mdWriter::write_static_impl(const Simulation& sim) {
     Handle creator = group(h5md, "creator");
     attr_string(creator, "name", "grainpulse");
     attr_string(creator, "version", "0.1.0");
+    Handle units_module = group(h5md, "modules/units");  // H5MD units module 1.0: what the unit symbols mean
+    attr_ints(units_module, "version", {1, 0});
+    attr_string(units_module, "system", units::kSystem);
   }
   {
     Handle params = group(f, "parameters");
@@ -251,16 +283,20 @@ void H5mdWriter::write_static_impl(const Simulation& sim) {
   Handle col = group(f, "particles/column");
   {
     Handle box = group(col, "box");
-    attr_ints(box, "dimension", {m.dimension});
-    // Components x, [y,] z: periodic across the column, open along gravity.
+    // H5MD 1.1: dimension is a scalar; boundary one string per component x, [y,] z: periodic across
+    // the column, none along gravity. edges holds the box's side per component, where `none` makes
+    // it a placeholder (the spec's word): the column's height r_c · rows, so a reader that draws the
+    // box draws one around the grains. A box with no periodic component may omit edges: 1D does.
+    h5::write_attr(box, "dimension", m.dimension);
+    const double height = m.r_c * m.rows;
     if (m.dimension == 1) {
       attr_strings(box, "boundary", {"none"});
     } else if (m.dimension == 2) {
       attr_strings(box, "boundary", {"periodic", "none"});
-      dataset(box, "edges", std::vector<double>{m.box_width, 0.0});
+      dataset(box, "edges", std::vector<double>{m.box_width, height}, {}, units::kLength);
     } else {
       attr_strings(box, "boundary", {"periodic", "periodic", "none"});
-      dataset(box, "edges", std::vector<double>{m.box_width, m.box_breadth, 0.0});
+      dataset(box, "edges", std::vector<double>{m.box_width, m.box_breadth, height}, {}, units::kLength);
     }
   }
   const std::size_t N = m.grain_count();
@@ -270,24 +306,29 @@ void H5mdWriter::write_static_impl(const Simulation& sim) {
   pack_components(m, rest, pos, vel_unused);
   {
     Handle gs = group(col, "ground_state");
-    dataset(gs, "position", pos, {hsize_t(N), dim});
+    dataset(gs, "position", pos, {hsize_t(N), dim}, units::kLength);
   }
-  dataset(col, "mass", m.mass);
+  dataset(col, "mass", m.mass, {}, units::kMass);
   dataset(col, "present", m.present);
   {
     Handle gs = group(f, "observables/ground_state");
     std::vector<int> pairs(2 * m.contact_count());
     for (std::size_t c = 0; c < m.contact_count(); ++c) pairs[2 * c] = m.ca[c], pairs[2 * c + 1] = m.cb[c];
     dataset(gs, "contacts", pairs, {hsize_t(m.contact_count()), 2});
-    dataset(gs, "overlap", m.delta0);
-    dataset(gs, "force", m.f0);
+    dataset(gs, "overlap", m.delta0, {}, units::kLength);
+    dataset(gs, "force", m.f0, {}, units::kForce);
     attr_string(gs, "note", "contact c joins grains contacts[c][0] (below/left) and contacts[c][1]; overlap = r_c - |r_b - r_a|");
   }
-  if (sim.scene().render.snapshots) {
-    impl_->position.create(col, "position", N, dim);
-    impl_->velocity.create(col, "velocity", N, dim);
+  const StoreDef& store = sim.scene().store;
+  impl_->model = &m;
+  if (store.snapshots) {
+    impl_->position.create(col, "position", {hsize_t(N), dim}, units::kLength);
+    impl_->velocity.create(col, "velocity", {hsize_t(N), dim}, units::kVelocity);
     impl_->snapshots_open = true;
   }
+  if (store.snapshots && store.kinetic_energy) impl_->kinetic_energy.create(col, "kinetic_energy", {hsize_t(N)}, units::kEnergy);
+  if (store.snapshots && store.contact_forces)
+    impl_->contact_force.create(f, "observables/contacts/force", {hsize_t(m.contact_count())}, units::kForce);
 }
 
 void H5mdWriter::append_snapshot(const Simulation& sim) {
@@ -322,10 +363,10 @@ void H5mdWriter::close_impl(const Simulation& sim, const std::string& status, co
       edge.push_back(s.edge);
     }
     Handle pf = group(f, "observables/pulse_front");
-    element(pf, "depth", step, time, depth);
-    element(pf, "row", step, time, row);
-    element(pf, "speed", step, time, speed);
-    element(pf, "leading_edge", step, time, edge);
+    element(pf, "depth", step, time, depth, units::kDepth);
+    element(pf, "row", step, time, row, nullptr);
+    element(pf, "speed", step, time, speed, units::kSpeed);
+    element(pf, "leading_edge", step, time, edge, units::kDepth);
   }
   {
     const auto& es = sim.energies();
@@ -341,11 +382,11 @@ void H5mdWriter::close_impl(const Simulation& sim, const std::string& status, co
       side.push_back(e.sideways_kinetic);
     }
     Handle eg = group(f, "observables/energy");
-    element(eg, "kinetic", step, time, ke);
-    element(eg, "contact", step, time, ct);
-    element(eg, "gravitational", step, time, gr);
-    element(eg, "total", step, time, tot);
-    element(eg, "sideways_kinetic", step, time, side);
+    element(eg, "kinetic", step, time, ke, units::kEnergy);
+    element(eg, "contact", step, time, ct, units::kEnergy);
+    element(eg, "gravitational", step, time, gr, units::kEnergy);
+    element(eg, "total", step, time, tot, units::kEnergy);
+    element(eg, "sideways_kinetic", step, time, side, units::kEnergy);
     attr_string(eg, "note", "energies relative to the ground state; injected energy in attribute 'injected'");
     hsize_t one = 1;
     Handle space(H5Screate_simple(1, &one, nullptr), H5Sclose);
@@ -358,12 +399,12 @@ void H5mdWriter::close_impl(const Simulation& sim, const std::string& status, co
     std::vector<double> z, c, c0, arr;
     for (const auto& p : prof) z.push_back(p.depth), c.push_back(p.c), c0.push_back(p.c0), arr.push_back(p.arrival);
     Handle cz = group(f, "observables/c_of_z");
-    dataset(cz, "depth", z);
-    dataset(cz, "c", c);
-    dataset(cz, "c0", c0);
-    dataset(cz, "arrival", arr);
+    dataset(cz, "depth", z, {}, units::kDepth);
+    dataset(cz, "c", c, {}, units::kSpeed);
+    dataset(cz, "c0", c0, {}, units::kSpeed);
+    dataset(cz, "arrival", arr, {}, units::kTime);
     attr_string(cz, "units", "depth in grains (1D) or rows (2D) below the surface; c, c0 in the same per unit time");
-    dataset(f, "observables/arrival_time", sim.arrival_times());
+    dataset(f, "observables/arrival_time", sim.arrival_times(), {}, units::kTime);
   }
   {
     Handle root(H5Gopen2(f, "/", H5P_DEFAULT), H5Gclose);
@@ -374,8 +415,7 @@ void H5mdWriter::close_impl(const Simulation& sim, const std::string& status, co
     Handle params = group(f, "parameters");
     dataset_string(params, "summary", summary_json);  // summary.json's text
   }
-  impl_->position.close();
-  impl_->velocity.close();
+  impl_->close_snapshots();
   const herr_t closed = H5Fclose(f);
   impl_->file = -1;  // closed or not, the id is gone: the destructor must not close it again
   if (closed < 0) {

@@ -2,10 +2,13 @@
 //
 //   /h5md                      version = [1, 1]; author/, creator/ (name, version)
 //   /parameters                attrs scene (canonical TOML), scene_source (as given), summary (JSON)
-//   /particles/column/box      attrs dimension, boundary; dataset edges (2D)
+//   /h5md/modules/units        version, system: what the `unit` strings mean (sinks/units.hpp)
+//   /particles/column/box      attrs dimension (scalar), boundary; dataset edges (2D, 3D)
 //   /particles/column/ground_state/position   [N][dim]  ground-state centres (x, z)
 //   /particles/column/mass, present           [N]
-//   /particles/column/position, velocity      step/time/value[T][N][dim]  (only with render.snapshots)
+//   /particles/column/position, velocity      step/time/value[T][N][dim]  (only with store.snapshots)
+//   /particles/column/kinetic_energy          step/time/value[T][N]       (store.kinetic_energy)
+//   /observables/contacts/force               step/time/value[T][C]       (store.contact_forces)
 //   /observables/ground_state/{contacts [C][2], overlap [C], force [C]}
 //   /observables/pulse_front/{depth,row,speed}            step/time/value
 //   /observables/energy/{kinetic,contact,gravitational,total,sideways_kinetic}  step/time/value
@@ -13,6 +16,9 @@
 //   /observables/arrival_time                              [deepest+1] arrival at each depth
 //   /checkpoint/...                 interrupted runs: the state to resume from (sinks/checkpoint_io.hpp)
 //   /  attrs status, interrupted, state_hash (FNV-1a of the final state's bits)
+//
+// Every dimensionful dataset carries an H5MD `unit` attribute (time datasets too); indices, counts
+// and flags none.
 //
 // The file is written under a temporary name and renamed by close(), so a
 // run.h5 that exists is always complete; status says completed/interrupted/failed.
@@ -42,7 +48,8 @@ class H5mdWriter {
   void write_static(const Simulation& sim);
   // Appends a position/velocity snapshot (time-dependent H5MD elements).
   void append_snapshot(const Simulation& sim);
-  // Appends a snapshot frame read back from an earlier file (resume).
+  // Appends a snapshot frame read back from an earlier file (resume). The per-grain kinetic energy and
+  // contact forces [store] asks for are derived from it, as for a live frame.
   void append_snapshot_frame(std::int64_t step, double time, const std::vector<double>& position,
                              const std::vector<double>& velocity);
   std::int64_t snapshot_frames() const;
