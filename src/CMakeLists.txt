@@ -45,6 +45,12 @@ add_library(grainpulse_core STATIC
   sinks/h5_util.cpp
   sinks/checkpoint_io.cpp
   sinks/run_file.cpp
+  sinks/stored_run.cpp
+  sinks/export_frame.cpp
+  sinks/export_extxyz.cpp
+  sinks/export_lammps.cpp
+  sinks/export_vtk.cpp
+  sinks/export_csv.cpp
 )
 target_include_directories(grainpulse_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(grainpulse_core SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})

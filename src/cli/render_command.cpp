@@ -10,13 +10,11 @@
 
 #include "cli/run_command.hpp"
 #include "kinds/column_kind.hpp"
-#include "model/column.hpp"
-#include "observers/snapshot.hpp"
 #include "observers/speed_profile.hpp"
-#include "sinks/h5md_writer.hpp"
 #include "run/simulation.hpp"
 #include "scene/scene.hpp"
 #include "sinks/h5md_reader.hpp"
+#include "sinks/stored_run.hpp"
 
 #ifdef GRAINPULSE_HAVE_RENDER
 #include "frame_sinks.hpp"
@@ -32,36 +30,28 @@ int render_command(const RenderOptions& opt) {
   for (const auto& o : opt.overrides)
     if (o.rfind("render.", 0) != 0)
       throw SceneError(fmt::format("--set {}: render re-draws stored snapshots; only render.* keys can change", o));
-  RunFile run(opt.run_file);
-  if (run.snapshot_count() == 0)
-    throw RunFileError(fmt::format("{}: no snapshots stored; run the scene with --set render.snapshots=true",
-                                   opt.run_file));
   std::vector<std::string> overrides = opt.overrides;
   // The stored scene names the original outputs; start from none and take what this command asks for.
   overrides.insert(overrides.begin(), {"render.movie=\"\"", "render.frames=\"\""});
   if (!opt.movie.empty()) overrides.push_back("render.movie=\"" + std::filesystem::absolute(opt.movie).string() + "\"");
   if (!opt.frames.empty()) overrides.push_back("render.frames=\"" + std::filesystem::absolute(opt.frames).string() + "\"");
-  Scene scene = parse_scene(run.scene_text(), opt.run_file + ":/parameters@scene", overrides);
+  StoredRun run(opt.run_file, overrides);  // rebuilds the same column (the builder is deterministic)
+  if (run.snapshot_count() == 0)
+    throw RunFileError(fmt::format("{}: no snapshots stored; run the scene with --set store.snapshots=true",
+                                   opt.run_file));
+  const Scene& scene = run.scene();
   if (scene.render.movie.empty() && scene.render.frames.empty())
     throw SceneError("render: nothing to write; give --movie FILE.mp4 and/or --frames DIR");
 
-  Simulation sim(scene);  // rebuilds the same column (the builder is deterministic)
-  const ColumnModel& m = sim.model();
-  if (m.grain_count() != run.grains() || m.dimension != run.dimension())
-    throw RunFileError(fmt::format("{}: stored snapshots do not match the column its scene builds", opt.run_file));
+  const Simulation& sim = run.simulation();
   std::vector<double> ft, fd;
-  run.read_front(ft, fd);
-  ColumnState st = make_rest_state(m);
-  std::vector<double> pos, vel;
+  run.file().read_front(ft, fd);
   std::vector<FrontSample> track;
   auto stored_snapshot = [&](std::size_t k) {
-    run.read_snapshot(k, st.time, st.step, pos, vel);
-    unpack_components(m, pos, vel, st);
-    ColumnSnapshot snap = make_snapshot(m, st);
-    snap.pristine_mass = scene.physics.mass;
+    ColumnSnapshot snap = run.read_snapshot(k, true);
     // The front and c as the run's own frame had them: the same reading of the track up to this time.
     track.clear();
-    for (std::size_t i = 0; i < ft.size() && ft[i] <= st.time; ++i) track.push_back({.time = ft[i], .depth = fd[i]});
+    for (std::size_t i = 0; i < ft.size() && ft[i] <= snap.time; ++i) track.push_back({.time = ft[i], .depth = fd[i]});
     const FrontReading r = front_reading(track, scene.analysis.window);
     snap.front_depth = r.front_depth;
     snap.speed_depth = r.speed_depth;

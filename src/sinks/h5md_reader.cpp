@@ -4,6 +4,8 @@
 #include <fmt/format.h>
 #include <hdf5.h>
 
+#include "sinks/h5_util.hpp"
+
 namespace gp {
 
 namespace fs = std::filesystem;
@@ -125,6 +127,13 @@ void RunFile::read_snapshot(std::size_t k, double& time, std::int64_t& step, std
   read_row("/particles/column/velocity/value", H5T_NATIVE_DOUBLE, velocity.data(), per, 3);
   read_row("/particles/column/position/time", H5T_NATIVE_DOUBLE, &time, 1, 1);
   read_row("/particles/column/position/step", H5T_NATIVE_INT64, &step, 1, 1);
+}
+
+bool RunFile::has(const std::string& dataset) const { return h5::exists(impl_->file, dataset); }
+std::vector<double> RunFile::read_doubles(const std::string& dataset) const { return impl_->read_all(dataset.c_str()); }
+std::string RunFile::unit_of(const std::string& dataset) const {
+  if (H5Aexists_by_name(impl_->file, dataset.c_str(), "unit", H5P_DEFAULT) <= 0) return "";
+  return impl_->string_attr(dataset.c_str(), "unit");
 }
 
 void RunFile::read_front(std::vector<double>& time, std::vector<double>& depth) const {

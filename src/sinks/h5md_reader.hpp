@@ -33,6 +33,11 @@ class RunFile {
   // Snapshot k: time, step, positions and velocities flattened [N][dim].
   void read_snapshot(std::size_t k, double& time, std::int64_t& step, std::vector<double>& position,
                      std::vector<double>& velocity) const;
+  // Any stored dataset by path (e.g. "/observables/c_of_z/c"), as doubles; has() first: an older
+  // run may lack it. unit_of gives its H5MD `unit` attribute ("" when it has none).
+  bool has(const std::string& dataset) const;
+  std::vector<double> read_doubles(const std::string& dataset) const;
+  std::string unit_of(const std::string& dataset) const;
   // The sampled pulse front (time, depth), for on-frame text.
   void read_front(std::vector<double>& time, std::vector<double>& depth) const;
 
