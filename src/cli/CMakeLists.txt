@@ -4,7 +4,7 @@
 #   grainpulse-pictures  everything (renderer, figures, precision plots, UI, MPI sweeps); the front
 #                        execs it, with the same argv, for any command that may draw (front.cpp)
 # Users and tests type `grainpulse`; building the grainpulse target builds both.
-add_library(grainpulse_cli_objects OBJECT progress.cpp resume.cpp preflight.cpp sweep_command.cpp commands.cpp)
+add_library(grainpulse_cli_objects OBJECT progress.cpp resume.cpp preflight.cpp sweep_command.cpp commands.cpp export_command.cpp)
 target_link_libraries(grainpulse_cli_objects PUBLIC grainpulse_core)
 
 add_executable(grainpulse-pictures main.cpp run_command.cpp render_command.cpp precision_command.cpp figure_pictures.cpp)

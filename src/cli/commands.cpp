@@ -51,6 +51,7 @@ void add_core_commands(CLI::App& app, CoreCommands& c, const std::function<void(
   c.run_cmd = add_run_command(app, c.run);
   after_run();
   c.sweep_cmd = add_sweep_command(app, c.sweep);
+  c.export_cmd = add_export_command(app, c.exp);
   c.keys_cmd = app.add_subcommand("keys", "list every scene key with its type, default and meaning");
   c.scene_cmd = app.add_subcommand(
       "scene", "print the embedded default scene with every key, its doc and default (a starting point for your own)");
@@ -59,6 +60,7 @@ void add_core_commands(CLI::App& app, CoreCommands& c, const std::function<void(
 int run_core_command(const CoreCommands& c) {
   if (*c.keys_cmd) return print_keys();
   if (*c.scene_cmd) return print_default_scene();
+  if (*c.export_cmd) return export_command(c.exp);
   install_stop_handlers();
   return *c.run_cmd ? run_command(c.run) : sweep_command(c.sweep);
 }

@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/export_command.hpp"
 #include "cli/run_command.hpp"
 #include "cli/sweep_command.hpp"
 
@@ -15,11 +16,12 @@ namespace gp {
 
 extern const char* const kProgramDescription;  // the top line of `grainpulse --help`
 
-// The commands the front runs itself: run, sweep, keys and scene.
+// The commands the front runs itself: run, sweep, export, keys and scene.
 struct CoreCommands {
   RunOptions run;
   SweepOptions sweep;
-  CLI::App *run_cmd = nullptr, *sweep_cmd = nullptr, *keys_cmd = nullptr, *scene_cmd = nullptr;
+  ExportOptions exp;
+  CLI::App *run_cmd = nullptr, *sweep_cmd = nullptr, *keys_cmd = nullptr, *scene_cmd = nullptr, *export_cmd = nullptr;
 };
 
 // Declares them on `app` (which then takes exactly one command) in the order `grainpulse --help`

@@ -1,4 +1,4 @@
-// grainpulse: the lean front. It runs `run`, `sweep`, `keys` and `scene` itself when
+// grainpulse: the lean front. It runs `run`, `sweep`, `export`, `keys` and `scene` itself when
 // they draw nothing, linking only the core, and execs grainpulse-pictures (installed next
 // to it) with the same argv for everything else: figures, render, precision, ui, a run or
 // sweep that writes frames or a movie, a sweep under an MPI launcher, --help and usage
@@ -39,7 +39,7 @@ namespace fs = std::filesystem;
 }
 
 bool run_here(std::string_view command) {
-  return command == "run" || command == "sweep" || command == "keys" || command == "scene";
+  return command == "run" || command == "sweep" || command == "export" || command == "keys" || command == "scene";
 }
 
 }  // namespace
