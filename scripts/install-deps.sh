@@ -3,6 +3,8 @@
 # Non-interactive and idempotent: packages already present are left alone.
 # lammps (its `lmp`) with python3-h5py/numpy: the independent engine of tests/lammps/ and
 # bench/compare-lammps.sh (the tests skip, visibly, where they are absent).
+# python3-ase, python3-vtk9, python3-mdanalysis: the readers tests/export/readers.py opens
+# `grainpulse export`'s files and run.h5 with (the tests skip, visibly, where they are absent).
 # libopenmpi-dev/openmpi-bin: `grainpulse sweep` across MPI ranks (the build turns GRAINPULSE_MPI on
 # when it finds them) and its mpirun tests.
 set -eu
@@ -16,6 +18,7 @@ PACKAGES="
   clang libclang-rt-14-dev
   xvfb xauth
   lammps python3-h5py python3-numpy
+  python3-ase python3-vtk9 python3-mdanalysis
   libopenmpi-dev openmpi-bin
 "
 missing=""
