@@ -287,7 +287,10 @@ int run_command(const RunOptions& opt) {
   const double total_cost = show_bar ? sweep::front_travel_cost(scene, 0.0, scene.run.until_depth) : 0.0;
   auto cost_fraction = [&] { return total_cost > 0 ? sweep::front_travel_cost(scene, 0.0, sim.front_depth()) / total_cost : 0.0; };
   ProgressBar bar(show_bar, show_bar ? cost_fraction() : 0.0);
-  if (!start.resume) emit_frame(), store_snapshot();  // a resumed run's earlier frames were copied above
+  if (!start.resume) {  // a resumed run's earlier frames were copied above
+    emit_frame();
+    store_snapshot();
+  }
   ChunkSizer chunk;
   try {
     while (!sim.finished()) {

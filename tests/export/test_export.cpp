@@ -102,7 +102,7 @@ TEST_CASE("Voids are left out of the export: a column with voids lists only the 
   CHECK(n == f.grains());
 }
 
-TEST_CASE("--times picks the nearest stored snapshot and refuses a time outside the stored range, naming the flag and the range") {
+TEST_CASE("export --times picks the nearest stored snapshot and refuses a time outside the stored range, naming the flag and the range") {
   const std::vector<double> stored = {0.0, 1.0, 2.0, 3.0};
   CHECK(gp::select_snapshots(stored, {}) == std::vector<std::size_t>{0, 1, 2, 3});
   CHECK(gp::select_snapshots(stored, {1.4, 1.6, 3.0, 1.5}) == std::vector<std::size_t>{1, 2, 3});
@@ -121,8 +121,9 @@ TEST_CASE("The LAMMPS dump of a 2D column has a periodic x side of W r_c and ope
 TEST_CASE("The VTK force chains hold one line per contact between present grains, two points each") {
   gp::Simulation sim(scene_with(k2D));
   const gp::ExportFrame f = rest_frame(sim);
-  // A triangular lattice: each grain above the fixed row has two bonds below and one to its right.
-  const std::size_t contacts = 29 * 8 * 2 + 30 * 8;
+  // A triangular lattice: each grain above the fixed row rests on two below and touches the next in its
+  // row (the fixed row's grains share no contacts: neither moves).
+  const std::size_t contacts = 29 * 8 * 3;
   REQUIRE(f.contacts() == contacts);
   const std::string vtk = gp::vtk_force_chains(f);
   CHECK_THAT(vtk, Contains("POINTS " + std::to_string(2 * contacts) + " double\n"));
