@@ -214,7 +214,7 @@ KeyDef number_list(std::string key, std::string doc, F field) {
 // An old name kept so earlier scenes still run: it sets target's field, with a warning naming the
 // new key. It has no get(): stored scenes and `grainpulse scene` carry the new key only.
 KeyDef alias(const std::string& old_key, const KeyDef& target) {
-  KeyDef k{{old_key, target.info.type, "-", fmt::format("old name of {} (accepted, with a warning)", target.info.key)},
+  KeyDef k{{old_key, target.info.type, "", fmt::format("old name of {} (accepted, with a warning)", target.info.key)},
            nullptr, nullptr};
   k.set = [old_key, new_key = target.info.key, set = target.set](Scene& s, const toml::value& v, const Origin& o) {
     set(s, v, o);
@@ -408,7 +408,8 @@ const std::vector<KeyDef>& registry() {
     k.push_back(integer("render.crf", "MP4 quality (x264 constant rate factor): 0 lossless … 51 worst", 0, 51,
                         [](Scene& s) -> int& { return s.render.crf; }));
     // store: what run.h5 keeps besides the observables
-    const KeyDef snapshots = boolean("store.snapshots", "store position/velocity snapshots in run.h5 (what `grainpulse render` and `export` read)",
+    const KeyDef snapshots = boolean("store.snapshots", "store position/velocity snapshots in run.h5 (what `grainpulse render` and `export` read; "
+                                     "render.snapshots, its old name, is still accepted)",
                                      [](Scene& s) -> bool& { return s.store.snapshots; });
     k.push_back(snapshots);
     k.push_back(num("store.every", "simulation time between snapshots (0 = the frame interval: render.every, or auto ~300 per run)",
@@ -712,7 +713,8 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
 const std::vector<SceneKeyInfo>& scene_keys() {
   static const std::vector<SceneKeyInfo> infos = [] {
     std::vector<SceneKeyInfo> v;
-    for (const auto& k : registry()) v.push_back(k.info);
+    for (const auto& k : registry())
+      if (k.get) v.push_back(k.info);  // an alias is an old spelling, not a key of its own
     return v;
   }();
   return infos;
