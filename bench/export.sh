@@ -5,20 +5,12 @@
 # each format. Medians of the process's wall time, run.h5's size, and the ratios against the
 # snapshots-only run.
 #
-#   bench/export.sh [--reps R] [--rows H] [--every T]   (build/grainpulse must be built)
+#   [REPS=5] [ROWS=400] [EVERY=0.5] bench/export.sh   (build/grainpulse must be built)
 #
 # The machine is shared: the load average is printed before and after.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-REPS=5 ROWS=400 EVERY=0.5
-while [[ $# -gt 0 ]]; do
-  case "$1" in
-    --reps) REPS=$2; shift 2 ;;
-    --rows) ROWS=$2; shift 2 ;;
-    --every) EVERY=$2; shift 2 ;;
-    *) echo "usage: $0 [--reps R] [--rows H] [--every T]" >&2; exit 2 ;;
-  esac
-done
+REPS=${REPS:-5} ROWS=${ROWS:-400} EVERY=${EVERY:-0.5}
 G=build/grainpulse
 OUT=$(mktemp -d)
 trap 'rm -rf "$OUT"' EXIT
