@@ -51,6 +51,7 @@ add_library(grainpulse_render STATIC
   column_view.cpp
   overview.cpp
   annotations.cpp
+  profiles.cpp
   draw_list.cpp
   synthetic_snapshot.cpp
   ${gl_sources}

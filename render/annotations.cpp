@@ -19,12 +19,14 @@ struct ActiveMap {
 
 ActiveMap active_map(const ViewOptions& opt, const FrameScales& sc) {
   const ColouringInfo& c = colouring_info(opt.colouring);
+  const ColourMapId map = frame_colour_map(opt);
+  const double floor = frame_map_floor(opt);
   switch (opt.colouring) {
-    case Colouring::ForceTotal: return {c.map, kForceMapFloor, &sc.force, c.bar_title, c.bar_brief};
-    case Colouring::ForceDynamic: return {c.map, 0.0, &sc.dynamic, c.bar_title, c.bar_brief};
+    case Colouring::ForceTotal: return {map, floor, &sc.force, c.bar_title, c.bar_brief};
+    case Colouring::ForceDynamic: return {map, floor, &sc.dynamic, c.bar_title, c.bar_brief};
     case Colouring::Kinetic: break;
   }
-  return {c.map, 0.0, &sc.ke, c.bar_title, c.bar_brief};
+  return {map, floor, &sc.ke, c.bar_title, c.bar_brief};
 }
 
 std::string fixed(double v, int decimals) {

@@ -87,13 +87,6 @@ Rgba sample(ColourMapId map, double t, std::uint8_t alpha) {
   return {};
 }
 
-const char* colour_map_name(ColourMapId map) {
-  switch (map) {
-    case ColourMapId::Viridis: return "viridis";
-    case ColourMapId::Inferno: return "inferno";
-    case ColourMapId::Diverging: return "dark diverging";
-  }
-  return "?";
-}
+const char* colour_map_name(ColourMapId map) { return colour_map_info(map).name; }
 
 }  // namespace gp::render

@@ -37,7 +37,8 @@ Disk grain_disk(const ColumnSnapshot& s, const ViewOptions& opt, const FrameScal
     return d;
   }
   if (!colouring_info(opt.colouring).needs_forces) {  // grains carry the colour; else the contacts do
-    d.fill = sample(colouring_info(opt.colouring).map, sc.ke.to_t(kinetic_energy(s, i)));
+    const double floor = frame_map_floor(opt);
+    d.fill = sample(frame_colour_map(opt), floor + (1 - floor) * sc.ke.to_t(kinetic_energy(s, i)));
     d.outline = {0, 0, 0, 120};
     d.outline_width = std::max(0.6f, 0.08f * radius);
   } else {
@@ -69,13 +70,14 @@ bool contact_style(const ColumnSnapshot& s, const ViewOptions& opt, const FrameS
     const double f = k < s.force_total.size() ? s.force_total[k] : 0.0;
     if (!(f > 0)) return false;
     t = sc.force.to_t(f);
-    colour = sample(ColourMapId::Inferno, kForceMapFloor + (1 - kForceMapFloor) * t);
+    const double floor = frame_map_floor(opt);
+    colour = sample(frame_colour_map(opt), floor + (1 - floor) * t);
   } else {
     const double fd = k < s.force_dynamic.size() ? s.force_dynamic[k] : 0.0;
     const double ft = k < s.force_total.size() ? s.force_total[k] : 0.0;
     if (!(std::fabs(fd) > 1e-9 * std::max(std::fabs(ft), std::fabs(fd)))) return false;
     const double u = sc.dynamic.to_t(fd);  // 0.5 = zero
-    colour = sample(ColourMapId::Diverging, u);
+    colour = sample(frame_colour_map(opt), u);
     t = std::fabs(2 * u - 1);
   }
   width = std::max(0.8f, static_cast<float>(t) * max_width);
@@ -162,6 +164,9 @@ void draw_contacts(const ColumnSnapshot& s, const ViewOptions& opt, const Column
   }
 }
 
+
+}  // namespace
+
 void draw_depth_ticks(const ColumnFrame& f, const Layout& L, DrawList& out) {
   const float u = L.unit;
   const double half = 0.5 * f.rows.shown;
@@ -175,8 +180,6 @@ void draw_depth_ticks(const ColumnFrame& f, const Layout& L, DrawList& out) {
                                  Align::Right});
   }
 }
-
-}  // namespace
 
 void draw_column(const ColumnSnapshot& s, const ViewOptions& opt, const ColumnFrame& f, const FrameScales& sc,
                  const Layout& L, const Caption& caption, DrawLayer& layer, DrawList& out) {

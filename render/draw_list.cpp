@@ -21,6 +21,8 @@ void DrawList::clear() {
   column.clear();
   detail.clear();
   overview.clear();
+  profiles.clear();
+  profile_plots.clear();
   overlay.clear();
   has_colour_bar = false;
   colour_bar.stops.clear();
@@ -48,7 +50,9 @@ WindowRows main_window(const ColumnSnapshot& s, const ViewOptions& opt) {
 
 int detail_row_count(const ViewOptions& opt, const WindowRows& main) {
   if (opt.detail_rows < 0) return 0;
-  const int n = opt.detail_rows > 0 ? opt.detail_rows : std::clamp(opt.window_rows / 5, 8, 40);
+  const int n = opt.detail_rows > 0 ? opt.detail_rows
+                : opt.zoom > 0    ? std::max(2, static_cast<int>(std::lround(main.shown / opt.zoom)))
+                                  : std::clamp(opt.window_rows / 5, 8, 40);
   return n * 3 / 2 <= main.shown ? n : 0;  // a close-up must actually be closer
 }
 
@@ -182,6 +186,7 @@ void build_draw_list(const ColumnSnapshot& s, const ViewOptions& opt, DrawList& 
       draw_zoom_band(band, close.panel, L, out);
     }
     if (opt.show_overview) draw_overview(s, opt, main, scales, L, out);
+    if (opt.show_profiles) draw_profiles(s, opt, main, L, out);
   }
   if (opt.show_colour_bar) draw_colour_bar(opt, scales, L, out);
   if (opt.show_text) draw_header(s, opt, L, out);

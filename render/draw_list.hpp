@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -102,12 +103,24 @@ struct ColourBar {
   std::string title;
 };
 
+// One plot of the profiles panel: a quantity against depth over the main view's rows. Its curve is
+// also emitted as segments in the profiles layer, listed here for tests and other backends.
+struct ProfilePlot {
+  std::string quantity;      // "velocity", "kinetic energy", "dynamic force"
+  Rect rect;                 // the plot's rectangle; depth runs down it as in the main view
+  float zero_x = 0;          // pixel x of the value 0
+  double full_scale = 0;     // the value drawn at the rect's right edge (|value| for signed ones)
+  std::vector<Vec2> curve;   // one point per row (per contact for the force), top to bottom
+};
+
 struct DrawList {
   int width = 0, height = 0;
   Rgba background;
   DrawLayer column;    // the main view (clipped to its panel)
   DrawLayer detail;    // the close-up around the front (clipped to its panel)
   DrawLayer overview;  // the whole-column profile (clipped to its panel)
+  DrawLayer profiles;  // velocity, kinetic energy and dynamic force against depth (clipped to their panel)
+  std::vector<ProfilePlot> profile_plots;
   bool has_colour_bar = false;
   ColourBar colour_bar;
   DrawLayer overlay;   // frames, ticks, labels (unclipped), drawn last
@@ -125,9 +138,10 @@ struct ViewOptions {
   int width = 1280, height = 720;
   Colouring colouring = Colouring::Kinetic;
   int window_rows = 120;  // rows shown in the main view
-  // Rows of the close-up panel around the front: 0 = auto (window_rows / 5,
-  // 8…40), < 0 = no close-up.
+  // Rows of the close-up panel around the front: 0 = window_rows / zoom (auto
+  // zoom: window_rows / 5, 8…40), < 0 = no close-up.
   int detail_rows = 0;
+  double zoom = 0;  // the close-up's magnification over the main view; 0 = auto
   // Depth (rows below the surface) at the centre of the main view. NaN: centre
   // on the snapshot's front depth. (A Camera supplies smoothed values in movies.)
   double camera_depth = std::numeric_limits<double>::quiet_NaN();
@@ -141,7 +155,10 @@ struct ViewOptions {
 
   std::string colour_range;  // named on the colour bar ("whole run", "each frame", "fixed"); "" = not named
 
+  std::optional<ColourMapId> colour_map;  // empty: the colouring's own (colouring.hpp)
+
   bool show_overview = true;
+  bool show_profiles = false;  // velocity, kinetic energy, dynamic force against depth, right of the close-up
   bool show_colour_bar = true;
   bool show_text = true;
   std::string title;  // first header line (e.g. scene file name); "" = a generic one

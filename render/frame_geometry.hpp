@@ -82,8 +82,15 @@ inline constexpr Rgba kTextDim{140, 146, 162, 255};
 inline constexpr Rgba kAccent{120, 200, 255, 255};
 inline constexpr Rgba kFront{255, 110, 90, 255};
 
-// Inferno's darkest fifth vanishes on the background: force colours start above it.
-inline constexpr double kForceMapFloor = 0.18;
+// The map a frame colours with (render.colour_map, or the colouring's own), and where a sequential
+// use of it starts (inferno's darkest fifth vanishes on the background; colouring.hpp's table). The
+// dynamic force's symmetric scale uses the whole map: its middle is zero.
+inline ColourMapId frame_colour_map(const ViewOptions& opt) {
+  return opt.colour_map.value_or(colouring_info(opt.colouring).map);
+}
+inline double frame_map_floor(const ViewOptions& opt) {
+  return opt.colouring == Colouring::ForceDynamic ? 0.0 : colour_map_info(frame_colour_map(opt)).dark_floor;
+}
 
 // A panel caption, and a shorter one for when it doesn't fit.
 struct Caption {
@@ -94,11 +101,16 @@ struct Caption {
 // Grains and contacts of frame f into `layer`; frame, depth ticks and caption into out.overlay.
 void draw_column(const ColumnSnapshot& s, const ViewOptions& opt, const ColumnFrame& f,
                  const FrameScales& sc, const Layout& L, const Caption& caption, DrawLayer& layer, DrawList& out);
+// Depth labels left of f's panel, at f's depths (also the profiles', which share the main view's rows).
+void draw_depth_ticks(const ColumnFrame& f, const Layout& L, DrawList& out);
 // Marks the rows of `inner` on the panel of `outer` (a band at depths
 // [top, bottom]) and joins the band to inner's panel corners.
 void draw_zoom_band(const Rect& band, const Rect& inner_panel, const Layout& L, DrawList& out);
 void draw_overview(const ColumnSnapshot& s, const ViewOptions& opt, const ColumnFrame& main,
                    const FrameScales& sc, const Layout& L, DrawList& out);
+// Velocity, kinetic energy and dynamic contact force against depth over the main view's rows.
+void draw_profiles(const ColumnSnapshot& s, const ViewOptions& opt, const ColumnFrame& main, const Layout& L,
+                   DrawList& out);
 void draw_colour_bar(const ViewOptions& opt, const FrameScales& sc, const Layout& L, DrawList& out);
 void draw_header(const ColumnSnapshot& s, const ViewOptions& opt, const Layout& L, DrawList& out);
 

@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "png_writer.hpp"
+#include "sinks/output_path.hpp"
 #include "run/wall_clock.hpp"
 
 namespace gp::render {
@@ -18,11 +19,6 @@ const RgbaImage& render_timed(FrameRenderer& r, const ColumnSnapshot& snap, Fram
   const RgbaImage& img = r.render(snap);
   if (!r.last_was_cached()) rep.render_s += r.last_seconds();
   return img;
-}
-
-std::filesystem::path resolve(const std::filesystem::path& base, const std::string& p) {
-  const std::filesystem::path path(p);
-  return path.is_absolute() || base.empty() ? path : base / path;
 }
 
 // One encoding thread per core, at most 4 (measured: bench/movie-overhead.sh).
@@ -200,7 +196,18 @@ ViewOptions view_options(const gp::RenderDef& def, ViewOptions base, const RunSc
   base.width = def.width;
   base.height = def.height;
   base.colouring = def.colour;
+  base.colour_map = def.colour_map;
   base.window_rows = def.window_rows;
+  if (!def.camera.follow) {  // exactly rows top … bottom: centred between them, edges half a row beyond
+    base.window_rows = def.camera.bottom - def.camera.top + 1;
+    base.camera_depth = 0.5 * (def.camera.top + def.camera.bottom);
+  }
+  base.zoom = def.zoom;
+  // A panel shows when the scene lists it and the caller has not turned it off.
+  base.show_overview = base.show_overview && def.panels.has(gp::Panel::Overview);
+  base.show_profiles = base.show_profiles || def.panels.has(gp::Panel::Profiles);
+  base.show_colour_bar = base.show_colour_bar && def.panels.has(gp::Panel::ColourBar);
+  if (!def.panels.has(gp::Panel::Closeup)) base.detail_rows = -1;
   apply_colour_range(def.colour_range, def.colour, run, base);
   return base;
 }
@@ -210,14 +217,14 @@ std::vector<std::unique_ptr<gp::FrameSink>> make_frame_sinks(const gp::RenderDef
   if (def.movie.empty() && def.frames.empty()) return sinks;
   auto renderer = std::make_shared<FrameRenderer>(view_options(def, opt.view, opt.run));
   if (!def.frames.empty())
-    sinks.push_back(std::make_unique<PngFrameSink>(resolve(opt.base_dir, def.frames), renderer,
+    sinks.push_back(std::make_unique<PngFrameSink>(gp::output_path(opt.base_dir, def.frames), renderer,
                                                    png_threads(opt.png_threads)));
   if (!def.movie.empty()) {
     Mp4Options mp4 = opt.mp4;
     mp4.fps = def.fps;
     mp4.preset = def.x264_preset;
     mp4.crf = def.crf;
-    const std::filesystem::path movie = resolve(opt.base_dir, def.movie);
+    const std::filesystem::path movie = gp::output_path(opt.base_dir, def.movie);
     if (movie.has_parent_path()) std::filesystem::create_directories(movie.parent_path());
     sinks.push_back(std::make_unique<Mp4FrameSink>(movie, renderer, mp4));
   }

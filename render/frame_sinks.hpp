@@ -109,7 +109,7 @@ struct RunScales {
 RunScales run_scales_from_impact(const gp::Scene& scene, double top_row);
 
 struct SinkOptions {
-  std::filesystem::path base_dir;  // relative render.movie / render.frames resolve against it
+  std::filesystem::path base_dir;  // the output folder: relative render.movie / render.frames resolve against it (sinks/output_path.hpp)
   ViewOptions view;                // starting view; size, colouring and window_rows come from RenderDef
   Mp4Options mp4;                  // encoder settings; fps comes from RenderDef
   int png_threads = 0;             // PNG encoding threads; 0 = one per core, at most 4

@@ -312,6 +312,7 @@ void GlRasteriser::draw(const DrawList& list) {
   draw_layer(list.column, H);
   draw_layer(list.detail, H);
   draw_layer(list.overview, H);
+  draw_layer(list.profiles, H);
   if (list.has_colour_bar) draw_colour_bar(list.colour_bar);
   draw_layer(list.overlay, H);
 

@@ -39,8 +39,10 @@ Layout compute_layout(const ViewOptions& opt, double main_aspect, double detail_
   L.tick_label_width = text ? text_width("00000", u) + 5 * u : 2 * u;
   const float gap = L.gap = 12 * u;  // between panels, where the zoom connectors run
   const bool detail = detail_aspect > 0;
-  const int panels = 1 + (detail ? 1 : 0) + (opt.show_overview ? 1 : 0);
+  const int panels = 1 + (detail ? 1 : 0) + (opt.show_overview ? 1 : 0) + (opt.show_profiles ? 1 : 0);
   const float avail = std::max(8.0f, right - left - panels * L.tick_label_width - (panels - 1) * gap);
+  // Three plots that need room for a curve each; the rest as before.
+  const float pw = opt.show_profiles ? std::floor(avail * (opt.show_overview ? 0.36f : 0.6f)) : 0.0f;
 
   // Column views as tall as the body unless that makes them too wide.
   auto fit = [&](double aspect, float max_w, float& w, float& h) {
@@ -53,22 +55,27 @@ Layout compute_layout(const ViewOptions& opt, double main_aspect, double detail_
     w = std::max(w, 1.0f);
   };
   float mw, mh, dw = 0, dh = 0;
-  fit(main_aspect, avail * (opt.show_overview ? 0.25f : detail ? 0.4f : 1.0f), mw, mh);
-  if (detail) fit(detail_aspect, avail * (opt.show_overview ? 0.35f : 0.6f), dw, dh);
+  const float views = avail - pw;  // for the overview and the column views
+  fit(main_aspect, views * (opt.show_overview ? 0.25f : detail ? 0.4f : 1.0f), mw, mh);
+  if (detail) fit(detail_aspect, views * (opt.show_overview ? 0.35f : 0.6f), dw, dh);
 
   float x = left;
   if (opt.show_overview) {
-    const float ow = avail - mw - dw;
+    const float ow = avail - mw - dw - pw;
     L.overview = {x + L.tick_label_width, top, x + L.tick_label_width + ow, bottom};
     x = L.overview.x1 + gap;
   } else {
-    x += std::floor(0.5f * (avail - mw - dw));  // centre the column views
+    x += std::floor(0.5f * (avail - mw - dw - pw));  // centre the column views
   }
   x += L.tick_label_width;
   L.column = {x, top + 0.5f * (body_h - mh), x + mw, top + 0.5f * (body_h + mh)};
   if (detail) {
     x = L.column.x1 + gap + L.tick_label_width;
     L.detail = {x, top + 0.5f * (body_h - dh), x + dw, top + 0.5f * (body_h + dh)};
+  }
+  if (opt.show_profiles) {  // the main view's rows, so its depths line up with the grains
+    x = (detail ? L.detail.x1 : L.column.x1) + gap + L.tick_label_width;
+    L.profiles = {x, L.column.y0, x + std::max(pw, 3.0f), L.column.y1};
   }
   return L;
 }

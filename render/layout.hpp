@@ -1,7 +1,9 @@
 // Where the panels of a frame go. Left to right, a zoom cascade:
 //
-//   [ticks][overview: whole column]  [ticks][main view: window_rows]  [ticks][close-up: front]  [colour bar][ticks][title]
+//   [ticks][overview: whole column]  [ticks][main view: window_rows]  [ticks][close-up: front]
+//   [ticks][profiles: v, KE, dynamic force over the main view's rows]  [colour bar][ticks][title]
 //
+// Each panel but the main view is there only when the view asks for it (render.panels).
 // The overview marks the main view's window, the main view marks the
 // close-up's rows, and faint connector lines join each band to the next
 // panel. A two-line header (title; time, front depth, c, c/c0) runs across
@@ -23,6 +25,7 @@ struct Layout {
   Rect overview;    // empty when the overview is off
   Rect column;      // main view panel
   Rect detail;      // close-up panel; empty when off
+  Rect profiles;    // the profiles' three plots side by side, the main view's height; empty when off
   Rect colour_bar;  // the gradient; empty when off
   float caption_y = 0;  // top of the caption line above the panels
 };

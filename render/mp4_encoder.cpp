@@ -76,10 +76,17 @@ struct Mp4Encoder::Impl {
     const AVCodec* codec = avcodec_find_encoder_by_name("libx264");
     if (!codec) throw Mp4Error("MP4 " + path.string() + ": this FFmpeg has no libx264 encoder");
 
-    // The temp name ends in ".tmp", so name the muxer explicitly instead of
-    // letting libavformat guess it from the extension.
-    int ret = avformat_alloc_output_context2(&fmt, nullptr, "mp4", tmp.c_str());
-    if (ret < 0 || !fmt) fail("creating the mp4 muxer", ret);
+    // The container follows the real name's extension (the temp name ends in ".tmp"); the scene
+    // accepts only extensions whose muxer takes H.264 (scene.hpp's kMovieExtensions), and this
+    // refuses the rest for callers that bypass it.
+    const AVOutputFormat* container = av_guess_format(nullptr, path.c_str(), nullptr);
+    if (!container)
+      throw Mp4Error("movie " + path.string() + ": libavformat knows no container for the extension '" +
+                     path.extension().string() + "'");
+    if (avformat_query_codec(container, AV_CODEC_ID_H264, FF_COMPLIANCE_NORMAL) != 1)
+      throw Mp4Error("movie " + path.string() + ": the " + container->name + " container does not take H.264");
+    int ret = avformat_alloc_output_context2(&fmt, container, nullptr, tmp.c_str());
+    if (ret < 0 || !fmt) fail(std::string("creating the ") + container->name + " muxer", ret);
     stream = avformat_new_stream(fmt, nullptr);
     if (!stream) fail("creating the video stream", 0);
 
@@ -116,7 +123,8 @@ struct Mp4Encoder::Impl {
     ret = avio_open(&fmt->pb, tmp.c_str(), AVIO_FLAG_WRITE);
     if (ret < 0) fail("opening " + tmp.string(), ret);
     AVDictionary* mux_opts = nullptr;
-    av_dict_set(&mux_opts, "movflags", "+faststart", 0);  // index first: playable while streaming
+    if (std::string(container->name) == "mp4" || std::string(container->name) == "mov")
+      av_dict_set(&mux_opts, "movflags", "+faststart", 0);  // index first: playable while streaming
     ret = avformat_write_header(fmt, &mux_opts);
     av_dict_free(&mux_opts);
     if (ret < 0) fail("writing the header", ret);

@@ -49,13 +49,15 @@ void draw_overview(const ColumnSnapshot& s, const ViewOptions& opt, const Column
       slot_max[b] = std::max(slot_max[b], row);
     }
   }
+  // Kinetic energy as the grains show it when they show it (render.colour_map), else viridis.
+  const ColourMapId overview_map = opt.colouring == Colouring::Kinetic ? frame_colour_map(opt) : ColourMapId::Viridis;
   const float slot_h = P.height() / slots;
   for (int b = 0; b < slots; ++b) {
     const double t = sc.profile.to_t(slot_max[b]);
     if (t <= 0) continue;
     const float y0 = P.y0 + b * slot_h;
     layer.rects.push_back({{P.x0, y0, P.x0 + static_cast<float>(t) * P.width(), y0 + slot_h},
-                           sample(ColourMapId::Viridis, t), {}, 0});
+                           sample(overview_map, t), {}, 0});
   }
 
   // The main view's window, joined to the main view's corners.

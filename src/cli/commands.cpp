@@ -21,8 +21,8 @@ CLI::App* add_run_command(CLI::App& app, RunOptions& run) {
   c->add_option("scene", run.scene_path, "scene TOML file (omit for the embedded default)");
   c->add_option("--set", run.overrides, "override a scene key: --set physics.n=6 (repeatable)")->take_all();
   c->add_option("--out", run.out_dir, "output folder")->capture_default_str();
-  c->add_option("--movie", run.movie, "write an MP4 movie (shortcut for render.movie)");
-  c->add_option("--frames", run.frames, "write PNG frames into this folder (shortcut for render.frames)");
+  c->add_option("--movie", run.movie, "write a movie, .mp4, .mkv or .mov (shortcut for render.movie; relative to --out)");
+  c->add_option("--frames", run.frames, "write PNG frames into this folder (shortcut for render.frames; relative to --out)");
   c->add_flag("--quiet", run.quiet, "print nothing on success");
   c->add_flag("--error-estimate", run.error_estimate,
               "rerun at dt/2 (step doubling) and report the arrival-time error at depths 100/300/1000/3000");

@@ -28,8 +28,11 @@ int main(int argc, char** argv) {
     render_cmd = app.add_subcommand("render", "re-render the snapshots stored in a run.h5 (scene had render.snapshots = true)");
     render_cmd->add_option("run_file", render.run_file, "DIR/run.h5 of an earlier run")->required();
     render_cmd->add_option("--set", render.overrides, "override a render.* key, e.g. --set render.colour=force_dynamic")->take_all();
-    render_cmd->add_option("--movie", render.movie, "MP4 file to write");
+    render_cmd->add_option("--movie", render.movie, "movie to write (.mp4, .mkv or .mov)");
     render_cmd->add_option("--frames", render.frames, "folder for PNG frames");
+    render_cmd->add_option("--time", render.time, "draw the one snapshot stored nearest this time (with --png)");
+    render_cmd->add_option("--png", render.png, "with --time: the picture's file");
+    render_cmd->add_option("--out", render.out, "folder relative output paths go in (default: the run file's)");
     render_cmd->add_flag("--quiet", render.quiet, "print nothing on success");
   });
 #ifdef GRAINPULSE_HAVE_UI

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -16,7 +18,9 @@
 #include "sinks/h5md_writer.hpp"
 #include "run/simulation.hpp"
 #include "scene/scene.hpp"
+#include "scene/text.hpp"
 #include "sinks/h5md_reader.hpp"
+#include "sinks/output_path.hpp"
 
 #ifdef GRAINPULSE_HAVE_RENDER
 #include "frame_sinks.hpp"
@@ -25,6 +29,42 @@
 namespace gp {
 
 
+#ifdef GRAINPULSE_HAVE_RENDER
+namespace {
+
+// --time T: the stored snapshot nearest T, refused outside the stored times.
+std::size_t snapshot_at(const RunFile& run, double t, const std::string& file) {
+  double time = 0;
+  std::int64_t step = 0;
+  std::vector<double> pos, vel;
+  std::size_t best = 0;
+  double best_gap = std::numeric_limits<double>::infinity(), first = 0, last = 0;
+  for (std::size_t k = 0; k < run.snapshot_count(); ++k) {
+    run.read_snapshot(k, time, step, pos, vel);
+    if (k == 0) first = time;
+    last = time;
+    if (std::fabs(time - t) < best_gap) best_gap = std::fabs(time - t), best = k;
+  }
+  if (!(t >= first && t <= last))
+    throw std::runtime_error(fmt::format("render --time {}: outside the snapshots {} stores (t = {} … {}, {} of them)", t,
+                                         file, first, last, run.snapshot_count()));
+  return best;
+}
+
+// The stored snapshots a re-render draws: all of them, or render.frame_count evenly spaced among them.
+std::vector<std::size_t> frames_to_draw(const Scene& scene, std::size_t stored, const std::string& file) {
+  const std::size_t n = scene.render.frame_count > 0 ? std::size_t(scene.render.frame_count) : stored;
+  if (n > stored)
+    throw SceneError(fmt::format("render.frame_count: {} frames asked for, but {} stores {} snapshots (at most that many)", n,
+                                 file, stored));
+  std::vector<std::size_t> ks;
+  for (std::size_t i = 0; i < n; ++i) ks.push_back(n > 1 ? (i * (stored - 1) + (n - 1) / 2) / (n - 1) : 0);
+  return ks;
+}
+
+}  // namespace
+#endif
+
 int render_command(const RenderOptions& opt) {
 #ifndef GRAINPULSE_HAVE_RENDER
   throw std::runtime_error("this build has no renderer");
@@ -32,18 +72,28 @@ int render_command(const RenderOptions& opt) {
   for (const auto& o : opt.overrides)
     if (o.rfind("render.", 0) != 0)
       throw SceneError(fmt::format("--set {}: render re-draws stored snapshots; only render.* keys can change", o));
+  if (opt.time.has_value() == opt.png.empty())
+    throw std::runtime_error("render: --time T and --png FILE.png go together (one snapshot, one picture)");
+  if (opt.time && (!opt.movie.empty() || !opt.frames.empty()))
+    throw std::runtime_error("render --time draws one picture: give --png FILE.png, not --movie or --frames");
   RunFile run(opt.run_file);
   if (run.snapshot_count() == 0)
     throw RunFileError(fmt::format("{}: no snapshots stored; run the scene with --set render.snapshots=true",
                                    opt.run_file));
+  // Every output path given relative is relative to the output folder (sinks/output_path.hpp).
+  const std::filesystem::path out_dir =
+      !opt.out.empty() ? std::filesystem::path(opt.out) : std::filesystem::path(opt.run_file).parent_path();
   std::vector<std::string> overrides = opt.overrides;
   // The stored scene names the original outputs; start from none and take what this command asks for.
   overrides.insert(overrides.begin(), {"render.movie=\"\"", "render.frames=\"\""});
-  if (!opt.movie.empty()) overrides.push_back("render.movie=\"" + std::filesystem::absolute(opt.movie).string() + "\"");
-  if (!opt.frames.empty()) overrides.push_back("render.frames=\"" + std::filesystem::absolute(opt.frames).string() + "\"");
+  if (!opt.movie.empty()) overrides.push_back("render.movie=" + toml_string(opt.movie));
+  if (!opt.frames.empty()) overrides.push_back("render.frames=" + toml_string(opt.frames));
   Scene scene = parse_scene(run.scene_text(), opt.run_file + ":/parameters@scene", overrides);
-  if (scene.render.movie.empty() && scene.render.frames.empty())
-    throw SceneError("render: nothing to write; give --movie FILE.mp4 and/or --frames DIR");
+  if (!opt.time && scene.render.movie.empty() && scene.render.frames.empty())
+    throw SceneError("render: nothing to write; give --movie FILE.mp4 and/or --frames DIR (or --time T --png FILE.png)");
+  if (!opt.quiet)
+    for (const auto& w : scene.warnings) std::fprintf(stderr, "grainpulse: warning: %s\n", w.c_str());
+  const std::size_t only = opt.time ? snapshot_at(run, *opt.time, opt.run_file) : 0;
 
   Simulation sim(scene);  // rebuilds the same column (the builder is deterministic)
   const ColumnModel& m = sim.model();
@@ -78,9 +128,17 @@ int render_command(const RenderOptions& opt) {
     for (std::size_t k = 0; k < run.snapshot_count() && !stop_requested(); ++k)
       run_max.include(render::measure_scales(stored_snapshot(k), view));
   }
+  if (opt.time) {  // one still: the camera on its own front (no smoothing), the run's scales
+    const std::filesystem::path png = output_path(out_dir, opt.png);
+    if (png.has_parent_path()) std::filesystem::create_directories(png.parent_path());
+    const ColumnSnapshot snap = stored_snapshot(only);
+    render::render_png(snap, render::view_options(scene.render, {}, run_max), png);
+    if (!opt.quiet) std::printf("png: snapshot %zu (t = %g) → %s\n", only, snap.time, png.c_str());
+    return 0;
+  }
   auto sinks = render::make_frame_sinks(
-      scene.render, {.base_dir = std::filesystem::current_path(), .view = {}, .mp4 = {}, .png_threads = 0, .run = run_max});
-  for (std::size_t k = 0; k < run.snapshot_count(); ++k) {
+      scene.render, {.base_dir = out_dir, .view = {}, .mp4 = {}, .png_threads = 0, .run = run_max});
+  for (std::size_t k : frames_to_draw(scene, run.snapshot_count(), opt.run_file)) {
     if (stop_requested()) break;
     const ColumnSnapshot snap = stored_snapshot(k);
     for (auto& s : sinks) s->on_frame(snap);

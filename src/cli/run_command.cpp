@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <unistd.h>
@@ -21,6 +22,7 @@
 #include "sinks/checkpoint_io.hpp"
 #include "run/simulation.hpp"
 #include "scene/scene.hpp"
+#include "scene/text.hpp"
 #include "sinks/atomic_file.hpp"
 #include "sinks/frame_sink.hpp"
 #include "sinks/h5md_writer.hpp"
@@ -131,10 +133,11 @@ RunStart prepare(const RunOptions& opt) {
     r.resume = find_resume_point(r.out);
     r.scene = r.resume->scene;
   } else {
-    // Command-line paths are relative to the working directory; scene paths to --out.
+    // --movie and --frames are render.movie and render.frames: relative to --out like every output
+    // path (sinks/output_path.hpp), resolved by the frame sinks.
     std::vector<std::string> overrides = opt.overrides;
-    if (!opt.movie.empty()) overrides.push_back("render.movie=\"" + fs::absolute(opt.movie).string() + "\"");
-    if (!opt.frames.empty()) overrides.push_back("render.frames=\"" + fs::absolute(opt.frames).string() + "\"");
+    if (!opt.movie.empty()) overrides.push_back("render.movie=" + toml_string(opt.movie));
+    if (!opt.frames.empty()) overrides.push_back("render.frames=" + toml_string(opt.frames));
     r.scene = load_scene(opt.scene_path, overrides);  // throws SceneError
     r.out = opt.out_dir;
   }
@@ -152,6 +155,34 @@ RunStart prepare(const RunOptions& opt) {
     fs::remove(stale, ec);
   }
   return r;
+}
+
+// When frames are drawn (and snapshots stored): render.frame_count, if set, wins over render.every.
+struct FramePlan {
+  double interval = 0;       // simulation time between frames
+  std::int64_t count = 0;    // render.frame_count (0: as many as the interval gives)
+  std::int64_t before_last = INT64_MAX;  // frames the step loop draws; the final state is the count-th
+};
+
+FramePlan plan_frames(const Scene& scene, const Simulation& sim, bool quiet) {
+  const RenderDef& r = scene.render;
+  const double duration = sim.expected_duration();
+  FramePlan p;
+  if (r.frame_count > 0) {
+    // Evenly over the expected duration; the loop draws count − 1 of them and the end of the run the last.
+    p.count = r.frame_count;
+    p.before_last = p.count - 1;
+    p.interval = p.count > 1 ? duration / double(p.count - 1) : std::numeric_limits<double>::infinity();
+    return p;
+  }
+  p.interval = r.every > 0 ? r.every : duration / 300.0;
+  const double expected = duration / p.interval + 1;
+  const bool drawn = !r.movie.empty() || !r.frames.empty() || r.snapshots;
+  if (drawn && expected > double(kManyFrames) && !quiet)
+    std::fprintf(stderr, "grainpulse: warning: %s: render.every: %.0f frames expected (over %ld: long to draw, large to "
+                         "store); honoured as given\n",
+                 scene.source_name.c_str(), expected, kManyFrames);
+  return p;
 }
 
 #ifdef GRAINPULSE_HAVE_RENDER
@@ -215,8 +246,9 @@ int run_command(const RunOptions& opt) {
   }
 
   const double dt = sim.time_step().dt;
-  const double frame_dt = scene.render.every > 0 ? scene.render.every : sim.expected_duration() / 300.0;
-  const std::int64_t frame_steps = std::max<std::int64_t>(1, std::llround(frame_dt / dt));
+  const FramePlan frames = plan_frames(scene, sim, opt.quiet);
+  const double frame_dt = frames.interval;
+  const std::int64_t frame_steps = std::max<std::int64_t>(1, std::llround(std::min(frame_dt / dt, 9e18)));
   const std::int64_t checkpoint_steps =
       scene.run.checkpoint_every > 0 ? std::max<std::int64_t>(1, std::llround(scene.run.checkpoint_every / dt)) : 0;
   const std::int64_t expected_frames = scene.render.snapshots ? std::int64_t(sim.expected_duration() / frame_dt) + 2 : 0;
@@ -263,11 +295,14 @@ int run_command(const RunOptions& opt) {
                          "run.h5 will start its snapshots there\n",
                  (long long)start.resume->frames_lost, (long long)start.resumed_from());
 
+  std::int64_t frames_emitted = 0, last_frame_step = -1;
   auto emit_frame = [&] {
+    ++frames_emitted;
+    last_frame_step = sim.state().step;
     if (scene.render.snapshots) to_h5([&](H5mdWriter& w) { w.append_snapshot(sim); });
 #ifdef GRAINPULSE_HAVE_RENDER
     if (pictures) try {
-        pictures->submit(sim.snapshot(colouring_info(scene.render.colour).needs_forces));
+        pictures->submit(sim.snapshot(frames_need_forces(scene.render)));
       } catch (const std::exception& e) {
         failed(picture_outputs(scene), e);
         pictures.reset();
@@ -295,7 +330,7 @@ int run_command(const RunOptions& opt) {
       const std::int64_t taken = sim.advance(n);
       chunk.took(taken, seconds_since(c0));
       if (taken == 0) continue;  // the run ended exactly at a boundary already handled
-      if (sim.state().step % frame_steps == 0) emit_frame();
+      if (sim.state().step % frame_steps == 0 && frames_emitted < frames.before_last) emit_frame();
       if (checkpoints_ok && sim.state().step % checkpoint_steps == 0 && !sim.finished()) {
         // Snapshot frames so far reach the disk before the checkpoint that counts them. A
         // checkpoint that cannot be written leaves the one before it (written atomically) in place.
@@ -316,6 +351,13 @@ int run_command(const RunOptions& opt) {
     status = "failed";
   }
   bar.done();
+  // render.frame_count: the final state is the last frame, however long the run took.
+  if (frames.count > 0 && frames_emitted < frames.count && last_frame_step != sim.state().step && status != "failed")
+    emit_frame();
+  if (frames.count > 0 && frames_emitted < frames.count && !opt.quiet && sim.status() != RunStatus::Interrupted && status == "completed")
+    std::fprintf(stderr, "grainpulse: warning: render.frame_count: %lld frames of %lld (the run ended %.3g of its expected "
+                         "time early)\n",
+                 (long long)frames_emitted, (long long)frames.count, 1 - sim.state().time / sim.expected_duration());
   if (sim.status() == RunStatus::Interrupted) status = "interrupted";
   std::vector<FrameSinkReport> reports;
 #ifdef GRAINPULSE_HAVE_RENDER

@@ -20,6 +20,32 @@ enum class ColourMapId {
             // t > 0.5 compression beyond static (warm), t < 0.5 unloading (cool)
 };
 
+// The colour maps, declared once: render.colour_map's value, the name a colour bar or message
+// shows, and where the map's dark end stops showing on the frame's near-black background (a
+// sequential map used from the bottom starts there, so the weakest values stay visible).
+struct ColourMapInfo {
+  ColourMapId map;
+  const char* key;   // render.colour_map = "…"
+  const char* name;  // for people
+  double dark_floor; // t below this vanishes on the background (inferno's darkest fifth)
+};
+
+inline constexpr ColourMapInfo kColourMaps[] = {
+    {ColourMapId::Viridis, "viridis", "viridis", 0.0},
+    {ColourMapId::Inferno, "inferno", "inferno", 0.18},
+    {ColourMapId::Diverging, "diverging", "dark diverging", 0.0},
+};
+inline constexpr std::size_t kColourMapCount = std::size(kColourMaps);
+
+constexpr bool colour_maps_in_enum_order() {
+  for (std::size_t i = 0; i < kColourMapCount; ++i)
+    if (std::size_t(kColourMaps[i].map) != i) return false;
+  return true;
+}
+static_assert(colour_maps_in_enum_order(), "kColourMaps rows must follow the ColourMapId enum");
+
+constexpr const ColourMapInfo& colour_map_info(ColourMapId m) { return kColourMaps[std::size_t(m)]; }
+
 struct ColouringInfo {
   Colouring mode;
   const char* key;          // render.colour = "…" (scene files, run.h5's scene)
@@ -27,7 +53,7 @@ struct ColouringInfo {
   const char* legend;       // the frame header's "colour: …"
   const char* bar_title;    // the colour bar's title
   const char* bar_brief;    // … where the bar is short
-  ColourMapId map;          // the grains' (kinetic) or the contacts' (forces) map
+  ColourMapId map;          // the grains' (kinetic) or the contacts' (forces) map, unless render.colour_map names another
   bool needs_forces;        // snapshots must carry contact forces
 };
 

@@ -21,6 +21,7 @@
 #include <utility>
 #include <cstring>
 #include <cerrno>
+#include <cctype>
 
 #include <fmt/format.h>
 
@@ -382,10 +383,99 @@ const std::vector<KeyDef>& registry() {
       };
       k.push_back(d);
     }
-    k.push_back(num("render.every", "simulation time between frames (0 = auto, 300 frames per run)", non_negative(),
-                    [](Scene& s) -> double& { return s.render.every; }));
+    {
+      KeyDef d{{"render.colour_map", "", "", "colour map; \"auto\" is the colouring's own (kinetic viridis, force_total "
+                                             "inferno, force_dynamic diverging)"},
+               nullptr, nullptr};
+      std::string names = "auto";
+      for (const auto& m : kColourMaps) names += std::string("|") + m.key;
+      d.info.type = "string (" + names + ")";
+      d.get = [](const Scene& s) {
+        return toml_string(s.render.colour_map ? colour_map_info(*s.render.colour_map).key : "auto");
+      };
+      d.set = [names](Scene& s, const toml::value& v, const Origin& o) {
+        const std::string key = "render.colour_map", x = as_string(v, o, key);
+        if (x == "auto") return s.render.colour_map.reset();
+        for (const auto& m : kColourMaps)
+          if (x == m.key) return void(s.render.colour_map = m.map);
+        fail(o, key, fmt::format("must be one of {} (got '{}')", names, x));
+      };
+      k.push_back(d);
+    }
+    k.push_back(num("render.every", "simulation time between frames (0 = auto, 300 frames per run; render.frame_count wins)",
+                    non_negative(), [](Scene& s) -> double& { return s.render.every; }));
+    k.push_back(integer("render.frame_count",
+                        "exactly this many frames, evenly spaced from the first state to the last (0 = off: render.every "
+                        "decides); wins over render.every",
+                        0, 10000000, [](Scene& s) -> int& { return s.render.frame_count; }));
     k.push_back(integer("render.window_rows", "rows shown by the camera that follows the front", 4, 100000,
                         [](Scene& s) -> int& { return s.render.window_rows; }));
+    {
+      KeyDef d{{"render.camera", "string (follow) or [top, bottom]", "",
+                "the window's rows: \"follow\" window_rows rows following the front, [top, bottom] exactly those "
+                "depths (rows below the surface, inclusive), fixed"},
+               nullptr, nullptr};
+      d.get = [](const Scene& s) {
+        const CameraDef& c = s.render.camera;
+        return c.follow ? toml_string("follow") : fmt::format("[{}, {}]", c.top, c.bottom);
+      };
+      d.set = [](Scene& s, const toml::value& v, const Origin& o) {
+        const std::string key = "render.camera";
+        if (v.is_string()) {
+          require(v.as_string().str == "follow", o, key,
+                  fmt::format("must be \"follow\" or [top, bottom] (got '{}')", show(v)));
+          s.render.camera = {};
+          return;
+        }
+        if (!v.is_array())
+          fail(o, key, fmt::format("must be \"follow\" or [top, bottom] (got {} '{}')", toml::stringize(v.type()), show(v)));
+        const auto xs = as_number_array(v, o, key);
+        require(xs.size() == 2, o, key, fmt::format("must be [top, bottom] (got {})", list_literal(xs)));
+        for (double x : xs)
+          require(x >= 0 && x == std::floor(x) && x <= 2e6, o, key,
+                  fmt::format("depths must be whole rows ≥ 0 (got {})", list_literal(xs)));
+        require(xs[0] < xs[1], o, key, fmt::format("needs top < bottom, the surface being depth 0 (got {})", list_literal(xs)));
+        s.render.camera = {false, int(xs[0]), int(xs[1])};
+      };
+      k.push_back(d);
+    }
+    k.push_back(num("render.zoom", "the close-up shows the window's rows / zoom, around the front (0 = auto: 1/5, 8…40 rows)",
+                    [](double x) { return (x == 0 || (x >= 1.5 && x <= 1000)) ? "" : std::string("must be 0 (auto) or in [1.5, 1000]"); },
+                    [](Scene& s) -> double& { return s.render.zoom; }));
+    {
+      std::string names, docs;
+      for (const auto& p : kPanels) {
+        names += (names.empty() ? "" : "|") + std::string(p.key);
+        docs += fmt::format("{}{}: {}", docs.empty() ? "" : "; ", p.key, p.what);
+      }
+      KeyDef d{{"render.panels", "array of strings (" + names + ")", "",
+                "what a frame shows, left to right in this order whatever the list's (\"window\" always): " + docs},
+               nullptr, nullptr};
+      d.get = [](const Scene& s) {
+        std::string out;
+        for (const auto& p : kPanels)
+          if (s.render.panels.has(p.panel)) out += (out.empty() ? "" : ", ") + toml_string(p.key);
+        return "[" + out + "]";
+      };
+      d.set = [names](Scene& s, const toml::value& v, const Origin& o) {
+        const std::string key = "render.panels";
+        if (!v.is_array()) fail(o, key, fmt::format("must be an array of panel names, {} (got '{}')", names, show(v)));
+        PanelSet set;
+        for (const auto& e : v.as_array()) {
+          const std::string x = as_string(e, o, key);
+          const PanelInfo* found = nullptr;
+          for (const auto& p : kPanels)
+            if (x == p.key) found = &p;
+          if (!found) fail(o, key, fmt::format("'{}' is not a panel (panels: {})", x, names));
+          require(!set.has(found->panel), o, key, fmt::format("'{}' is listed twice", x));
+          set = set.with(found->panel);
+        }
+        require(set.has(Panel::Window), o, key,
+                fmt::format("must include \"window\": the other panels mark its rows (got '{}')", show(v)));
+        s.render.panels = set;
+      };
+      k.push_back(d);
+    }
     k.push_back(boolean("render.snapshots", "store position/velocity snapshots in run.h5 at the frame interval",
                         [](Scene& s) -> bool& { return s.render.snapshots; }));
     {
@@ -501,6 +591,36 @@ void validate_void_density(const Scene& s, const Origin& o) {
   }
 }
 
+// The movie's container follows its extension (mp4_encoder.cpp asks libavformat for the muxer);
+// only those whose muxer takes H.264 are accepted, and nothing else reaches the first step.
+void validate_movie_container(const std::string& movie, const Origin& o) {
+  std::string ext = std::filesystem::path(movie).extension().string(), accepted;
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  for (const char* e : kMovieExtensions) {
+    if (ext == e) return;
+    accepted += (accepted.empty() ? "" : ", ") + std::string(e);
+  }
+  fail(o, "render.movie",
+       fmt::format("'{}': {} is not a movie container grainpulse writes (H.264 goes into {})", movie,
+                   ext.empty() ? "no extension" : "'" + ext + "'", accepted));
+}
+
+// Camera rows inside the column; frame count against render.every; many frames warned.
+void validate_frames(Scene& s, const Origin& o) {
+  const RenderDef& r = s.render;
+  if (!r.camera.follow)
+    require(r.camera.bottom <= s.column.grains - 1, o, "render.camera",
+            fmt::format("[{}, {}] reaches below the column's deepest row ({} = column.grains − 1)", r.camera.top,
+                        r.camera.bottom, s.column.grains - 1));
+  if (r.frame_count > 0 && r.every > 0)
+    s.warnings.push_back(fmt::format("{}: render.every: ignored, render.frame_count = {} sets the frames", s.source_name,
+                                     r.frame_count));
+  if (r.frame_count > kManyFrames)
+    s.warnings.push_back(fmt::format("{}: render.frame_count: {} frames is a lot (over {}: long to draw, large to store); "
+                                     "honoured as given",
+                                     s.source_name, r.frame_count, kManyFrames));
+}
+
 void validate(Scene& s) {
   Origin o{s.source_name};
   auto& c = s.column;
@@ -567,9 +687,12 @@ void validate(Scene& s) {
   require(!(s.defects.void_fraction > 0 && s.defects.void_every_rows > 0), o, "defects.void_every_rows",
           "give either defects.void_fraction or defects.void_every_rows, not both");
   if (kind.holds_voids) validate_void_density(s, o);
-  if (!s.render.movie.empty())
+  if (!s.render.movie.empty()) {
     require(s.render.width % 2 == 0 && s.render.height % 2 == 0, o, "render.size",
-            fmt::format("MP4 (yuv420p) needs even width and height (got {}x{})", s.render.width, s.render.height));
+            fmt::format("a movie (H.264 yuv420p) needs even width and height (got {}x{})", s.render.width, s.render.height));
+    validate_movie_container(s.render.movie, o);
+  }
+  validate_frames(s, o);
   if (s.render.colour_range.kind == ColourRangeKind::Fixed) {
     // What [lo, hi] can mean depends on the colouring's scale (render/draw_list.cpp's resolve_scales).
     const ColourRange& r = s.render.colour_range;

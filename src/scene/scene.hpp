@@ -16,6 +16,7 @@
 
 #include "model/force_law.hpp"
 #include "scene/colouring.hpp"
+#include "scene/panels.hpp"
 
 namespace gp {
 
@@ -88,19 +89,43 @@ struct ColourRange {
   double lo = 0, hi = 0;                        // Fixed: in the colouring's unit (energy, force)
 };
 
+// render.camera: the rows the window shows.
+struct CameraDef {
+  bool follow = true;           // "follow": window_rows rows, smoothly following the front
+  int top = 0, bottom = 0;      // [top, bottom]: exactly these rows (depths, inclusive), fixed
+};
+
+// Movie containers whose libavformat muxer takes libx264's H.264 (the movie's extension picks one).
+inline constexpr const char* kMovieExtensions[] = {".mp4", ".mkv", ".mov"};
+
+// render.every and render.frame_count above this many frames draw a scene warning.
+inline constexpr long kManyFrames = 3000;
+
+// render.movie and render.frames, when relative, are relative to the output folder (the rule for
+// every output path: sinks/output_path.hpp).
 struct RenderDef {
-  std::string movie;            // MP4 path ("" = no movie)
+  std::string movie;            // movie file, .mp4, .mkv or .mov ("" = no movie)
   std::string frames;           // folder for PNG frames ("" = none)
   double fps = 30;              // movie frame rate
   int width = 1280, height = 720;  // render.size = [width, height] (pixels, even for MP4)
   Colouring colour = Colouring::Kinetic;
   ColourRange colour_range;     // default "run": a movie's frames share one scale
+  std::optional<ColourMapId> colour_map;  // empty ("auto"): the colouring's own map
   double every = 0.0;           // simulation time between frames (0 = auto: 300 frames per run)
+  int frame_count = 0;          // exactly this many frames, first and last state included; wins over every (0 = off)
   int window_rows = 120;        // rows shown by the camera following the front
+  CameraDef camera;             // "follow" or a fixed [top, bottom] depth range
+  double zoom = 0;              // the close-up shows window rows / zoom (0 = auto: window/5, 8…40 rows)
+  PanelSet panels = kDefaultPanels;
   bool snapshots = false;       // store position/velocity snapshots in run.h5 at the frame interval
   std::string x264_preset = "ultrafast";  // encoder speed: ultrafast (fastest, largest file) … veryslow
   int crf = 20;                 // encoder quality: 0 lossless … 51 worst; lower = larger file
 };
+
+// Whether frames drawn with these settings read contact forces (the snapshot then computes them).
+inline bool frames_need_forces(const RenderDef& r) {
+  return colouring_info(r.colour).needs_forces || r.panels.has(Panel::Profiles);
+}
 
 struct DefectsDef {
   double void_fraction = 0.0;   // 2D: fraction of grains removed ("semirandom", one per void_every_rows rows)

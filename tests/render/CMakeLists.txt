@@ -18,13 +18,14 @@ add_executable(render_tests
   test_bounded_worker.cpp
   test_colour_range.cpp
   test_draw_3d.cpp
+  test_pictures.cpp
 )
 target_link_libraries(render_tests PRIVATE grainpulse_render gp_catch_main PkgConfig::TEST_LIBAV)
 target_compile_definitions(render_tests PRIVATE GP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 catch_discover_tests(render_tests TEST_PREFIX "render: " PROPERTIES TIMEOUT 120)
 
 # End-to-end: the grainpulse program with movies, frames and re-rendering.
-add_executable(render_cli_tests test_cli_movie.cpp test_colour_range_key.cpp)
-target_link_libraries(render_cli_tests PRIVATE grainpulse_core gp_catch_main PkgConfig::TEST_LIBAV stb)
+add_executable(render_cli_tests test_cli_movie.cpp test_colour_range_key.cpp test_pictures_cli.cpp)
+target_link_libraries(render_cli_tests PRIVATE grainpulse_core grainpulse_render gp_catch_main PkgConfig::TEST_LIBAV stb)
 target_compile_definitions(render_cli_tests PRIVATE GP_BINARY="$<TARGET_FILE:grainpulse>")
 catch_discover_tests(render_cli_tests TEST_PREFIX "render-cli: " PROPERTIES TIMEOUT 300)
