@@ -42,7 +42,7 @@ Layout compute_layout(const ViewOptions& opt, double main_aspect, double detail_
   const int panels = 1 + (detail ? 1 : 0) + (opt.show_overview ? 1 : 0) + (opt.show_profiles ? 1 : 0);
   const float avail = std::max(8.0f, right - left - panels * L.tick_label_width - (panels - 1) * gap);
   // Three plots that need room for a curve each; the rest as before.
-  const float pw = opt.show_profiles ? std::floor(avail * (opt.show_overview ? 0.36f : 0.6f)) : 0.0f;
+  const float pw = opt.show_profiles ? std::floor(avail * (opt.show_overview ? 0.45f : 0.6f)) : 0.0f;
 
   // Column views as tall as the body unless that makes them too wide.
   auto fit = [&](double aspect, float max_w, float& w, float& h) {

@@ -4,7 +4,7 @@
 // Depth runs down each plot exactly as in the main view (its ColumnFrame maps
 // both), so a peak sits level with the grains that carry it. In 1D a row is a
 // grain; in 2D/3D a row's (layer's) grains are averaged (velocity) or summed
-// (kinetic energy), and contacts are averaged per half-row of depth.
+// (kinetic energy), and the contacts between two rows averaged.
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -54,7 +54,9 @@ void row_series(const ColumnSnapshot& s, const WindowRows& w, Series& velocity, 
   }
 }
 
-// Mean dynamic force of the contacts in each half-row of depth (a contact sits midway between its grains).
+// Mean dynamic force of the contacts between each pair of adjacent rows, at the depth midway between
+// them: the contacts that carry the load down the column (in 2D/3D the in-row ones, sideways, would
+// interleave the opposite sign).
 void contact_series(const ColumnSnapshot& s, const WindowRows& w, Series& force) {
   if (s.force_dynamic.size() != s.ca.size()) return;  // a snapshot taken without forces
   const int per = layer_size(s);
@@ -63,7 +65,7 @@ void contact_series(const ColumnSnapshot& s, const WindowRows& w, Series& force)
   std::vector<int> count(slots, 0);
   for (std::size_t k = 0; k < s.ca.size(); ++k) {
     const int ra = s.ca[k] / per, rb = s.cb[k] / per;
-    if (std::min(ra, rb) < w.row_lo || std::max(ra, rb) > w.row_hi) continue;
+    if (ra == rb || std::min(ra, rb) < w.row_lo || std::max(ra, rb) > w.row_hi) continue;
     const int slot = 2 * w.row_hi - ra - rb;  // 0 = the window's top row
     sum[slot] += s.force_dynamic[k];
     ++count[slot];
@@ -100,12 +102,11 @@ void draw_plot(const Quantity& q, const Series& series, const ColumnFrame& main,
   for (std::size_t i = 1; i < plot.curve.size(); ++i) layer.segments.push_back({plot.curve[i - 1], plot.curve[i], width, q.colour});
 
   out.overlay.rects.push_back({rect, {0, 0, 0, 0}, {70, 76, 92, 255}, std::max(1.0f, 0.5f * u)});
-  if (opt.show_text) {
-    std::string caption = fit_text({q.name, q.brief}, rect.width(), u);
+  if (opt.show_text) {  // the full scale in the caption, as long as there is room for it
+    const std::string max = format_number(full, 2), name = q.name, brief = q.brief;
+    std::string caption =
+        fit_text({name + ", max " + max, brief + " max " + max, brief + " " + max, brief}, rect.width(), u);
     if (!caption.empty()) out.overlay.texts.push_back({{rect.x0, L.caption_y}, std::move(caption), kTextDim, u, Align::Left});
-    const std::string scale = (q.signed_values ? "+-" : "") + format_number(full, 2);
-    if (text_width(scale, u) + 2 * u <= rect.width())
-      layer.texts.push_back({{rect.x1 - u, rect.y1 - line_height(u)}, scale, kTextDim, u, Align::Right});
   }
   out.profile_plots.push_back(std::move(plot));
 }

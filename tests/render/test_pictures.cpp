@@ -9,6 +9,7 @@
 #include <vector>
 
 extern "C" {
+#include <libavcodec/avcodec.h>  // FF_COMPLIANCE_NORMAL
 #include <libavformat/avformat.h>
 }
 
