@@ -175,7 +175,9 @@ FramePlan plan_frames(const Scene& scene, const Simulation& sim, bool quiet) {
     p.interval = p.count > 1 ? duration / double(p.count - 1) : std::numeric_limits<double>::infinity();
     return p;
   }
-  p.interval = r.every > 0 ? r.every : duration / 300.0;
+  // A whole number of steps apart, at least one (the step loop's frames).
+  const double dt = sim.time_step().dt, asked = r.every > 0 ? r.every : duration / 300.0;
+  p.interval = double(std::max<std::int64_t>(1, std::llround(asked / dt))) * dt;
   const double expected = duration / p.interval + 1;
   const bool drawn = !r.movie.empty() || !r.frames.empty() || r.snapshots;
   if (drawn && expected > double(kManyFrames) && !quiet)

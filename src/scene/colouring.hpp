@@ -8,6 +8,8 @@
 #include <cstddef>
 #include <iterator>
 
+#include "scene/enum_table.hpp"
+
 namespace gp {
 
 enum class Colouring { Kinetic, ForceTotal, ForceDynamic };
@@ -37,12 +39,7 @@ inline constexpr ColourMapInfo kColourMaps[] = {
 };
 inline constexpr std::size_t kColourMapCount = std::size(kColourMaps);
 
-constexpr bool colour_maps_in_enum_order() {
-  for (std::size_t i = 0; i < kColourMapCount; ++i)
-    if (std::size_t(kColourMaps[i].map) != i) return false;
-  return true;
-}
-static_assert(colour_maps_in_enum_order(), "kColourMaps rows must follow the ColourMapId enum");
+static_assert(rows_follow_enum(kColourMaps, &ColourMapInfo::map), "kColourMaps rows must follow the ColourMapId enum");
 
 constexpr const ColourMapInfo& colour_map_info(ColourMapId m) { return kColourMaps[std::size_t(m)]; }
 
@@ -67,12 +64,7 @@ inline constexpr ColouringInfo kColourings[] = {
 };
 inline constexpr std::size_t kColouringCount = std::size(kColourings);
 
-constexpr bool colourings_in_enum_order() {
-  for (std::size_t i = 0; i < kColouringCount; ++i)
-    if (std::size_t(kColourings[i].mode) != i) return false;
-  return true;
-}
-static_assert(colourings_in_enum_order(), "kColourings rows must follow the Colouring enum");
+static_assert(rows_follow_enum(kColourings, &ColouringInfo::mode), "kColourings rows must follow the Colouring enum");
 
 constexpr const ColouringInfo& colouring_info(Colouring c) { return kColourings[std::size_t(c)]; }
 inline const char* colouring_name(Colouring c) { return colouring_info(c).key; }

@@ -6,6 +6,8 @@
 #include <cstddef>
 #include <iterator>
 
+#include "scene/enum_table.hpp"
+
 namespace gp {
 
 enum class Panel { Overview, Window, Closeup, Profiles, ColourBar };
@@ -26,12 +28,7 @@ inline constexpr PanelInfo kPanels[] = {
 };
 inline constexpr std::size_t kPanelCount = std::size(kPanels);
 
-constexpr bool panels_in_enum_order() {
-  for (std::size_t i = 0; i < kPanelCount; ++i)
-    if (std::size_t(kPanels[i].panel) != i) return false;
-  return true;
-}
-static_assert(panels_in_enum_order(), "kPanels rows must follow the Panel enum");
+static_assert(rows_follow_enum(kPanels, &PanelInfo::panel), "kPanels rows must follow the Panel enum");
 
 // A set of panels (bit i = kPanels[i]).
 struct PanelSet {

@@ -212,6 +212,33 @@ KeyDef number_list(std::string key, std::string doc, F field) {
   return k;
 }
 
+// A key that is one of a few words or a pair of numbers ("run" | "frame" | [lo, hi]; "follow" |
+// [top, bottom]): the forms are checked here, the pair's own rules by on_pair.
+template <class Word, class Pair, class Get>
+KeyDef word_or_pair(std::string key, std::vector<std::string> words, std::string pair, std::string doc, Word on_word,
+                    Pair on_pair, Get get) {
+  std::string names, quoted;
+  for (std::size_t i = 0; i < words.size(); ++i) {
+    names += (i ? "|" : "") + words[i];
+    quoted += (i ? ", \"" : "\"") + words[i] + "\"";
+  }
+  const std::string forms = quoted + " or " + pair;
+  KeyDef k{{key, "string (" + names + ") or " + pair, "", doc}, nullptr, get};
+  k.set = [=](Scene& s, const toml::value& v, const Origin& o) {
+    if (v.is_string()) {
+      const std::string x = v.as_string().str;
+      require(std::find(words.begin(), words.end(), x) != words.end(), o, key,
+              fmt::format("must be {} (got '{}')", forms, x));
+      return on_word(s, x);
+    }
+    if (!v.is_array()) fail(o, key, fmt::format("must be {} (got {} '{}')", forms, toml::stringize(v.type()), show(v)));
+    const auto xs = as_number_array(v, o, key);
+    require(xs.size() == 2, o, key, fmt::format("must be {} (got {})", pair, list_literal(xs)));
+    on_pair(s, xs, o);
+  };
+  return k;
+}
+
 const std::vector<KeyDef>& registry() {
   static const std::vector<KeyDef> keys = [] {
     std::vector<KeyDef> k;
@@ -355,52 +382,29 @@ const std::vector<KeyDef>& registry() {
       k.push_back(choice<Colouring>("render.colour", "what colours the picture",
                                     colourings, [](Scene& s) -> Colouring& { return s.render.colour; }));
     }
+    k.push_back(word_or_pair(
+        "render.colour_range", {"run", "frame"}, "[lo, hi]",
+        "colour scale: \"run\" one for the whole run (kinetic: topped by the injected energy), \"frame\" each frame "
+        "its own, [lo, hi] fixed",
+        [](Scene& s, const std::string& x) {
+          s.render.colour_range = {x == "run" ? ColourRangeKind::Run : ColourRangeKind::Frame, 0, 0};
+        },
+        [](Scene& s, const std::vector<double>& xs, const Origin& o) {
+          require(xs[0] < xs[1], o, "render.colour_range", fmt::format("needs lo < hi (got {})", list_literal(xs)));
+          s.render.colour_range = {ColourRangeKind::Fixed, xs[0], xs[1]};
+        },
+        [](const Scene& s) {
+          const ColourRange& r = s.render.colour_range;
+          if (r.kind == ColourRangeKind::Fixed) return list_literal({r.lo, r.hi});
+          return toml_string(r.kind == ColourRangeKind::Run ? "run" : "frame");
+        }));
     {
-      KeyDef d{{"render.colour_range", "string (frame|run) or [lo, hi]", "",
-                "colour scale: \"run\" one for the whole run (kinetic: topped by the injected energy), \"frame\" "
-                "each frame its own, [lo, hi] fixed"},
-               nullptr, nullptr};
-      d.get = [](const Scene& s) {
-        const ColourRange& r = s.render.colour_range;
-        if (r.kind == ColourRangeKind::Fixed) return list_literal({r.lo, r.hi});
-        return toml_string(r.kind == ColourRangeKind::Run ? "run" : "frame");
-      };
-      d.set = [](Scene& s, const toml::value& v, const Origin& o) {
-        const std::string key = "render.colour_range";
-        ColourRange& r = s.render.colour_range;
-        if (v.is_string()) {
-          const std::string x = v.as_string().str;
-          require(x == "run" || x == "frame", o, key, fmt::format("must be \"run\", \"frame\" or [lo, hi] (got '{}')", x));
-          r = {x == "run" ? ColourRangeKind::Run : ColourRangeKind::Frame, 0, 0};
-          return;
-        }
-        if (!v.is_array())
-          fail(o, key, fmt::format("must be \"run\", \"frame\" or [lo, hi] (got {} '{}')", toml::stringize(v.type()), show(v)));
-        const auto xs = as_number_array(v, o, key);
-        require(xs.size() == 2, o, key, fmt::format("must be [lo, hi] (got {})", list_literal(xs)));
-        require(xs[0] < xs[1], o, key, fmt::format("needs lo < hi (got {})", list_literal(xs)));
-        r = {ColourRangeKind::Fixed, xs[0], xs[1]};
-      };
-      k.push_back(d);
-    }
-    {
-      KeyDef d{{"render.colour_map", "", "", "colour map; \"auto\" is the colouring's own (kinetic viridis, force_total "
-                                             "inferno, force_dynamic diverging)"},
-               nullptr, nullptr};
-      std::string names = "auto";
-      for (const auto& m : kColourMaps) names += std::string("|") + m.key;
-      d.info.type = "string (" + names + ")";
-      d.get = [](const Scene& s) {
-        return toml_string(s.render.colour_map ? colour_map_info(*s.render.colour_map).key : "auto");
-      };
-      d.set = [names](Scene& s, const toml::value& v, const Origin& o) {
-        const std::string key = "render.colour_map", x = as_string(v, o, key);
-        if (x == "auto") return s.render.colour_map.reset();
-        for (const auto& m : kColourMaps)
-          if (x == m.key) return void(s.render.colour_map = m.map);
-        fail(o, key, fmt::format("must be one of {} (got '{}')", names, x));
-      };
-      k.push_back(d);
+      std::vector<std::pair<std::string, std::optional<ColourMapId>>> maps = {{"auto", std::nullopt}};
+      for (const auto& m : kColourMaps) maps.emplace_back(m.key, m.map);
+      k.push_back(choice<std::optional<ColourMapId>>(
+          "render.colour_map",
+          "colour map; \"auto\" is the colouring's own (kinetic viridis, force_total inferno, force_dynamic diverging)",
+          maps, [](Scene& s) -> std::optional<ColourMapId>& { return s.render.colour_map; }));
     }
     k.push_back(num("render.every", "simulation time between frames (0 = auto, 300 frames per run; render.frame_count wins)",
                     non_negative(), [](Scene& s) -> double& { return s.render.every; }));
@@ -410,35 +414,23 @@ const std::vector<KeyDef>& registry() {
                         0, 10000000, [](Scene& s) -> int& { return s.render.frame_count; }));
     k.push_back(integer("render.window_rows", "rows shown by the camera that follows the front", 4, 100000,
                         [](Scene& s) -> int& { return s.render.window_rows; }));
-    {
-      KeyDef d{{"render.camera", "string (follow) or [top, bottom]", "",
-                "the window's rows: \"follow\" window_rows rows following the front, [top, bottom] exactly those "
-                "depths (rows below the surface, inclusive), fixed"},
-               nullptr, nullptr};
-      d.get = [](const Scene& s) {
-        const CameraDef& c = s.render.camera;
-        return c.follow ? toml_string("follow") : fmt::format("[{}, {}]", c.top, c.bottom);
-      };
-      d.set = [](Scene& s, const toml::value& v, const Origin& o) {
-        const std::string key = "render.camera";
-        if (v.is_string()) {
-          require(v.as_string().str == "follow", o, key,
-                  fmt::format("must be \"follow\" or [top, bottom] (got '{}')", show(v)));
-          s.render.camera = {};
-          return;
-        }
-        if (!v.is_array())
-          fail(o, key, fmt::format("must be \"follow\" or [top, bottom] (got {} '{}')", toml::stringize(v.type()), show(v)));
-        const auto xs = as_number_array(v, o, key);
-        require(xs.size() == 2, o, key, fmt::format("must be [top, bottom] (got {})", list_literal(xs)));
-        for (double x : xs)
-          require(x >= 0 && x == std::floor(x) && x <= 2e6, o, key,
-                  fmt::format("depths must be whole rows ≥ 0 (got {})", list_literal(xs)));
-        require(xs[0] < xs[1], o, key, fmt::format("needs top < bottom, the surface being depth 0 (got {})", list_literal(xs)));
-        s.render.camera = {false, int(xs[0]), int(xs[1])};
-      };
-      k.push_back(d);
-    }
+    k.push_back(word_or_pair(
+        "render.camera", {"follow"}, "[top, bottom]",
+        "the window's rows: \"follow\" window_rows rows following the front, [top, bottom] exactly those depths (rows "
+        "below the surface, inclusive), fixed",
+        [](Scene& s, const std::string&) { s.render.camera = {}; },
+        [](Scene& s, const std::vector<double>& xs, const Origin& o) {
+          const std::string key = "render.camera";
+          for (double x : xs)
+            require(x >= 0 && x == std::floor(x) && x <= 2e6, o, key,
+                    fmt::format("depths must be whole rows ≥ 0 (got {})", list_literal(xs)));
+          require(xs[0] < xs[1], o, key, fmt::format("needs top < bottom, the surface being depth 0 (got {})", list_literal(xs)));
+          s.render.camera = {false, int(xs[0]), int(xs[1])};
+        },
+        [](const Scene& s) {
+          const CameraDef& c = s.render.camera;
+          return c.follow ? toml_string("follow") : fmt::format("[{}, {}]", c.top, c.bottom);
+        }));
     k.push_back(num("render.zoom", "the close-up shows the window's rows / zoom, around the front (0 = auto: 1/5, 8…40 rows)",
                     [](double x) { return (x == 0 || (x >= 1.5 && x <= 1000)) ? "" : std::string("must be 0 (auto) or in [1.5, 1000]"); },
                     [](Scene& s) -> double& { return s.render.zoom; }));

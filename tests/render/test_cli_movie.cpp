@@ -4,30 +4,22 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
-#include <sys/wait.h>
 
 #include <nlohmann/json.hpp>
 #include <stb/stb_image.h>
 
 #include "../mp4_frames.hpp"
+#include "cli_util.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
-int run(const std::string& args) {
-  int status = std::system((std::string(GP_BINARY) + " " + args).c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-std::size_t png_count(const fs::path& dir) {
-  std::size_t n = 0;
-  for (auto& e : fs::directory_iterator(dir)) n += e.path().extension() == ".png";
-  return n;
-}
+using gp::test::png_count;
+using gp::test::run;
 // The colour bar's part of a frame (bar, tick labels, title): right of x0, below the header.
 std::vector<unsigned char> colour_bar_pixels(const fs::path& png, int x0, int y0) {
   int w = 0, h = 0, comp = 0;

@@ -4,18 +4,17 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
 #include <vector>
-#include <sys/wait.h>
 
 #include <nlohmann/json.hpp>
 #include <stb/stb_image.h>
 
 #include "../mp4_frames.hpp"
+#include "cli_util.hpp"
 #include "frame_sinks.hpp"
 #include "run/simulation.hpp"
 #include "scene/scene.hpp"
@@ -25,10 +24,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-int run(const std::string& args) {
-  int status = std::system((std::string(GP_BINARY) + " " + args).c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+using gp::test::png_count;
+using gp::test::run;
+
 std::string read_text(const fs::path& p) {
   std::ifstream in(p);
   return {std::istreambuf_iterator<char>(in), {}};
@@ -194,10 +192,20 @@ TEST_CASE("render --time T --png draws the stored snapshot nearest T, and refuse
 
   SECTION("render.frame_count picks that many of the stored snapshots, and no more than are stored") {
     REQUIRE(run("render " + h5 + " --frames three --set render.frame_count=3 --quiet") == 0);
-    std::size_t n = 0;
-    for (auto& e : fs::directory_iterator(out / "three")) n += e.path().extension() == ".png";
-    CHECK(n == 3);
+    CHECK(png_count(out / "three") == 3);
     CHECK(run("render " + h5 + " --frames nine --set render.frame_count=9 --quiet 2>" + err.string()) == 2);
     CHECK_THAT(read_text(err), Catch::Contains("render.frame_count") && Catch::Contains("5 snapshots"));
   }
+}
+
+TEST_CASE("A run whose render.every draws more than a few thousand frames is warned about, and honoured", "[pictures]") {
+  const fs::path out = fresh("many");
+  fs::create_directories(out);
+  // A snapshot every step of a 300-grain chain (a few thousand, a few MB), no pictures drawn.
+  REQUIRE(run("run " + kSmall1D + " --set integrator.dt=0.002 --set render.every=0.002 --set render.snapshots=true --out " +
+              out.string() + " >/dev/null 2>" + (out / "err").string()) == 0);
+  CHECK_THAT(read_text(out / "err"), Catch::Contains("render.every") && Catch::Contains("frames expected"));
+  const double t_end = nlohmann::json::parse(read_text(out / "summary.json"))["time"];
+  CHECK(long(gp::RunFile(out / "run.h5").snapshot_count()) == std::lround(t_end / 0.002) + 1);  // t = 0 and every step
+  CHECK(t_end / 0.002 > double(gp::kManyFrames));
 }
