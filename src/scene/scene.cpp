@@ -356,9 +356,9 @@ const std::vector<KeyDef>& registry() {
     k.push_back(number_list("analysis.ke_profile_times", "kinetic-energy-vs-depth profiles at these times",
                             [](Scene& s) -> std::vector<double>& { return s.analysis.ke_profile_times; }));
     // render
-    k.push_back(string_key("render.movie", "MP4 file to write (\"\" = none)",
+    k.push_back(string_key("render.movie", "movie to write: .mp4, .mkv or .mov, H.264 (\"\" = none; relative paths: in the output folder)",
                            [](Scene& s) -> std::string& { return s.render.movie; }));
-    k.push_back(string_key("render.frames", "folder for PNG frames (\"\" = none)",
+    k.push_back(string_key("render.frames", "folder for PNG frames (\"\" = none; relative paths: in the output folder)",
                            [](Scene& s) -> std::string& { return s.render.frames; }));
     k.push_back(num("render.fps", "movie frame rate", in_range(1, 240), [](Scene& s) -> double& { return s.render.fps; }));
     {
@@ -474,10 +474,10 @@ const std::vector<KeyDef>& registry() {
       std::vector<std::pair<std::string, std::string>> presets;
       for (const char* p : {"ultrafast", "superfast", "veryfast", "faster", "fast", "medium", "slow", "slower", "veryslow"})
         presets.emplace_back(p, p);
-      k.push_back(choice<std::string>("render.x264_preset", "MP4 encoder speed: ultrafast draws level with the stepper; slower presets make smaller files",
+      k.push_back(choice<std::string>("render.x264_preset", "movie encoder speed: ultrafast draws level with the stepper; slower presets make smaller files",
                                       presets, [](Scene& s) -> std::string& { return s.render.x264_preset; }));
     }
-    k.push_back(integer("render.crf", "MP4 quality (x264 constant rate factor): 0 lossless … 51 worst", 0, 51,
+    k.push_back(integer("render.crf", "movie quality (x264 constant rate factor): 0 lossless … 51 worst", 0, 51,
                         [](Scene& s) -> int& { return s.render.crf; }));
     // defects
     k.push_back(num("defects.void_fraction", "2D: fraction ε of grains removed (semirandom), ≤ 0.125", in_range(0, 0.125),

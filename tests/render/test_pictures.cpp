@@ -143,7 +143,7 @@ TEST_CASE("render.colour_map recolours the grains with the chosen map, from wher
   CHECK(std::string(colour_map_name(gp::ColourMapId::Diverging)) == "dark diverging");
 }
 
-TEST_CASE("Every movie extension the scene accepts has a libavformat muxer that takes H.264; WebM's does not",
+TEST_CASE("Every movie extension the scene accepts has a libavformat muxer that takes H.264, and WebM's does not",
           "[pictures][movie]") {
   for (const char* ext : gp::kMovieExtensions) {
     const AVOutputFormat* f = av_guess_format(nullptr, (std::string("m") + ext).c_str(), nullptr);
