@@ -8,6 +8,8 @@
 #include <cstddef>
 #include <iterator>
 
+#include "scene/enum_table.hpp"
+
 namespace gp {
 
 enum class Colouring { Kinetic, ForceTotal, ForceDynamic };
@@ -20,6 +22,27 @@ enum class ColourMapId {
             // t > 0.5 compression beyond static (warm), t < 0.5 unloading (cool)
 };
 
+// The colour maps, declared once: render.colour_map's value, the name a colour bar or message
+// shows, and where the map's dark end stops showing on the frame's near-black background (a
+// sequential map used from the bottom starts there, so the weakest values stay visible).
+struct ColourMapInfo {
+  ColourMapId map;
+  const char* key;   // render.colour_map = "…"
+  const char* name;  // for people
+  double dark_floor; // t below this vanishes on the background (inferno's darkest fifth)
+};
+
+inline constexpr ColourMapInfo kColourMaps[] = {
+    {ColourMapId::Viridis, "viridis", "viridis", 0.0},
+    {ColourMapId::Inferno, "inferno", "inferno", 0.18},
+    {ColourMapId::Diverging, "diverging", "dark diverging", 0.0},
+};
+inline constexpr std::size_t kColourMapCount = std::size(kColourMaps);
+
+static_assert(rows_follow_enum(kColourMaps, &ColourMapInfo::map), "kColourMaps rows must follow the ColourMapId enum");
+
+constexpr const ColourMapInfo& colour_map_info(ColourMapId m) { return kColourMaps[std::size_t(m)]; }
+
 struct ColouringInfo {
   Colouring mode;
   const char* key;          // render.colour = "…" (scene files, run.h5's scene)
@@ -27,7 +50,7 @@ struct ColouringInfo {
   const char* legend;       // the frame header's "colour: …"
   const char* bar_title;    // the colour bar's title
   const char* bar_brief;    // … where the bar is short
-  ColourMapId map;          // the grains' (kinetic) or the contacts' (forces) map
+  ColourMapId map;          // the grains' (kinetic) or the contacts' (forces) map, unless render.colour_map names another
   bool needs_forces;        // snapshots must carry contact forces
 };
 
@@ -41,12 +64,7 @@ inline constexpr ColouringInfo kColourings[] = {
 };
 inline constexpr std::size_t kColouringCount = std::size(kColourings);
 
-constexpr bool colourings_in_enum_order() {
-  for (std::size_t i = 0; i < kColouringCount; ++i)
-    if (std::size_t(kColourings[i].mode) != i) return false;
-  return true;
-}
-static_assert(colourings_in_enum_order(), "kColourings rows must follow the Colouring enum");
+static_assert(rows_follow_enum(kColourings, &ColouringInfo::mode), "kColourings rows must follow the Colouring enum");
 
 constexpr const ColouringInfo& colouring_info(Colouring c) { return kColourings[std::size_t(c)]; }
 inline const char* colouring_name(Colouring c) { return colouring_info(c).key; }

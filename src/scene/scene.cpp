@@ -21,6 +21,7 @@
 #include <utility>
 #include <cstring>
 #include <cerrno>
+#include <cctype>
 
 #include <fmt/format.h>
 
@@ -223,6 +224,33 @@ KeyDef alias(const std::string& old_key, const KeyDef& target) {
   return k;
 }
 
+// A key that is one of a few words or a pair of numbers ("run" | "frame" | [lo, hi]; "follow" |
+// [top, bottom]): the forms are checked here, the pair's own rules by on_pair.
+template <class Word, class Pair, class Get>
+KeyDef word_or_pair(std::string key, std::vector<std::string> words, std::string pair, std::string doc, Word on_word,
+                    Pair on_pair, Get get) {
+  std::string names, quoted;
+  for (std::size_t i = 0; i < words.size(); ++i) {
+    names += (i ? "|" : "") + words[i];
+    quoted += (i ? ", \"" : "\"") + words[i] + "\"";
+  }
+  const std::string forms = quoted + " or " + pair;
+  KeyDef k{{key, "string (" + names + ") or " + pair, "", doc}, nullptr, get};
+  k.set = [=](Scene& s, const toml::value& v, const Origin& o) {
+    if (v.is_string()) {
+      const std::string x = v.as_string().str;
+      require(std::find(words.begin(), words.end(), x) != words.end(), o, key,
+              fmt::format("must be {} (got '{}')", forms, x));
+      return on_word(s, x);
+    }
+    if (!v.is_array()) fail(o, key, fmt::format("must be {} (got {} '{}')", forms, toml::stringize(v.type()), show(v)));
+    const auto xs = as_number_array(v, o, key);
+    require(xs.size() == 2, o, key, fmt::format("must be {} (got {})", pair, list_literal(xs)));
+    on_pair(s, xs, o);
+  };
+  return k;
+}
+
 const std::vector<KeyDef>& registry() {
   static const std::vector<KeyDef> keys = [] {
     std::vector<KeyDef> k;
@@ -346,9 +374,9 @@ const std::vector<KeyDef>& registry() {
                             "`ke_profiles[].ke_by_depth`, index = depth",
                             [](Scene& s) -> std::vector<double>& { return s.analysis.ke_profile_times; }));
     // render
-    k.push_back(string_key("render.movie", "MP4 file to write (\"\" = none)",
+    k.push_back(string_key("render.movie", "movie to write: .mp4, .mkv or .mov, H.264 (\"\" = none; relative paths: in the output folder)",
                            [](Scene& s) -> std::string& { return s.render.movie; }));
-    k.push_back(string_key("render.frames", "folder for PNG frames (\"\" = none)",
+    k.push_back(string_key("render.frames", "folder for PNG frames (\"\" = none; relative paths: in the output folder)",
                            [](Scene& s) -> std::string& { return s.render.frames; }));
     k.push_back(num("render.fps", "movie frame rate", in_range(1, 240), [](Scene& s) -> double& { return s.render.fps; }));
     {
@@ -372,46 +400,100 @@ const std::vector<KeyDef>& registry() {
       k.push_back(choice<Colouring>("render.colour", "what colours the picture",
                                     colourings, [](Scene& s) -> Colouring& { return s.render.colour; }));
     }
+    k.push_back(word_or_pair(
+        "render.colour_range", {"run", "frame"}, "[lo, hi]",
+        "colour scale: \"run\" one for the whole run (kinetic: topped by the injected energy), \"frame\" each frame "
+        "its own, [lo, hi] fixed",
+        [](Scene& s, const std::string& x) {
+          s.render.colour_range = {x == "run" ? ColourRangeKind::Run : ColourRangeKind::Frame, 0, 0};
+        },
+        [](Scene& s, const std::vector<double>& xs, const Origin& o) {
+          require(xs[0] < xs[1], o, "render.colour_range", fmt::format("needs lo < hi (got {})", list_literal(xs)));
+          s.render.colour_range = {ColourRangeKind::Fixed, xs[0], xs[1]};
+        },
+        [](const Scene& s) {
+          const ColourRange& r = s.render.colour_range;
+          if (r.kind == ColourRangeKind::Fixed) return list_literal({r.lo, r.hi});
+          return toml_string(r.kind == ColourRangeKind::Run ? "run" : "frame");
+        }));
     {
-      KeyDef d{{"render.colour_range", "string (frame|run) or [lo, hi]", "",
-                "colour scale: \"run\" one for the whole run (kinetic: topped by the injected energy), \"frame\" "
-                "each frame its own, [lo, hi] fixed"},
+      std::vector<std::pair<std::string, std::optional<ColourMapId>>> maps = {{"auto", std::nullopt}};
+      for (const auto& m : kColourMaps) maps.emplace_back(m.key, m.map);
+      k.push_back(choice<std::optional<ColourMapId>>(
+          "render.colour_map",
+          "colour map; \"auto\" is the colouring's own (kinetic viridis, force_total inferno, force_dynamic diverging)",
+          maps, [](Scene& s) -> std::optional<ColourMapId>& { return s.render.colour_map; }));
+    }
+    k.push_back(num("render.every", "simulation time between frames (0 = auto, 300 frames per run; render.frame_count wins)",
+                    non_negative(), [](Scene& s) -> double& { return s.render.every; }));
+    k.push_back(integer("render.frame_count",
+                        "exactly this many frames, evenly spaced from the first state to the last (0 = off: render.every "
+                        "decides); wins over render.every",
+                        0, 10000000, [](Scene& s) -> int& { return s.render.frame_count; }));
+    k.push_back(integer("render.window_rows", "rows shown by the camera that follows the front", 4, 100000,
+                        [](Scene& s) -> int& { return s.render.window_rows; }));
+    k.push_back(word_or_pair(
+        "render.camera", {"follow"}, "[top, bottom]",
+        "the window's rows: \"follow\" window_rows rows following the front, [top, bottom] exactly those depths (rows "
+        "below the surface, inclusive), fixed",
+        [](Scene& s, const std::string&) { s.render.camera = {}; },
+        [](Scene& s, const std::vector<double>& xs, const Origin& o) {
+          const std::string key = "render.camera";
+          for (double x : xs)
+            require(x >= 0 && x == std::floor(x) && x <= 2e6, o, key,
+                    fmt::format("depths must be whole rows ≥ 0 (got {})", list_literal(xs)));
+          require(xs[0] < xs[1], o, key, fmt::format("needs top < bottom, the surface being depth 0 (got {})", list_literal(xs)));
+          s.render.camera = {false, int(xs[0]), int(xs[1])};
+        },
+        [](const Scene& s) {
+          const CameraDef& c = s.render.camera;
+          return c.follow ? toml_string("follow") : fmt::format("[{}, {}]", c.top, c.bottom);
+        }));
+    k.push_back(num("render.zoom", "the close-up shows the window's rows / zoom, around the front (0 = auto: 1/5, 8…40 rows)",
+                    [](double x) { return (x == 0 || (x >= 1.5 && x <= 1000)) ? "" : std::string("must be 0 (auto) or in [1.5, 1000]"); },
+                    [](Scene& s) -> double& { return s.render.zoom; }));
+    {
+      std::string names, docs;
+      for (const auto& p : kPanels) {
+        names += (names.empty() ? "" : "|") + std::string(p.key);
+        docs += fmt::format("{}{}: {}", docs.empty() ? "" : "; ", p.key, p.what);
+      }
+      KeyDef d{{"render.panels", "array of strings (" + names + ")", "",
+                "what a frame shows, left to right in this order whatever the list's (\"window\" always): " + docs},
                nullptr, nullptr};
       d.get = [](const Scene& s) {
-        const ColourRange& r = s.render.colour_range;
-        if (r.kind == ColourRangeKind::Fixed) return list_literal({r.lo, r.hi});
-        return toml_string(r.kind == ColourRangeKind::Run ? "run" : "frame");
+        std::string out;
+        for (const auto& p : kPanels)
+          if (s.render.panels.has(p.panel)) out += (out.empty() ? "" : ", ") + toml_string(p.key);
+        return "[" + out + "]";
       };
-      d.set = [](Scene& s, const toml::value& v, const Origin& o) {
-        const std::string key = "render.colour_range";
-        ColourRange& r = s.render.colour_range;
-        if (v.is_string()) {
-          const std::string x = v.as_string().str;
-          require(x == "run" || x == "frame", o, key, fmt::format("must be \"run\", \"frame\" or [lo, hi] (got '{}')", x));
-          r = {x == "run" ? ColourRangeKind::Run : ColourRangeKind::Frame, 0, 0};
-          return;
+      d.set = [names](Scene& s, const toml::value& v, const Origin& o) {
+        const std::string key = "render.panels";
+        if (!v.is_array()) fail(o, key, fmt::format("must be an array of panel names, {} (got '{}')", names, show(v)));
+        PanelSet set;
+        for (const auto& e : v.as_array()) {
+          const std::string x = as_string(e, o, key);
+          const PanelInfo* found = nullptr;
+          for (const auto& p : kPanels)
+            if (x == p.key) found = &p;
+          if (!found) fail(o, key, fmt::format("'{}' is not a panel (panels: {})", x, names));
+          require(!set.has(found->panel), o, key, fmt::format("'{}' is listed twice", x));
+          set = set.with(found->panel);
         }
-        if (!v.is_array())
-          fail(o, key, fmt::format("must be \"run\", \"frame\" or [lo, hi] (got {} '{}')", toml::stringize(v.type()), show(v)));
-        const auto xs = as_number_array(v, o, key);
-        require(xs.size() == 2, o, key, fmt::format("must be [lo, hi] (got {})", list_literal(xs)));
-        require(xs[0] < xs[1], o, key, fmt::format("needs lo < hi (got {})", list_literal(xs)));
-        r = {ColourRangeKind::Fixed, xs[0], xs[1]};
+        require(set.has(Panel::Window), o, key,
+                fmt::format("must include \"window\": the other panels mark its rows (got '{}')", show(v)));
+        s.render.panels = set;
       };
       k.push_back(d);
     }
-    k.push_back(num("render.every", "simulation time between frames (0 = auto, 300 frames per run)", non_negative(),
-                    [](Scene& s) -> double& { return s.render.every; }));
-    k.push_back(integer("render.window_rows", "rows shown by the camera that follows the front", 4, 100000,
-                        [](Scene& s) -> int& { return s.render.window_rows; }));
     {
       std::vector<std::pair<std::string, std::string>> presets;
       for (const char* p : {"ultrafast", "superfast", "veryfast", "faster", "fast", "medium", "slow", "slower", "veryslow"})
         presets.emplace_back(p, p);
-      k.push_back(choice<std::string>("render.x264_preset", "MP4 encoder speed: ultrafast draws level with the stepper; slower presets make smaller files",
+      k.push_back(choice<std::string>("render.x264_preset", "movie encoder speed: ultrafast draws level with the stepper; slower presets make smaller files",
                                       presets, [](Scene& s) -> std::string& { return s.render.x264_preset; }));
     }
-    k.push_back(integer("render.crf", "MP4 quality (x264 constant rate factor): 0 lossless … 51 worst", 0, 51,
+    k.push_back(integer("render.crf", "movie quality (x264 constant rate factor): 0 lossless … 51 worst", 0, 51,
                         [](Scene& s) -> int& { return s.render.crf; }));
     // store: what run.h5 keeps besides the observables
     const KeyDef snapshots = boolean("store.snapshots", "store position/velocity snapshots in run.h5 (what `grainpulse render` and `export` read; "
@@ -535,6 +617,36 @@ void validate_void_density(const Scene& s, const Origin& o) {
   }
 }
 
+// The movie's container follows its extension (mp4_encoder.cpp asks libavformat for the muxer);
+// only those whose muxer takes H.264 are accepted, and nothing else reaches the first step.
+void validate_movie_container(const std::string& movie, const Origin& o) {
+  std::string ext = std::filesystem::path(movie).extension().string(), accepted;
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  for (const char* e : kMovieExtensions) {
+    if (ext == e) return;
+    accepted += (accepted.empty() ? "" : ", ") + std::string(e);
+  }
+  fail(o, "render.movie",
+       fmt::format("'{}': {} is not a movie container grainpulse writes (H.264 goes into {})", movie,
+                   ext.empty() ? "no extension" : "'" + ext + "'", accepted));
+}
+
+// Camera rows inside the column; frame count against render.every; many frames warned.
+void validate_frames(Scene& s, const Origin& o) {
+  const RenderDef& r = s.render;
+  if (!r.camera.follow)
+    require(r.camera.bottom <= s.column.grains - 1, o, "render.camera",
+            fmt::format("[{}, {}] reaches below the column's deepest row ({} = column.grains − 1)", r.camera.top,
+                        r.camera.bottom, s.column.grains - 1));
+  if (r.frame_count > 0 && r.every > 0)
+    s.warnings.push_back(fmt::format("{}: render.every: ignored, render.frame_count = {} sets the frames", s.source_name,
+                                     r.frame_count));
+  if (r.frame_count > kManyFrames)
+    s.warnings.push_back(fmt::format("{}: render.frame_count: {} frames is a lot (over {}: long to draw, large to store); "
+                                     "honoured as given",
+                                     s.source_name, r.frame_count, kManyFrames));
+}
+
 void validate(Scene& s) {
   Origin o{s.source_name};
   auto& c = s.column;
@@ -601,9 +713,12 @@ void validate(Scene& s) {
   require(!(s.defects.void_fraction > 0 && s.defects.void_every_rows > 0), o, "defects.void_every_rows",
           "give either defects.void_fraction or defects.void_every_rows, not both");
   if (kind.holds_voids) validate_void_density(s, o);
-  if (!s.render.movie.empty())
+  if (!s.render.movie.empty()) {
     require(s.render.width % 2 == 0 && s.render.height % 2 == 0, o, "render.size",
-            fmt::format("MP4 (yuv420p) needs even width and height (got {}x{})", s.render.width, s.render.height));
+            fmt::format("a movie (H.264 yuv420p) needs even width and height (got {}x{})", s.render.width, s.render.height));
+    validate_movie_container(s.render.movie, o);
+  }
+  validate_frames(s, o);
   if (s.render.colour_range.kind == ColourRangeKind::Fixed) {
     // What [lo, hi] can mean depends on the colouring's scale (render/draw_list.cpp's resolve_scales).
     const ColourRange& r = s.render.colour_range;

@@ -60,7 +60,8 @@ ExportFrame make_export_frame(const ColumnModel& m, const ColumnState& s, const 
   return f;
 }
 
-std::vector<std::size_t> select_snapshots(const std::vector<double>& stored_times, const std::vector<double>& times) {
+std::vector<std::size_t> select_snapshots(const std::vector<double>& stored_times, const std::vector<double>& times,
+                                          const std::string& flag) {
   std::vector<std::size_t> out;
   if (times.empty()) {
     for (std::size_t k = 0; k < stored_times.size(); ++k) out.push_back(k);
@@ -69,7 +70,7 @@ std::vector<std::size_t> select_snapshots(const std::vector<double>& stored_time
   const double lo = stored_times.front(), hi = stored_times.back();
   for (double t : times) {
     if (!(t >= lo && t <= hi))
-      throw std::invalid_argument(fmt::format("--times {}: outside the stored snapshots' times [{}, {}] ({} stored)", t,
+      throw std::invalid_argument(fmt::format("{} {}: outside the stored snapshots' times [{}, {}] ({} stored)", flag, t,
                                               lo, hi, stored_times.size()));
     const auto it = std::lower_bound(stored_times.begin(), stored_times.end(), t);
     std::size_t k = std::size_t(it - stored_times.begin());

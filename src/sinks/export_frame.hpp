@@ -46,7 +46,8 @@ ExportFrame make_export_frame(const ColumnModel& m, const ColumnState& s, const 
 
 // Which stored snapshots --times asks for: for each requested time the index of the nearest stored
 // one (in the order given, duplicates kept once); all of them when times is empty. A time outside
-// [first, last] stored is refused with a message naming --times and the stored range.
-std::vector<std::size_t> select_snapshots(const std::vector<double>& stored_times, const std::vector<double>& times);
+// [first, last] stored is refused with a message naming the flag and the stored range.
+std::vector<std::size_t> select_snapshots(const std::vector<double>& stored_times, const std::vector<double>& times,
+                                          const std::string& flag = "--times");
 
 }  // namespace gp
