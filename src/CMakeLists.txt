@@ -8,6 +8,12 @@ add_library(grainpulse_core STATIC
   kinds/chain_1d.cpp
   kinds/lattice_2d.cpp
   kinds/lattice_3d.cpp
+  kinds/lattice_geometry.cpp
+  builder/inclusions.cpp
+  analysis/echo.cpp
+  analysis/sounding.cpp
+  observers/sensors.cpp
+
   builder/ground_state.cpp
   builder/defects.cpp
   builder/relaxation.cpp

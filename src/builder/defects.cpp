@@ -205,7 +205,7 @@ ColumnModel build_layerwise(const Scene& s, const std::vector<double>& masses, c
 DefectiveColumn build_defective_column(const Scene& s, const RelaxationSchedule& schedule) {
   DefectiveColumn out;
   DefectReport& rep = out.report;
-  rep.any = scene_has_defects(s);
+  rep.any = scene_has_defects(s) || !s.inclusions.empty();
   rep.mass_ratio = s.defects.mass_ratio;
   // The kind builds the pristine column, then the one with the defects: exactly where its ground
   // state stays exact (the 1D sum rule holds for any masses), else a layer-wise guess relaxed here.
@@ -224,14 +224,29 @@ DefectiveColumn build_defective_column(const Scene& s, const RelaxationSchedule&
                                                                              s.defects.mass_ratio, s.physics.mass,
                                                                              s.defects.seed)
                                                            : std::vector<double>(pristine.grain_count(), s.physics.mass);
-  out.model = kind.build_with_defects(s, masses, rep.void_sites);
-  if (!(kind.exact_with_mass_defects && rep.void_sites.empty())) {
-    const GrainPairs pairs = void_neighbour_pairs(pristine, rep.void_sites);
+  // The random defects' masses, before the inclusions overwrite theirs: only those count as mass defects.
+  std::vector<std::uint8_t> in_inclusion(pristine.grain_count(), 0);
+  rep.inclusions = inclusion_sites(s, pristine);
+  for (const auto& site : rep.inclusions)
+    for (int g : site.grains) in_inclusion[g] = 1;
+  std::vector<int> removed = rep.void_sites;
+  apply_inclusions(s, rep.inclusions, masses, removed);
+  rep.cavity_grains = int(removed.size() - rep.void_sites.size());
+  out.model = kind.build_with_defects(s, masses, removed);
+  if (!(kind.exact_with_mass_defects && removed.empty())) {
+    const GrainPairs pairs = void_neighbour_pairs(pristine, removed);
     rep.relaxed = true;
     rep.relaxation = relax_column(out.model, pairs, schedule);
     const auto& rx = rep.relaxation;
+    const auto cavity = std::find_if(s.inclusions.begin(), s.inclusions.end(), [](const InclusionDef& e) { return e.is_void; });
     const std::string key = nv > 0 ? (s.defects.void_every_rows > 0 ? "defects.void_every_rows" : "defects.void_fraction")
-                                   : "defects.mass_fraction";
+                            : cavity != s.inclusions.end() ? fmt::format("inclusion[{}].void", cavity - s.inclusions.begin() + 1)
+                            : s.defects.mass_fraction > 0 ? "defects.mass_fraction"
+                                                           : "inclusion[1].mass_ratio";
+    if ((rx.void_closed || rx.reorganised) && nv == 0)
+      defect_error(s, key, fmt::format("the column cannot hold its cavity of {} grains: {}; make it smaller or stiffen the "
+                                       "grains (physics.a)",
+                                       removed.size(), rx.summary()));
     if (rx.void_closed || rx.reorganised)
       defect_error(s, key,
                    fmt::format("the column cannot hold {} voids (ε = {:.4g}): {}; lower the void fraction or stiffen "
@@ -241,12 +256,12 @@ DefectiveColumn build_defective_column(const Scene& s, const RelaxationSchedule&
       defect_error(s, key, fmt::format("the damped column did not settle into a rest state: {}", rx.summary()));
   }
   const ColumnModel& m = out.model;
-  const int free = m.free_grain_count() + int(rep.void_sites.size());  // free sites before removal
+  const int free = m.free_grain_count() + int(removed.size());  // free sites before removal
   rep.voids = int(rep.void_sites.size());
   rep.void_fraction = free > 0 ? double(rep.voids) / free : 0.0;
   rep.void_spacing_rows = rep.voids > 0 ? double(m.rows - 1) / rep.voids : 0.0;
   for (std::size_t i = 0; i < m.grain_count(); ++i)
-    if (m.inv_mass[i] > 0 && m.mass[i] != s.physics.mass) rep.mass_defects++;
+    if (m.inv_mass[i] > 0 && m.mass[i] != s.physics.mass && !in_inclusion[i]) rep.mass_defects++;
   rep.mass_fraction = m.free_grain_count() > 0 ? double(rep.mass_defects) / m.free_grain_count() : 0.0;
   rep.mean_mass = mean_free_mass(m);
   return out;

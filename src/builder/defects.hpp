@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "builder/inclusions.hpp"
 #include "builder/relaxation.hpp"
 #include "model/column.hpp"
 #include "scene/scene.hpp"
@@ -26,7 +27,7 @@
 namespace gp {
 
 struct DefectReport {
-  bool any = false;            // the scene asked for voids or mass defects
+  bool any = false;            // the scene asked for voids, mass defects or inclusions
   // Voids.
   int voids = 0;
   double void_fraction = 0.0;  // removed grains / free grains (rows 1..H−1)
@@ -37,6 +38,9 @@ struct DefectReport {
   double mass_fraction = 0.0;  // defect grains / free grains
   double mass_ratio = 1.0;
   double mean_mass = 1.0;      // m̄ over free grains present: c0 uses it (Eq. 18)
+  // Buried objects ([[inclusion]]; builder/inclusions.hpp), not counted among the defects above.
+  std::vector<InclusionSites> inclusions;
+  int cavity_grains = 0;       // grains the cavities removed
   // Relaxation (2D with defects; 1D mass defects are exact).
   bool relaxed = false;
   RelaxationReport relaxation;
@@ -47,7 +51,7 @@ struct DefectiveColumn {
   DefectReport report;
 };
 
-// True when the scene asks for voids or mass defects.
+// True when the scene asks for voids or mass defects (its inclusions aside).
 bool scene_has_defects(const Scene& s);
 
 // Builds the column the scene describes, defects included. Throws SceneError

@@ -32,8 +32,9 @@ CLI::App* add_run_command(CLI::App& app, RunOptions& run) {
 }
 
 int print_keys() {
-  for (const auto& k : scene_keys())
-    std::cout << fmt::format("{:<26} {:<28} default {:<10} {}\n", k.key, k.type, k.default_value, k.doc);
+  for (const auto* keys : {&scene_keys(), &scene_list_keys()})
+    for (const auto& k : *keys)
+      std::cout << fmt::format("{:<26} {:<28} default {:<10} {}\n", k.key, k.type, k.default_value, k.doc);
   return 0;
 }
 

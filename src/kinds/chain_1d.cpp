@@ -6,6 +6,7 @@
 
 #include "builder/ground_state.hpp"
 #include "kinds/column_kind.hpp"
+#include "model/column.hpp"
 
 namespace gp {
 
@@ -27,6 +28,18 @@ extern const ColumnKind kChainKind = [] {
   k.build_with_defects = [](const Scene& s, const std::vector<double>& masses, const std::vector<int>&) {
     return build_chain_1d(s, masses);
   };
+  // A chain's inclusion is the grains depth − radius … depth + radius (by index: the compaction shortens the
+  // spacing, and an inclusion of radius r is 2r + 1 grains at any depth); a layer is one grain.
+  k.grains_within = [](const ColumnModel& m, int depth, double, double, int radius) {
+    std::vector<int> out;
+    for (int d = 0; d <= radius; ++d)
+      for (int z : {depth - d, depth + d}) {
+        if (z >= 0 && z < m.rows) out.push_back(m.row_of_depth(z));
+        if (d == 0) break;
+      }
+    return out;
+  };
+  k.grains_near = [](const ColumnModel& m, int depth, double, double, int) { return std::vector<int>{m.row_of_depth(depth)}; };
   return k;
 }();
 

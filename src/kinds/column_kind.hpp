@@ -74,7 +74,18 @@ struct ColumnKind {
   // Null: the kind is built pristine only (scenes with defects are refused).
   ColumnModel (*build_with_defects)(const Scene& s, const std::vector<double>& masses,
                                     const std::vector<int>& void_sites) = nullptr;
+
+  // ---- where grains are, in a built column (inclusions, sensors). (x, y) across the column in r_c from the
+  // box's edge (ignored by a chain); depth in layers below the surface.
+  // The grains within `radius` r_c of the point, nearest first; radius 0: the one grain nearest it.
+  std::vector<int> (*grains_within)(const ColumnModel& m, int depth, double x, double y, int radius) = nullptr;
+  // The `count` grains of the layer at `depth` nearest (x, y), nearest first; count 0: the whole layer.
+  std::vector<int> (*grains_near)(const ColumnModel& m, int depth, double x, double y, int count) = nullptr;
 };
+
+// The lattices' geometry (kinds/lattice_geometry.cpp): by ground-state centres, periodic across.
+std::vector<int> lattice_grains_within(const ColumnModel& m, int depth, double x, double y, int radius);
+std::vector<int> lattice_grains_near(const ColumnModel& m, int depth, double x, double y, int count);
 
 // The kind of column.dimension = d; throws std::invalid_argument naming the known dimensions.
 const ColumnKind& column_kind(int dimension);

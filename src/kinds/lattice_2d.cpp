@@ -85,6 +85,8 @@ extern const ColumnKind kLattice2DKind = [] {
   k.build_pristine = [](const Scene& s) { return build_lattice_2d(s); };
   k.bond_reach = 0.5;
   k.build_with_defects = build_layerwise;
+  k.grains_within = lattice_grains_within;
+  k.grains_near = lattice_grains_near;
   return k;
 }();
 

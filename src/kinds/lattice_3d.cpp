@@ -88,6 +88,8 @@ extern const ColumnKind kLattice3DKind = [] {
   k.build_pristine = build_pristine_3d;
   k.bond_reach = 1.0 / std::sqrt(3.0);
   k.build_with_defects = build_layerwise;
+  k.grains_within = lattice_grains_within;
+  k.grains_near = lattice_grains_near;
   return k;
 }();
 

@@ -77,6 +77,7 @@ struct Simulation::Impl {
   DefectReport defects;
   std::unique_ptr<VelocityRecorder> velocities;       // only if analysis.spectra_depths is set
   std::unique_ptr<KineticProfileRecorder> ke_profiles;  // only if analysis.ke_profile_times is set
+  std::unique_ptr<SensorRecorder> sensors;             // only if the scene lists [[sensor]]s
   std::int64_t free_grains = 0;  // model.free_grain_count(), which counts them
   double c0_mass = 1.0;  // mass in c0(z): the pristine m, or m̄ with mass defects (Eq. 18)
   std::function<void(const ColumnState&)> step_observer;
@@ -282,7 +283,7 @@ struct Simulation::Impl {
     GrainArray u, v, a;
   } rewind;
   bool samples_recorded() const {
-    return model.dimension == 1 && scene.integrator.method == Method::Verlet &&
+    return !sensors && model.dimension == 1 && scene.integrator.method == Method::Verlet &&
            sample_every < stepper->config().chain_pass_steps && tracker->grains_read_by_next(1, 0).has_value();
   }
   // Steps to the last sample step within kRecordedSteps (at least the next sample step).
@@ -435,6 +436,10 @@ Simulation::Simulation(const Scene& scene) : impl_(std::make_unique<Impl>()) {
     I.ke_profiles = std::make_unique<KineticProfileRecorder>(I.model, scene.analysis.ke_profile_times);
     I.ke_profiles->sample(I.state);
   }
+  if (!scene.sensors.empty()) {
+    I.sensors = std::make_unique<SensorRecorder>(I.model, scene.sensors, I.sample_every);
+    I.sensors->sample(I.state);
+  }
   I.e0 = measure_energy(I.model, I.state).total;
   I.sample_energy();
   I.check_sample(I.tracker->sample(I.state));
@@ -459,6 +464,7 @@ std::int64_t Simulation::advance(std::int64_t max_steps) {
                                                steps_until_time(I.state, I.dt_choice.dt, I.scene.run.max_time),
                                                recorded ? I.steps_to_recorded_end()
                                                         : I.sample_every - I.state.step % I.sample_every});
+    if (I.sensors) k = std::min(k, I.sensors->every() - I.state.step % I.sensors->every());
     if (recorded) {
       k = I.advance_recorded(k, effective);
     } else {
@@ -471,6 +477,7 @@ std::int64_t Simulation::advance(std::int64_t max_steps) {
     if (!recorded && I.state.step % I.sample_every == 0) I.check_sample(I.tracker->sample(I.state));
     if (I.velocities) I.velocities->sample(I.state);
     if (I.ke_profiles) I.ke_profiles->sample(I.state);
+    if (I.sensors) I.sensors->sample(I.state);
     if (I.state.step % I.energy_every == 0) I.sample_energy();
   }
   if (I.done()) {
@@ -514,6 +521,10 @@ const std::vector<VelocityTrace>& Simulation::velocity_traces() const {
 const std::vector<KineticProfile>& Simulation::kinetic_profiles() const {
   static const std::vector<KineticProfile> none;
   return impl_->ke_profiles ? impl_->ke_profiles->profiles() : none;
+}
+const std::vector<SensorTrace>& Simulation::sensor_traces() const {
+  static const std::vector<SensorTrace> none;
+  return impl_->sensors ? impl_->sensors->traces() : none;
 }
 std::string Simulation::failure_reason() const { return impl_->failure; }
 SimulationStats Simulation::stats() const {
@@ -587,6 +598,9 @@ Checkpoint Simulation::checkpoint() const {
 void Simulation::restore(const Checkpoint& c) {
   Impl& I = *impl_;
   check_checkpoint_fits(c, I.model, I.dt_choice.dt, I.scene.integrator.method);
+  // A checkpoint holds no sensor samples yet: resuming would drop the traces' start without a word.
+  if (I.sensors)
+    throw std::runtime_error("this scene's [[sensor]]s are not stored in checkpoints yet: run it again from the start");
   // The recorders check that the checkpoint holds their samples so far: a checkpoint without them
   // (an older grainpulse) would silently lose the spectra's or profiles' start.
   if (I.velocities) I.velocities->restore(c.velocity_traces);

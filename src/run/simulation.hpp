@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "model/column.hpp"
+#include "observers/sensors.hpp"
 #include "observers/snapshot.hpp"
 #include "scene/scene.hpp"
 
@@ -156,6 +157,8 @@ class Simulation {
   // Recorders (empty unless the scene asks: analysis.spectra_depths, analysis.ke_profile_times).
   const std::vector<VelocityTrace>& velocity_traces() const;
   const std::vector<KineticProfile>& kinetic_profiles() const;
+  // The scene's [[sensor]]s (observers/sensors.hpp), sampled at the front tracker's interval; empty without.
+  const std::vector<SensorTrace>& sensor_traces() const;
   // Called with the state after every step (precision probes, error estimates). Empty = none.
   void set_step_observer(std::function<void(const ColumnState&)> observer);
 

@@ -43,12 +43,14 @@ const char* method_name(Method m) {
 namespace {
 
 // Where a value came from, for messages: "scenes/x.toml:12" or "--set physics.n=1".
+// Inside a list of tables, prefix names the entry ("inclusion[2]."), so an entry's key reads whole.
 struct Origin {
   std::string where;
+  std::string prefix;
 };
 
 [[noreturn]] void fail(const Origin& o, const std::string& key, const std::string& why) {
-  throw SceneError(fmt::format("{}: key '{}': {}", o.where, key, why));
+  throw SceneError(fmt::format("{}: key '{}{}': {}", o.where, o.prefix, key, why));
 }
 
 std::string show(const toml::value& v) {
@@ -100,16 +102,19 @@ void require(bool ok, const Origin& o, const std::string& key, const std::string
 // and how the stored value is written back as a TOML literal (get). The registry's defaults, the
 // TOML of a scene (run.h5, checkpoints, sweeps) and `grainpulse keys` / `grainpulse scene` are
 // all produced from these.
-struct KeyDef {
+// T is what the key lives in: the Scene, or one entry of a list of tables (InclusionDef, SensorDef).
+template <class T>
+struct KeyDefOf {
   SceneKeyInfo info;
-  std::function<void(Scene&, const toml::value&, const Origin&)> set;
-  std::function<std::string(const Scene&)> get;
+  std::function<void(T&, const toml::value&, const Origin&)> set;
+  std::function<std::string(const T&)> get;
 };
+using KeyDef = KeyDefOf<Scene>;
 
-// The field accessors below return a reference into the scene for set(); get() only reads
+// The field accessors below return a reference into the scene (entry) for set(); get() only reads
 // through them, hence the const_cast in one place.
-template <class F>
-decltype(auto) field_of(const F& field, const Scene& s) { return field(const_cast<Scene&>(s)); }
+template <class T, class F>
+decltype(auto) field_of(const F& field, const T& s) { return field(const_cast<T&>(s)); }
 
 std::string number_literal(double x) { return fmt::format("{}", x); }
 std::string list_literal(const std::vector<double>& xs) {
@@ -133,10 +138,10 @@ NumRule in_range(double lo, double hi) {
   };
 }
 
-template <class F>
-KeyDef num(std::string key, std::string doc, NumRule rule, F field) {
-  KeyDef k{{key, "number", "", doc}, nullptr, nullptr};
-  k.set = [key, rule, field](Scene& s, const toml::value& v, const Origin& o) {
+template <class T = Scene, class F>
+KeyDefOf<T> num(std::string key, std::string doc, NumRule rule, F field) {
+  KeyDefOf<T> k{{key, "number", "", doc}, nullptr, nullptr};
+  k.set = [key, rule, field](T& s, const toml::value& v, const Origin& o) {
     double x = as_number(v, o, key);
     if (rule) {
       std::string why = rule(x);
@@ -144,28 +149,49 @@ KeyDef num(std::string key, std::string doc, NumRule rule, F field) {
     }
     field(s) = x;
   };
-  k.get = [field](const Scene& s) { return number_literal(field_of(field, s)); };
+  k.get = [field](const T& s) { return number_literal(field_of(field, s)); };
   return k;
 }
 
-template <class F>
-KeyDef integer(std::string key, std::string doc, long long lo, long long hi, F field) {
-  using Int = std::remove_reference_t<decltype(field(std::declval<Scene&>()))>;
-  KeyDef k{{key, "integer", "", doc}, nullptr, nullptr};
-  k.set = [key, lo, hi, field](Scene& s, const toml::value& v, const Origin& o) {
+template <class T = Scene, class F>
+KeyDefOf<T> integer(std::string key, std::string doc, long long lo, long long hi, F field) {
+  using Int = std::remove_reference_t<decltype(field(std::declval<T&>()))>;
+  KeyDefOf<T> k{{key, "integer", "", doc}, nullptr, nullptr};
+  k.set = [key, lo, hi, field](T& s, const toml::value& v, const Origin& o) {
     long long x = as_int(v, o, key);
     if (x < lo || x > hi) fail(o, key, fmt::format("must be in [{}, {}] (got {})", lo, hi, x));
     field(s) = Int(x);
   };
-  k.get = [field](const Scene& s) { return fmt::format("{}", field_of(field, s)); };
+  k.get = [field](const T& s) { return fmt::format("{}", field_of(field, s)); };
   return k;
 }
 
-template <class F>
-KeyDef boolean(std::string key, std::string doc, F field) {
-  KeyDef k{{key, "boolean", "", doc}, nullptr, nullptr};
-  k.set = [key, field](Scene& s, const toml::value& v, const Origin& o) { field(s) = as_bool(v, o, key); };
-  k.get = [field](const Scene& s) { return std::string(field_of(field, s) ? "true" : "false"); };
+template <class T = Scene, class F>
+KeyDefOf<T> boolean(std::string key, std::string doc, F field) {
+  KeyDefOf<T> k{{key, "boolean", "", doc}, nullptr, nullptr};
+  k.set = [key, field](T& s, const toml::value& v, const Origin& o) { field(s) = as_bool(v, o, key); };
+  k.get = [field](const T& s) { return std::string(field_of(field, s) ? "true" : "false"); };
+  return k;
+}
+
+// A number that may be left to a named default ("middle"): field is a std::optional<double>.
+template <class T, class F>
+KeyDefOf<T> number_or(std::string key, std::string doc, std::string word, NumRule rule, F field) {
+  KeyDefOf<T> k{{key, "number or \"" + word + "\"", "", doc}, nullptr, nullptr};
+  k.set = [key, word, rule, field](T& s, const toml::value& v, const Origin& o) {
+    if (v.is_string()) {
+      require(v.as_string().str == word, o, key, fmt::format("must be a number or \"{}\" (got '{}')", word, show(v)));
+      field(s).reset();
+      return;
+    }
+    const double x = as_number(v, o, key);
+    if (std::string why = rule ? rule(x) : ""; !why.empty()) fail(o, key, fmt::format("{} (got {})", why, show(v)));
+    field(s) = x;
+  };
+  k.get = [word, field](const T& s) {
+    const std::optional<double>& x = field_of(field, s);
+    return x ? number_literal(*x) : toml_string(word);
+  };
   return k;
 }
 
@@ -416,6 +442,107 @@ const std::vector<KeyDef>& registry() {
   return keys;
 }
 
+// ---- Lists of tables ([[inclusion]], [[sensor]]): each entry's keys declared once (KeyDefOf<entry>), the
+// list itself once below. Messages and --set count entries from 1, as they stand in the file:
+// "scene.toml: key 'inclusion[2].depth': …", --set inclusion[2].depth=300 (index = count + 1 adds one).
+struct ListDef {
+  std::string name, doc;
+  std::vector<SceneKeyInfo> infos;  // key "depth", default that of a fresh entry
+  std::function<std::size_t(const Scene&)> size;
+  std::function<void(Scene&)> append;
+  // false: no such key in an entry.
+  std::function<bool(Scene&, std::size_t, const std::string&, const toml::value&, const Origin&)> set;
+  std::function<std::string(const Scene&, std::size_t, bool with_docs)> entry_toml;
+};
+
+template <class T>
+ListDef make_list(std::string name, std::string doc, std::vector<T> Scene::*member, std::vector<KeyDefOf<T>> keys) {
+  const T fresh{};
+  for (auto& k : keys) k.info.default_value = k.get(fresh);
+  ListDef l;
+  l.name = name, l.doc = doc;
+  for (const auto& k : keys) l.infos.push_back(k.info);
+  l.size = [member](const Scene& s) { return (s.*member).size(); };
+  l.append = [member](Scene& s) { (s.*member).emplace_back(); };
+  l.set = [member, keys](Scene& s, std::size_t i, const std::string& key, const toml::value& v, const Origin& o) {
+    for (const auto& k : keys)
+      if (k.info.key == key) return k.set((s.*member)[i], v, o), true;
+    return false;
+  };
+  l.entry_toml = [member, keys](const Scene& s, std::size_t i, bool with_docs) {
+    std::string t;
+    for (const auto& k : keys) {
+      if (with_docs) t += fmt::format("# {} ({}; default {})\n", k.info.doc, k.info.type, k.info.default_value);
+      t += fmt::format("{} = {}\n", k.info.key, k.get((s.*member)[i]));
+    }
+    return t;
+  };
+  return l;
+}
+
+NumRule at_least(double lo) {
+  return [lo](double x) { return x >= lo ? std::string() : fmt::format("must be ≥ {}", lo); };
+}
+
+const std::vector<ListDef>& lists() {
+  static const std::vector<ListDef> all = [] {
+    std::vector<ListDef> v;
+    using I = InclusionDef;
+    v.push_back(make_list<I>(
+        "inclusion", "a buried object: the grains within radius of its centre, heavier, lighter or removed", &Scene::inclusions,
+        {num<I>("depth", "its centre, in grains/rows/layers below the surface (its top clear of the top 3)", at_least(0),
+                [](I& e) -> double& { return e.depth; }),
+         integer<I>("radius", "in grains: 1D the grains depth ± radius, 2D/3D those within radius r_c (0 = one grain)", 0,
+                    100000, [](I& e) -> int& { return e.radius; }),
+         number_or<I>("x", "2D/3D: its centre across the column, in r_c from the box's edge", "middle", at_least(0),
+                      [](I& e) -> std::optional<double>& { return e.x; }),
+         number_or<I>("y", "3D: its centre along y, in r_c from the box's edge", "middle", at_least(0),
+                      [](I& e) -> std::optional<double>& { return e.y; }),
+         num<I>("mass_ratio", "mass of its grains / physics.mass", in_range(1e-6, 1e6),
+                [](I& e) -> double& { return e.mass_ratio; }),
+         num<I>("stiffness_ratio", "multiplier on physics.a inside it (only 1 so far: needs per-contact prefactors in the step kernels)",
+                in_range(1e-6, 1e6), [](I& e) -> double& { return e.stiffness_ratio; }),
+         boolean<I>("void", "2D/3D: a cavity, its grains removed (mass_ratio then unused)",
+                    [](I& e) -> bool& { return e.is_void; })}));
+    using S = SensorDef;
+    v.push_back(make_list<S>(
+        "sensor", "a sensor: mean vertical velocity and dynamic contact force of width grains of one row, in run.h5",
+        &Scene::sensors,
+        {num<S>("depth", "its row, in grains/rows/layers below the surface (0 = the top)", at_least(0),
+                [](S& e) -> double& { return e.depth; }),
+         number_or<S>("x", "2D/3D: its centre across the column, in r_c from the box's edge", "middle", at_least(0),
+                      [](S& e) -> std::optional<double>& { return e.x; }),
+         number_or<S>("y", "3D: its centre along y, in r_c from the box's edge", "middle", at_least(0),
+                      [](S& e) -> std::optional<double>& { return e.y; }),
+         integer<S>("width", "grains averaged, nearest the centre (0 = the whole row)", 0, 1 << 24,
+                    [](S& e) -> int& { return e.width; })}));
+    return v;
+  }();
+  return all;
+}
+
+const ListDef* find_list(const std::string& name) {
+  for (const auto& l : lists())
+    if (l.name == name) return &l;
+  return nullptr;
+}
+
+// One value for entry i (0-based) of a list; unknown keys get the entry's "did you mean".
+void set_list_key(Scene& s, const ListDef& l, std::size_t i, const std::string& key, const toml::value& v, Origin o) {
+  o.prefix = fmt::format("{}[{}].", l.name, i + 1);
+  if (l.set(s, i, key, v, o)) return;
+  std::string best;
+  std::size_t best_d = 1000;
+  for (const auto& k : l.infos)
+    if (std::size_t d = edit_distance(key, k.key); d < best_d) best_d = d, best = k.key;
+  fail(o, key, fmt::format("unknown key{}; an [[{}]] takes {}", best_d <= 3 ? fmt::format(" (did you mean '{}'?)", best) : "",
+                           l.name, [&] {
+                             std::string names;
+                             for (const auto& k : l.infos) names += (names.empty() ? "" : ", ") + k.key;
+                             return names;
+                           }()));
+}
+
 const KeyDef* find_key(const std::string& key) {
   for (const auto& k : registry())
     if (k.info.key == key) return &k;
@@ -444,6 +571,18 @@ std::string origin_of(const std::string& file, const toml::value& v) {
 void apply_table(Scene& s, const toml::value& table, const std::string& prefix, const std::string& file) {
   for (const auto& [name, v] : table.as_table()) {
     std::string key = prefix.empty() ? name : prefix + "." + name;
+    if (const ListDef* l = prefix.empty() ? find_list(name) : nullptr) {
+      Origin o{origin_of(file, v)};
+      if (!v.is_array()) fail(o, key, fmt::format("must be a list of tables: write each entry as [[{}]]", name));
+      for (const auto& entry : v.as_array()) {
+        Origin at{origin_of(file, entry)};
+        if (!entry.is_table()) fail(at, key, fmt::format("each entry must be a table: write it as [[{}]]", name));
+        const std::size_t i = l->size(s);
+        l->append(s);
+        for (const auto& [field, x] : entry.as_table()) set_list_key(s, *l, i, field, x, Origin{origin_of(file, x)});
+      }
+      continue;
+    }
     if (v.is_table()) {
       apply_table(s, v, key, file);
       continue;
@@ -498,6 +637,49 @@ void validate_void_density(const Scene& s, const Origin& o) {
             fmt::format("one void every {} rows of a column of {} grains per row is ε = {:.4g}, above the 0.125 the "
                         "study covers; use at least {} rows",
                         s.defects.void_every_rows, per_layer, eps, int(std::ceil(8.0 / per_layer))));
+  }
+}
+
+// What the scene alone decides about its inclusions and sensors; which grains an inclusion takes (and so
+// whether two overlap, or one reaches the surface rows or the bottom) the builder checks on the column
+// (builder/inclusions.hpp).
+void validate_lists(const Scene& s, const ColumnKind& kind) {
+  const ColumnDef& c = s.column;
+  const double box_x = c.dimension >= 2 ? c.width : 1.0, box_y = c.dimension >= 3 ? c.breadth * std::sqrt(3.0) / 2.0 : 1.0;
+  for (std::size_t i = 0; i < s.inclusions.size(); ++i) {
+    const InclusionDef& e = s.inclusions[i];
+    const Origin o{s.source_name, fmt::format("inclusion[{}].", i + 1)};
+    require(kind.build_with_defects != nullptr, o, "depth",
+            fmt::format("a {} is built pristine only so far: inclusions need its defect builder", kind.name));
+    require(e.depth == std::floor(e.depth), o, "depth", fmt::format("must be a whole number of {}s (got {})", kind.layer, e.depth));
+    require(e.depth - e.radius >= kInclusionFreeSurfaceRows, o, "depth",
+            fmt::format("{} − radius {} = {} touches the surface rows: the top {} {}s stay pristine (they start the "
+                        "incident pulse); bury it deeper",
+                        e.depth, e.radius, e.depth - e.radius, kInclusionFreeSurfaceRows, kind.layer));
+    require(e.depth + e.radius <= c.grains - 2, o, "depth",
+            fmt::format("{} + radius {} reaches below the column's deepest free {} (depth {} = column.grains − 2)", e.depth,
+                        e.radius, kind.layer, c.grains - 2));
+    require(!e.x || *e.x < box_x, o, "x", fmt::format("{} is outside the column, which is {} r_c wide", e.x.value_or(0), box_x));
+    require(!e.y || *e.y < box_y, o, "y", fmt::format("{} is outside the column, which is {:.4g} r_c long in y", e.y.value_or(0), box_y));
+    require(!e.is_void || kind.holds_voids, o, "void",
+            fmt::format("a {} holds no cavity (the grains above would fall); use a lattice (column.dimension ≥ 2)", kind.name));
+    // One force law for every contact so far: the step kernels carry a and n once (model/force_law.hpp).
+    require(e.stiffness_ratio == 1.0, o, "stiffness_ratio",
+            fmt::format("only 1 so far (got {}): a stiffer or softer inclusion needs per-contact prefactors in the step "
+                        "kernels, which grainpulse does not have yet; use mass_ratio (the impedance √(K m) changes "
+                        "the same way through m)",
+                        e.stiffness_ratio));
+  }
+  const int per_layer = kind.grains_per_layer(c);
+  for (std::size_t i = 0; i < s.sensors.size(); ++i) {
+    const SensorDef& e = s.sensors[i];
+    const Origin o{s.source_name, fmt::format("sensor[{}].", i + 1)};
+    require(e.depth == std::floor(e.depth) && e.depth <= c.grains - 1, o, "depth",
+            fmt::format("must be a whole depth from 0 to column.grains − 1 = {} (got {})", c.grains - 1, e.depth));
+    require(e.width <= per_layer, o, "width",
+            fmt::format("{} is more grains than a {} holds ({})", e.width, kind.layer, per_layer));
+    require(!e.x || *e.x < box_x, o, "x", fmt::format("{} is outside the column, which is {} r_c wide", e.x.value_or(0), box_x));
+    require(!e.y || *e.y < box_y, o, "y", fmt::format("{} is outside the column, which is {:.4g} r_c long in y", e.y.value_or(0), box_y));
   }
 }
 
@@ -586,6 +768,7 @@ void validate(Scene& s) {
   }
   if (s.integrator.dt)
     require(*s.integrator.dt < 1.0, o, "integrator.dt", fmt::format("is implausibly large ({})", *s.integrator.dt));
+  validate_lists(s, kind);
 }
 
 }  // namespace
@@ -635,6 +818,28 @@ fit_to = 8000
   return text;
 }
 
+namespace {
+
+// --set list[i].key=value: entry i (from 1) of a list; i = its size + 1 adds an entry. False: not a list key.
+bool apply_list_override(Scene& s, const std::string& key, const std::string& value, const Origin& o) {
+  const auto open = key.find('['), close = key.find("].");
+  if (open == std::string::npos || close == std::string::npos || close < open) return false;
+  const ListDef* l = find_list(key.substr(0, open));
+  if (!l) fail(o, key, fmt::format("unknown list '{}' (lists: inclusion, sensor)", key.substr(0, open)));
+  const std::string digits = key.substr(open + 1, close - open - 1);
+  if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos || digits.size() > 6)
+    fail(o, key, "the entry index must be a whole number from 1, e.g. inclusion[1].depth");
+  const std::size_t index = std::stoul(digits), n = l->size(s);
+  if (index < 1 || index > n + 1)
+    fail(o, key, fmt::format("the scene has {} [[{}]] entr{}: give an index from 1 to {} ({} adds one)", n, l->name,
+                             n == 1 ? "y" : "ies", n + 1, n + 1));
+  if (index == n + 1) l->append(s);
+  set_list_key(s, *l, index - 1, key.substr(close + 2), parse_override_value(value, "--set"), o);
+  return true;
+}
+
+}  // namespace
+
 Scene parse_scene(const std::string& text, const std::string& source_name, const std::vector<std::string>& overrides) {
   Scene s;
   s.source_name = source_name;
@@ -661,6 +866,7 @@ Scene parse_scene(const std::string& text, const std::string& source_name, const
     key.erase(key.find_last_not_of(" \t") + 1);
     if (find_invalid_utf8(ov)) throw SceneError(fmt::format("--set '{}': not valid UTF-8", ov));
     Origin o{fmt::format("--set {}", ov)};
+    if (apply_list_override(s, key, value, o)) continue;
     const KeyDef* def = find_key(key);
     if (!def) fail(o, key, "unknown key" + did_you_mean(key) + "; `grainpulse keys` lists them all");
     def->set(s, parse_override_value(value, "--set"), o);
@@ -701,7 +907,25 @@ std::string scene_to_toml(const Scene& s, bool with_docs) {
     if (with_docs) t += fmt::format("# {} ({}; default {})\n", k.info.doc, k.info.type, k.info.default_value);
     t += fmt::format("{} = {}\n", name, k.get(s));
   }
+  for (const auto& l : lists()) {
+    // An empty list is written, with its docs, as one commented-out entry: `grainpulse scene` shows its keys.
+    if (with_docs && l.size(s) == 0) {
+      t += fmt::format("\n# {} (a list: repeat [[{}]] for more)\n# [[{}]]\n", l.doc, l.name, l.name);
+      for (const auto& k : l.infos) t += fmt::format("# {} = {}    # {} ({})\n", k.key, k.default_value, k.doc, k.type);
+    }
+    for (std::size_t i = 0; i < l.size(s); ++i) t += fmt::format("\n[[{}]]\n{}", l.name, l.entry_toml(s, i, with_docs));
+  }
   return t;
+}
+
+const std::vector<SceneKeyInfo>& scene_list_keys() {
+  static const std::vector<SceneKeyInfo> infos = [] {
+    std::vector<SceneKeyInfo> v;
+    for (const auto& l : lists())
+      for (auto k : l.infos) k.key = l.name + "[]." + k.key, v.push_back(k);
+    return v;
+  }();
+  return infos;
 }
 
 }  // namespace gp

@@ -110,6 +110,30 @@ struct DefectsDef {
   double mass_ratio = 1.0;      // mass of a defect grain in units of the pristine mass
 };
 
+// The top rows hold no inclusion (and no random void, builder/defects.cpp): the kicked row and the two
+// below it start the incident pulse, which must be the same with and without the inclusions.
+inline constexpr int kInclusionFreeSurfaceRows = 3;
+
+// A buried object ([[inclusion]]): the grains within `radius` of its centre. 1D: grains depth − radius …
+// depth + radius; 2D/3D: the grains whose ground-state centres lie within radius r_c of the centre
+// (kinds/column_kind.hpp, grains_within). Entries count from 1 in messages and --set.
+struct InclusionDef {
+  double depth = 0;                // centre, in grains/rows/layers below the surface
+  int radius = 0;                  // in grains (r_c); 0 = the single grain nearest the centre
+  std::optional<double> x, y;      // 2D/3D: centre across the column (r_c from the box's edge); empty = the middle
+  double mass_ratio = 1.0;         // mass of its grains / physics.mass
+  double stiffness_ratio = 1.0;    // multiplier on physics.a inside it (only 1 so far: see scene.cpp)
+  bool is_void = false;            // a cavity: its grains removed (2D/3D)
+};
+
+// A sensor ([[sensor]]): the mean vertical velocity and dynamic contact force (the vertical force of the
+// bonds below its grains, less the ground state's) of `width` grains of the row at `depth` nearest x (, y).
+struct SensorDef {
+  double depth = 0;                // grains/rows/layers below the surface (0 = the top)
+  std::optional<double> x, y;      // 2D/3D: centre across the column; empty = the middle
+  int width = 0;                   // grains averaged; 0 = the whole row/layer
+};
+
 struct Scene {
   ColumnDef column;
   PhysicsDef physics;
@@ -119,6 +143,8 @@ struct Scene {
   AnalysisDef analysis;
   RenderDef render;
   DefectsDef defects;
+  std::vector<InclusionDef> inclusions;  // [[inclusion]]
+  std::vector<SensorDef> sensors;        // [[sensor]] (none: `grainpulse sound` places one at the surface)
 
   std::string source_name = "<default>";  // file name (for messages)
   std::vector<std::string> warnings;      // accepted but doubtful settings (printed, and listed in summary.json)
@@ -144,6 +170,8 @@ struct SceneKeyInfo {
   std::string key, type, default_value, doc;
 };
 const std::vector<SceneKeyInfo>& scene_keys();
+// The keys of the scene's lists of tables, as "inclusion[].depth", in declaration order.
+const std::vector<SceneKeyInfo>& scene_list_keys();
 
 // Re-serialises a scene to TOML (canonical, every key of the registry in its order), so stored scenes are
 // complete; with_docs puts each key's doc, type and default above it (`grainpulse scene`).

@@ -365,6 +365,19 @@ void H5mdWriter::close_impl(const Simulation& sim, const std::string& status, co
     attr_string(cz, "units", "depth in grains (1D) or rows (2D) below the surface; c, c0 in the same per unit time");
     dataset(f, "observables/arrival_time", sim.arrival_times());
   }
+  // [[sensor]]s: /observables/sensor_<k>/{velocity, force} (k from 1, as in the scene), with where they read.
+  for (std::size_t k = 0; k < sim.sensor_traces().size(); ++k) {
+    const SensorTrace& t = sim.sensor_traces()[k];
+    Handle sg = group(f, fmt::format("observables/sensor_{}", k + 1));
+    element(sg, "velocity", t.step, t.time, t.velocity);
+    element(sg, "force", t.step, t.time, t.force);
+    dataset(sg, "grains", t.grains);
+    h5::write_attr(sg, "depth", t.def.depth);
+    h5::write_attr(sg, "x", t.x);
+    h5::write_attr(sg, "y", t.y);
+    attr_string(sg, "note", "mean vertical velocity of its grains; mean vertical contact force on them from the row "
+                            "below, less the ground state's (positive: compressed)");
+  }
   {
     Handle root(H5Gopen2(f, "/", H5P_DEFAULT), H5Gclose);
     attr_string(root, "status", status);
