@@ -27,38 +27,60 @@ double gaussian_threshold(std::size_t samples, double p) {
   return hi;
 }
 
-Pick first_lobe(const std::vector<double>& t, const std::vector<double>& r, double t_from, double floor_abs) {
-  Pick p;
-  p.listen_from = t_from;
-  const std::size_t i0 = std::lower_bound(t.begin(), t.end(), t_from) - t.begin();
-  if (i0 >= t.size()) return p;
-  const std::vector<double> w(r.begin() + i0, r.end());
-  const double med = median_of(w);
-  std::vector<double> dev(w.size());
-  for (std::size_t i = 0; i < w.size(); ++i) dev[i] = std::fabs(w[i] - med);
-  p.noise = 1.4826 * median_of(dev);
-  p.threshold = std::max(gaussian_threshold(w.size()) * p.noise, floor_abs);
-  for (double x : w) p.peak_residual = std::max(p.peak_residual, std::fabs(x));
-  if (!(p.peak_residual > p.threshold)) return p;
+namespace {
+
+// The lobe search, with a threshold per sample.
+Pick lobe_above(const std::vector<double>& t, const std::vector<double>& r, std::size_t i0, const std::vector<double>& thr,
+                Pick p) {
+  p.peak_residual = 0.0;
+  double need = 0.0;
+  for (std::size_t i = i0; i < t.size(); ++i)
+    if (std::fabs(r[i]) > thr[i]) p.peak_residual = std::max(p.peak_residual, std::fabs(r[i]));
+  if (p.peak_residual == 0.0) {  // nothing above: report the largest residual all the same
+    for (std::size_t i = i0; i < t.size(); ++i) p.peak_residual = std::max(p.peak_residual, std::fabs(r[i]));
+    return p;
+  }
   // Lobes: runs of one sign above the threshold; the first whose peak reaches kLobeFraction of the largest.
-  const double need = std::max(p.threshold, kLobeFraction * p.peak_residual);
+  need = kLobeFraction * p.peak_residual;
   for (std::size_t i = i0; i < t.size();) {
-    if (!(std::fabs(r[i]) > p.threshold)) {
+    if (!(std::fabs(r[i]) > thr[i])) {
       ++i;
       continue;
     }
     const int sign = r[i] > 0 ? 1 : -1;
     std::size_t best = i;
     const std::size_t start = i;
-    for (; i < t.size() && (r[i] > 0 ? 1 : -1) == sign && r[i] != 0; ++i)
+    for (; i < t.size() && r[i] != 0 && (r[i] > 0 ? 1 : -1) == sign; ++i)
       if (std::fabs(r[i]) > std::fabs(r[best])) best = i;
     if (std::fabs(r[best]) >= need) {
       p.detected = true;
-      p.time = t[best], p.amplitude = r[best], p.polarity = sign, p.onset = t[start];
+      p.time = t[best], p.amplitude = r[best], p.polarity = sign, p.onset = t[start], p.threshold = thr[start];
       return p;
     }
   }
   return p;
+}
+
+// σ of x[a, b) by the median absolute deviation.
+double robust_sigma(const std::vector<double>& x, std::size_t a, std::size_t b) {
+  if (b <= a) return 0.0;
+  const std::vector<double> w(x.begin() + a, x.begin() + b);
+  const double med = median_of(w);
+  std::vector<double> dev(w.size());
+  for (std::size_t i = 0; i < w.size(); ++i) dev[i] = std::fabs(w[i] - med);
+  return 1.4826 * median_of(dev);
+}
+
+}  // namespace
+
+Pick first_lobe(const std::vector<double>& t, const std::vector<double>& r, double t_from, double floor_abs) {
+  Pick p;
+  p.listen_from = t_from;
+  const std::size_t i0 = std::lower_bound(t.begin(), t.end(), t_from) - t.begin();
+  if (i0 >= t.size()) return p;
+  p.noise = robust_sigma(r, i0, r.size());
+  p.threshold = std::max(gaussian_threshold(r.size() - i0) * p.noise, floor_abs);
+  return lobe_above(t, r, i0, std::vector<double>(t.size(), p.threshold), p);
 }
 
 Pick in_difference(const std::vector<double>& t, const std::vector<double>& v, const std::vector<double>& v_ref,
@@ -78,8 +100,11 @@ std::vector<double> median_trend(const std::vector<double>& t, const std::vector
   std::vector<double> kt, kv;
   for (int k = 0; k < knots; ++k) {
     const double tk = t_lo * std::pow(t_hi / t_lo, double(k) / (knots - 1));
-    const auto a = std::lower_bound(t.begin(), t.end(), tk * (1 - kTrendSpan)) - t.begin();
-    const auto b = std::upper_bound(t.begin(), t.end(), tk * (1 + kTrendSpan)) - t.begin();
+    // Symmetric about t_k, shrinking near the trace's end: the median of a monotone stretch sampled evenly is
+    // then its value at t_k, and a monotone tail leaves no residual (a one-sided window would, measured).
+    const double h = std::min(kTrendSpan * tk, t.back() - tk);
+    const auto a = std::lower_bound(t.begin(), t.end(), tk - h) - t.begin();
+    const auto b = std::upper_bound(t.begin(), t.end(), tk + h) - t.begin();
     if (b <= a) continue;
     kt.push_back(tk);
     kv.push_back(median_of(std::vector<double>(v.begin() + a, v.begin() + b)));
@@ -100,14 +125,38 @@ Pick in_raw(const std::vector<double>& t, const std::vector<double>& v, std::vec
   std::vector<double> trend = median_trend(t, v), r(v.size());
   double vmax = 0.0;
   for (std::size_t i = 0; i < v.size(); ++i) r[i] = v[i] - trend[i], vmax = std::max(vmax, std::fabs(v[i]));
-  // Blanking: from the last sample at which the direct signal is above kBlankingFraction of its peak.
-  double t_from = 0.0;
-  for (std::size_t i = 0; i < v.size(); ++i)
-    if (std::fabs(v[i]) > kBlankingFraction * vmax) t_from = t[i];
-    else if (t[i] > 2 * t_from && t_from > 0) break;  // long past the shot: what rises now is an echo
-  Pick p = first_lobe(t, r, t_from, kRoundOff * std::numeric_limits<double>::epsilon() * vmax);
-  if (trend_out) *trend_out = std::move(trend);
-  return p;
+  Pick p;
+  // Blanking: the shot rings, then the direct signal settles into a monotone tail. Listen from twice the time
+  // of the first extremum after which v stays monotone kRingingGap times as long (the trend's window must
+  // clear it).
+  std::vector<double> extrema;
+  for (std::size_t i = 1; i + 1 < v.size(); ++i)
+    if ((v[i] - v[i - 1]) * (v[i + 1] - v[i]) < 0) extrema.push_back(t[i]);
+  for (std::size_t e = 0; e < extrema.size(); ++e)
+    if (e + 1 == extrema.size() || extrema[e + 1] > kRingingGap * extrema[e]) {
+      p.listen_from = 2 * extrema[e];
+      break;
+    }
+  const std::size_t i0 = std::lower_bound(t.begin(), t.end(), p.listen_from) - t.begin();
+  if (trend_out) *trend_out = trend;
+  if (i0 >= t.size()) return p;
+  // The noise before each sample, over [kTrailFrom t, kTrailTo t]: the direct ringing decays, so what it was
+  // a little earlier bounds what it is now; an echo stands out of it.
+  const double k = gaussian_threshold(t.size() - i0), floor_abs = kRoundOff * std::numeric_limits<double>::epsilon() * vmax;
+  std::vector<double> thr(t.size(), floor_abs);
+  double tk = -1, sigma = 0;
+  for (std::size_t i = i0; i < t.size(); ++i) {
+    if (tk < 0 || t[i] > tk * (1 + 0.5 * (1 - kTrailTo))) {  // re-measured every half the gap (log-spaced)
+      tk = t[i];
+      const std::size_t a = std::lower_bound(t.begin(), t.end(), kTrailFrom * tk) - t.begin();
+      const std::size_t b = std::lower_bound(t.begin(), t.end(), kTrailTo * tk) - t.begin();
+      sigma = robust_sigma(r, std::max(a, std::size_t(0)), std::max(b, a));
+    }
+    thr[i] = std::max(k * sigma, floor_abs);
+  }
+  p.noise = robust_sigma(r, i0, r.size());
+  p.threshold = thr[i0];
+  return lobe_above(t, r, i0, thr, p);
 }
 
 std::vector<double> travel_times(const std::function<double(double)>& c, int max_depth, double p) {

@@ -12,12 +12,15 @@
 //               direct signal's tail is self-similar, varying on time scales of the order of t itself, while
 //               an echo lasts its pulse's duration, a small fraction of its arrival time.
 //
-// Threshold: the noise floor measured on the residual itself, σ = 1.4826 · median |r − median r| over the
-// listening window (robust to the echo, which fills a small part of it), times the k at which Gaussian
-// noise of that σ crosses it with probability kFalseAlarm in the whole window's samples. A residual that is
-// exactly zero over most of the window (the difference of a column and itself) has σ = 0: then the floor
-// is the signal's own round-off, kRoundOff ε max|v| (two runs whose columns differ only in the last bits
-// of their ground state differ by that much).
+// Threshold: the noise floor measured on the residual itself, σ = 1.4826 · median |r − median r|, times the
+// k at which Gaussian noise of that σ crosses it with probability kFalseAlarm in the window's samples.
+//   difference: σ over the whole listening window (robust to the echo, which fills a small part of it). A
+//               residual exactly zero over most of it (a column less itself) has σ = 0: the floor is then
+//               the signal's own round-off, kRoundOff ε max|v|.
+//   raw:        σ over the trailing window [kTrailFrom t, kTrailTo t] before each sample: the direct signal's
+//               ringing decays, so what it was a little earlier bounds what it is now (measured: a pristine
+//               column's raw residual is ringing, ~6e-3 of the kick at t = 0.2, which a σ over the whole
+//               window — set by the quiet late part — would call an echo).
 #pragma once
 
 #include <functional>
@@ -29,10 +32,13 @@ namespace gp::echo {
 inline constexpr double kLobeFraction = 0.1;  // the dispersive precursor ahead of a pulse stays below this
 inline constexpr double kTrendSpan = 0.25;
 inline constexpr double kFalseAlarm = 1e-3;
+inline constexpr double kTrailFrom = 0.5, kTrailTo = 0.9;
 inline constexpr double kRoundOff = 64.0;
-// The raw method listens once the direct signal has fallen below this fraction of its peak (the kick): a
-// receiver's blanking after the shot; earlier, the direct motion is all it hears.
-inline constexpr double kBlankingFraction = 0.01;
+// The raw method listens from twice the time of the shot's last ringing extremum — the first extremum of v
+// after which v stays monotone kRingingGap times as long as it took to get there (a receiver's blanking
+// after the shot; before it, the direct motion is all it hears). Measured in 1D (v = 0.01): the ringing's
+// extrema at t = 0.12, 0.27, 0.39, each gap under 2.4× the last time, then a monotone tail until the echo.
+inline constexpr double kRingingGap = 4.0;
 
 struct Pick {
   bool detected = false;

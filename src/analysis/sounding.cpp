@@ -108,6 +108,7 @@ Sounding run_sounding(const Scene& scene, double max_time,
   with.run.max_time = out.listen_until;
   {
     Simulation sim(with);
+    sim.set_front_guards(false);  // it listens at the surface; the reference run's front is the one measured
     out.dt = sim.time_step().dt;
     out.with = run_to_end(sim);
     out.surface = sim.sensor_traces().front();
@@ -178,9 +179,9 @@ nlohmann::json sounding_json(const Sounding& s) {
   j["threshold_basis"] = fmt::format(
       "σ = 1.4826 × median absolute deviation of the residual over the listening window; threshold = k σ with k the "
       "Gaussian level crossed with probability {} in the window's samples (floor: {} ε max|v|); the echo is the first "
-      "lobe above it reaching {} of the largest |residual|; raw: residual = v − running median over t(1 ± {}), listening "
-      "after |v| falls below {} of the kick",
-      echo::kFalseAlarm, echo::kRoundOff, echo::kLobeFraction, echo::kTrendSpan, echo::kBlankingFraction);
+      "lobe above it reaching {} of the largest |residual|; raw: residual = v − running median over t(1 ± {}), σ over "
+      "the trailing window [{} t, {} t], listening from twice the shot's last ringing extremum (the first followed by {}× its time of monotone tail)",
+      echo::kFalseAlarm, echo::kRoundOff, echo::kLobeFraction, echo::kTrendSpan, echo::kTrailFrom, echo::kTrailTo, echo::kRingingGap);
   j["column"] = {{"difference", method_json(s.column_difference, 0, incident)}, {"raw", method_json(s.column_raw, 0, incident)}};
   j["inclusions"] = nlohmann::json::array();
   for (const auto& si : s.inclusions) {

@@ -81,11 +81,13 @@ struct Simulation::Impl {
   std::int64_t free_grains = 0;  // model.free_grain_count(), which counts them
   double c0_mass = 1.0;  // mass in c0(z): the pristine m, or m̄ with mass defects (Eq. 18)
   std::function<void(const ColumnState&)> step_observer;
+  bool front_guards = true;
 
   void check_sample(const FrontSample& f) {
     if (!std::isfinite(f.speed))
       fail(fmt::format("non-finite grain speed at t = {:.6g} (row {}): the integration blew up; lower integrator.dt", f.time,
                        f.row));
+    if (!front_guards) return;
     check_lost_front(f);
     check_progress(f.time);  // the sample's own time: a sample replayed after a pass (advance_recorded) is behind the state
   }
@@ -536,6 +538,7 @@ SimulationStats Simulation::stats() const {
   }
   return st;
 }
+void Simulation::set_front_guards(bool on) { impl_->front_guards = on; }
 void Simulation::set_step_observer(std::function<void(const ColumnState&)> observer) {
   impl_->step_observer = std::move(observer);
 }

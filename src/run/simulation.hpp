@@ -159,6 +159,10 @@ class Simulation {
   const std::vector<KineticProfile>& kinetic_profiles() const;
   // The scene's [[sensor]]s (observers/sensors.hpp), sampled at the front tracker's interval; empty without.
   const std::vector<SensorTrace>& sensor_traces() const;
+  // Off: the guards that end a run whose pulse front is lost or stalled (the fastest row far behind the
+  // pulse, or no deeper for long) stay quiet. For time-limited runs that listen rather than track
+  // (`grainpulse sound`: a heavy inclusion's grains ring faster than the pulse behind it); on by default.
+  void set_front_guards(bool on);
   // Called with the state after every step (precision probes, error estimates). Empty = none.
   void set_step_observer(std::function<void(const ColumnState&)> observer);
 
