@@ -45,7 +45,7 @@ function(gp_skipped_test name reason)
 endfunction()
 
 # Each module's tests live in tests/<module>/ with their own CMakeLists.txt.
-foreach(sub core numerics render ui impure stepper reliability fuzz lammps sweep front)
+foreach(sub core numerics render ui impure stepper reliability fuzz lammps sweep front buried)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()

@@ -7,7 +7,7 @@
 add_library(grainpulse_cli_objects OBJECT progress.cpp resume.cpp preflight.cpp sweep_command.cpp commands.cpp)
 target_link_libraries(grainpulse_cli_objects PUBLIC grainpulse_core)
 
-add_executable(grainpulse-pictures main.cpp run_command.cpp render_command.cpp precision_command.cpp figure_pictures.cpp)
+add_executable(grainpulse-pictures main.cpp run_command.cpp render_command.cpp precision_command.cpp figure_pictures.cpp sound_command.cpp)
 target_link_libraries(grainpulse-pictures PRIVATE grainpulse_cli_objects grainpulse_core grainpulse_figures grainpulse_study grainpulse_sweep)
 if(TARGET grainpulse_render)
   target_link_libraries(grainpulse-pictures PRIVATE grainpulse_render)

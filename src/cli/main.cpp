@@ -6,6 +6,7 @@
 #include "cli/figure_pictures.hpp"
 #include "cli/precision_command.hpp"
 #include "cli/render_command.hpp"
+#include "cli/sound_command.hpp"
 #include "figures/figures.hpp"
 #ifdef GRAINPULSE_HAVE_UI
 #include "offscreen_app.hpp"
@@ -17,7 +18,8 @@ int main(int argc, char** argv) {
   gp::PrecisionCliOptions prec;
   gp::figures::FiguresOptions figs;
   gp::RenderOptions render;
-  CLI::App *prec_cmd = nullptr, *figures_cmd = nullptr, *render_cmd = nullptr;
+  gp::SoundOptions sound;
+  CLI::App *prec_cmd = nullptr, *figures_cmd = nullptr, *render_cmd = nullptr, *sound_cmd = nullptr;
   gp::add_core_commands(app, core, [&] {
     prec_cmd = gp::add_precision_command(app, prec);
     figures_cmd = app.add_subcommand("figures", "regenerate the paper's Figs. 1–11 from fresh runs: DIR/fig*.png + DIR/figures.json");
@@ -31,6 +33,7 @@ int main(int argc, char** argv) {
     render_cmd->add_option("--movie", render.movie, "MP4 file to write");
     render_cmd->add_option("--frames", render.frames, "folder for PNG frames");
     render_cmd->add_flag("--quiet", render.quiet, "print nothing on success");
+    sound_cmd = gp::add_sound_command(app, sound);
   });
 #ifdef GRAINPULSE_HAVE_UI
   gp::ui::UiOptions ui;
@@ -48,6 +51,7 @@ int main(int argc, char** argv) {
       return gp::figures::figures_command(figs);
     }
     if (*prec_cmd) return gp::precision_command(prec);
+    if (*sound_cmd) return gp::sound_command(sound);
 #ifdef GRAINPULSE_HAVE_UI
     if (*ui_cmd) return gp::ui::run_ui_script(ui);
 #endif

@@ -77,7 +77,7 @@ struct ColumnKind {
 
   // ---- where grains are, in a built column (inclusions, sensors). (x, y) across the column in r_c from the
   // box's edge (ignored by a chain); depth in layers below the surface.
-  // The grains within `radius` r_c of the point, nearest first; radius 0: the one grain nearest it.
+  // The grains within `radius` r_c of the grain nearest the point, nearest first; radius 0: that grain.
   std::vector<int> (*grains_within)(const ColumnModel& m, int depth, double x, double y, int radius) = nullptr;
   // The `count` grains of the layer at `depth` nearest (x, y), nearest first; count 0: the whole layer.
   std::vector<int> (*grains_near)(const ColumnModel& m, int depth, double x, double y, int count) = nullptr;

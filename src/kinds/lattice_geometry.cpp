@@ -36,8 +36,12 @@ std::vector<int> by_distance(const ColumnModel& m, std::size_t first, std::size_
 
 std::vector<int> lattice_grains_within(const ColumnModel& m, int depth, double x, double y, int radius) {
   const std::size_t L = m.layer_size(), row = m.row_of_depth(depth);
-  const double z = m.z0[row * L];
-  if (radius == 0) return {by_distance(m, row * L, row * L + L, x, y, z).front()};
+  // Centred on the grain nearest the point (alternate rows are offset by half a grain, so the middle of
+  // a row may fall between two): the inclusion then holds whole shells of the lattice around a grain.
+  const int centre = by_distance(m, row * L, row * L + L, x, y, m.z0[row * L]).front();
+  if (radius == 0) return {centre};
+  x = m.x0[centre], y = m.y0.empty() ? 0.0 : m.y0[centre];
+  const double z = m.z0[centre];
   // Layers are at least (√3/2 − compaction) r_c apart; 1.25 r rows above and below cover the sphere.
   const int reach = int(std::ceil(1.25 * radius)) + 1;
   const std::size_t lo = std::max(0, int(row) - reach), hi = std::min(m.rows, int(row) + reach + 1);
