@@ -5,9 +5,12 @@
 // column, before any defect is applied. Its ground state is the defect builder's (builder/defects.hpp):
 // exact in 1D (the sum rule holds for any masses), relaxed in 2D/3D, with the relaxation report.
 //
-// Every contact keeps the column's one law, a δ^n: a contact between an inclusion grain and a column grain
-// has no better claim to the inclusion's prefactor than to the column's, and with stiffness_ratio = 1 (the
-// only value so far, scene.cpp says why) there is nothing to choose.
+// Contact laws. Every contact keeps the column's one law, a δ^n, so far: stiffness_ratio must be 1
+// (scene.cpp says why: the step kernels carry a and n once). When per-contact prefactors come, the rule to
+// keep is this: a contact inside the inclusion takes s·a; a contact between an inclusion grain and a column
+// grain takes the series combination 2 s a / (1 + s). Why: the two grains' deformations add at one contact
+// force (Hertz: 1/E* = 1/E1 + 1/E2, each half of the overlap in the symmetric case), so the mixed contact
+// is two half-springs in series; it reduces to a for s = 1 and is symmetric in the two materials.
 #pragma once
 
 #include <vector>

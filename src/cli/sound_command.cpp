@@ -57,7 +57,7 @@ void draw_sounding(const Sounding& s, const fs::path& png) {
   fig.width = 1200, fig.height = 1200;
   // (a) the surface signals.
   plot::Panel a;
-  a.vy0 = 0.70, a.vy1 = 0.95, a.vx0 = 0.10, a.vx1 = 0.96;
+  a.vy0 = 0.73, a.vy1 = 0.94, a.vx0 = 0.11, a.vx1 = 0.96, a.text_scale = 0.7;
   a.title = "surface velocity (mean v_z of the top " + std::string(s.scene.column.dimension == 1 ? "grain" : "row") + ")";
   a.ylabel = "v_z";
   plot::Series raw, ref;
@@ -69,7 +69,7 @@ void draw_sounding(const Sounding& s, const fs::path& png) {
   a.room_top = 0.3;
   // (b) the residuals each method searched, with the thresholds and the echoes found.
   plot::Panel b;
-  b.vy0 = 0.38, b.vy1 = 0.63, b.vx0 = 0.10, b.vx1 = 0.96;
+  b.vy0 = 0.43, b.vy1 = 0.64, b.vx0 = 0.11, b.vx1 = 0.96, b.text_scale = 0.7;
   b.title = "residuals: difference v − v_ref (exact) and raw v − trend (no reference)";
   b.xlabel = "time", b.ylabel = "residual";
   plot::Series d, r;
@@ -107,7 +107,7 @@ void draw_sounding(const Sounding& s, const fs::path& png) {
   a.xmin = b.xmin = t0, a.xmax = b.xmax = t1;
   // (c) the inversion: depth against round-trip time, with the measured c(z) and with c0(z).
   plot::Panel c;
-  c.vy0 = 0.07, c.vy1 = 0.31, c.vx0 = 0.10, c.vx1 = 0.96;
+  c.vy0 = 0.11, c.vy1 = 0.34, c.vx0 = 0.11, c.vx1 = 0.96, c.text_scale = 0.7;
   c.title = "depth from the round-trip time: 2 ∫ dz/c(z)";
   c.xlabel = "round-trip time", c.ylabel = std::string("depth (") + (s.scene.column.dimension == 1 ? "grains" : "rows") + ")";
   plot::Series meas, zero;
@@ -136,9 +136,9 @@ void draw_sounding(const Sounding& s, const fs::path& png) {
       }
   }
   c.xmin = 0, c.xmax = t1, c.ymin = 0;
-  c.room_top = 0.35;
+  c.room_top = 0.6;
   fig.panels = {a, b, c};
-  fig.caption = fmt::format("grainpulse sound: {}D, {} {}s, kick {} — listening to t = {:.4g} ({})", s.scene.column.dimension,
+  fig.caption = fmt::format("grainpulse sound: {}D, {} {}s, kick {}\nlistening to t = {:.4g} ({})", s.scene.column.dimension,
                             s.scene.column.grains, s.scene.column.dimension == 1 ? "grain" : "row", s.scene.impulse.velocity,
                             s.listen_until, s.listen_reason);
   plot::save_png(fig, png);

@@ -11,6 +11,7 @@
 //   /observables/energy/{kinetic,contact,gravitational,total,sideways_kinetic}  step/time/value
 //   /observables/c_of_z/{depth,c,c0,arrival}              time-independent
 //   /observables/arrival_time                              [deepest+1] arrival at each depth
+//   /observables/sensor_<k>/{velocity,force}             step/time/value, k from 1 ([[sensor]], observers/sensors.hpp)
 //   /checkpoint/...                 interrupted runs: the state to resume from (sinks/checkpoint_io.hpp)
 //   /  attrs status, interrupted, state_hash (FNV-1a of the final state's bits)
 //

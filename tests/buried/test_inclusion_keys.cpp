@@ -30,23 +30,19 @@ depth = 10
 width = 3
 )";
 
-std::string error_of(const std::string& text, std::vector<std::string> overrides = {}) {
+// The SceneError's message of parsing (or, with build, also building) the scene; "" when it is accepted.
+std::string refusal(const std::string& text, std::vector<std::string> overrides = {}, bool build = false) {
   try {
-    parse_scene(text, "scene.toml", overrides);
+    const Scene s = parse_scene(text, "scene.toml", overrides);
+    if (build) build_defective_column(s);
   } catch (const SceneError& e) {
     return e.what();
   }
   return "";
 }
 
-std::string build_error_of(const std::string& text, std::vector<std::string> overrides = {}) {
-  try {
-    build_defective_column(parse_scene(text, "scene.toml", overrides));
-  } catch (const SceneError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string error_of(const std::string& text, std::vector<std::string> overrides = {}) { return refusal(text, overrides); }
+std::string build_error_of(const std::string& text) { return refusal(text, {}, true); }
 
 }  // namespace
 
