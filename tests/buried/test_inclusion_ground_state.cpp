@@ -56,7 +56,7 @@ TEST_CASE("A 2D inclusion of radius 2 holds the 19 lattice sites within 2 r_c of
   CHECK(ground_state_residual(m) < 1e-8);
 }
 
-TEST_CASE("A 2D cavity of one grain is removed and the column holds it; one of seven grains is refused by key, with the report") {
+TEST_CASE("A 2D cavity of one grain is removed and the column holds it, and one of seven grains is refused by key, with the report") {
   const std::vector<std::string> base = {"column.dimension=2", "column.width=8", "column.grains=60", "inclusion[1].depth=30",
                                          "inclusion[1].void=true"};
   const DefectiveColumn built = build_defective_column(scene(base));

@@ -84,7 +84,7 @@ TEST_CASE("Every list key is listed once for `grainpulse keys`, as list[].key") 
     CHECK(std::count(keys.begin(), keys.end(), k) == 1);
 }
 
-TEST_CASE("--set list[i].key changes entry i (from 1) and i = count + 1 adds an entry; other indices are refused by key") {
+TEST_CASE("A --set of list[i].key changes entry i (from 1) and i = count + 1 adds an entry, and other indices are refused by key") {
   const Scene s = parse_scene(kTwo, "scene.toml", {"inclusion[2].depth=150", "inclusion[3].depth=180", "sensor[1].x=2"});
   REQUIRE(s.inclusions.size() == 3);
   CHECK(s.inclusions[1].depth == 150);

@@ -83,19 +83,19 @@ TEST_CASE("1D: an inclusion at depth 1000 is found within 2 % by both methods an
     for (int r : {0, 10}) check_case({1, 1000, r, mu});
 }
 
-TEST_CASE("1D: an inclusion at depth 3000 is found within 2 % by both methods and named heavy or light (μ = 3, r = 0; μ = 10, r = 10; μ = 0.3, r = 0)") {
+TEST_CASE("1D: an inclusion at depth 3000 is found within 2 % by both methods and named heavy or light (μ = 3, r = 0 / μ = 10, r = 10 / μ = 0.3, r = 0)") {
   check_case({1, 3000, 0, 3.0});
   check_case({1, 3000, 10, 10.0});
   check_case({1, 3000, 0, 0.3});
 }
 
-TEST_CASE("2D (W = 8): an inclusion at depth 100 is found within 2 % by both methods and named heavy or light (μ = 3, 10, 0.3; radius 0, 2; heavy radius 10)") {
+TEST_CASE("2D (W = 8): an inclusion at depth 100 is found within 2 % by both methods and named heavy or light (μ = 3, 10, 0.3 / radius 0, 2 / heavy radius 10)") {
   for (double mu : {3.0, 10.0, 0.3})
     for (int r : {0, 2}) check_case({2, 100, r, mu});
   check_case({2, 100, 10, 10.0});
 }
 
-TEST_CASE("2D (W = 8): an inclusion at depth 300 is found within 2 % by both methods and named heavy or light (μ = 3, r = 0; μ = 10, r = 10)") {
+TEST_CASE("2D (W = 8): an inclusion at depth 300 is found within 2 % by both methods and named heavy or light (μ = 3, r = 0 / μ = 10, r = 10)") {
   check_case({2, 300, 0, 3.0});
   check_case({2, 300, 10, 10.0});
 }
