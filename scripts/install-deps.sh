@@ -17,7 +17,7 @@ PACKAGES="
   catch2 libbenchmark-dev
   clang libclang-rt-14-dev
   xvfb xauth
-  lammps python3-h5py python3-numpy
+  lammps python3-h5py python3-numpy python3-matplotlib
   python3-ase python3-vtk9 python3-mdanalysis
   libopenmpi-dev openmpi-bin
 "

@@ -38,8 +38,9 @@ int print_keys(bool markdown) {
     std::cout << scene_keys_markdown();
     return 0;
   }
-  for (const auto& k : scene_keys())
-    std::cout << fmt::format("{:<26} {:<28} default {:<10} {}\n", k.key, k.type, k.default_value, k.doc);
+  for (const auto* keys : {&scene_keys(), &scene_list_keys()})
+    for (const auto& k : *keys)
+      std::cout << fmt::format("{:<26} {:<28} default {:<10} {}\n", k.key, k.type, k.default_value, k.doc);
   return 0;
 }
 

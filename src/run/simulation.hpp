@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "model/column.hpp"
+#include "observers/sensors.hpp"
 #include "observers/snapshot.hpp"
 #include "scene/scene.hpp"
 
@@ -156,6 +157,12 @@ class Simulation {
   // Recorders (empty unless the scene asks: analysis.spectra_depths, analysis.ke_profile_times).
   const std::vector<VelocityTrace>& velocity_traces() const;
   const std::vector<KineticProfile>& kinetic_profiles() const;
+  // The scene's [[sensor]]s (observers/sensors.hpp), sampled at the front tracker's interval; empty without.
+  const std::vector<SensorTrace>& sensor_traces() const;
+  // Off: the guards that end a run whose pulse front is lost or stalled (the fastest row far behind the
+  // pulse, or no deeper for long) stay quiet. For time-limited runs that listen rather than track
+  // (`grainpulse sound`: a heavy inclusion's grains ring faster than the pulse behind it); on by default.
+  void set_front_guards(bool on);
   // Called with the state after every step (precision probes, error estimates). Empty = none.
   void set_step_observer(std::function<void(const ColumnState&)> observer);
 

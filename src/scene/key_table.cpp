@@ -17,8 +17,9 @@ std::string cell(const std::string& text) {
 
 std::string scene_keys_markdown() {
   std::string t = "| key | type | default | meaning |\n|---|---|---|---|\n";
-  for (const auto& k : scene_keys())
-    t += "| `" + k.key + "` | " + cell(k.type) + " | `" + cell(k.default_value) + "` | " + cell(k.doc) + " |\n";
+  for (const auto* keys : {&scene_keys(), &scene_list_keys()})  // the tables, then the [[list]] entries' keys
+    for (const auto& k : *keys)
+      t += "| `" + k.key + "` | " + cell(k.type) + " | `" + cell(k.default_value) + "` | " + cell(k.doc) + " |\n";
   return t;
 }
 

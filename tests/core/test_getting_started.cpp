@@ -65,10 +65,11 @@ TEST_CASE("The README's scene-key table is the key registry's, row for row (scri
   const std::string table = readme.substr(from, end - from);
   CHECK(table == scene_keys_markdown());
   // Every registered key has its row (a looser check that names the missing key).
-  for (const auto& k : scene_keys()) {
-    INFO(k.key);
-    CHECK(table.find("| `" + k.key + "` |") != std::string::npos);
-  }
+  for (const auto* keys : {&scene_keys(), &scene_list_keys()})
+    for (const auto& k : *keys) {
+      INFO(k.key);
+      CHECK(table.find("| `" + k.key + "` |") != std::string::npos);
+    }
 }
 
 TEST_CASE("grainpulse --version names the release and the commit it was built from, from the lean front and the full program alike") {

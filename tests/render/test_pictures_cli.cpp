@@ -187,7 +187,7 @@ TEST_CASE("render --time T --png draws the stored snapshot nearest T, and refuse
 
   const fs::path err = out / "err";
   CHECK(run("render " + h5 + " --time " + std::to_string(times[4] * 2 + 1) + " --png late.png 2>" + err.string()) != 0);
-  CHECK_THAT(read_text(err), Catch::Contains("--time") && Catch::Contains("outside") && Catch::Contains("5 of them"));
+  CHECK_THAT(read_text(err), Catch::Contains("--time") && Catch::Contains("outside") && Catch::Contains("(5 stored)"));
   CHECK_FALSE(fs::exists(out / "late.png"));
 
   SECTION("render.frame_count picks that many of the stored snapshots, and no more than are stored") {
