@@ -243,7 +243,7 @@ DefectiveColumn build_defective_column(const Scene& s, const RelaxationSchedule&
                             : cavity != s.inclusions.end() ? fmt::format("inclusion[{}].void", cavity - s.inclusions.begin() + 1)
                             : s.defects.mass_fraction > 0 ? "defects.mass_fraction"
                                                            : "inclusion[1].mass_ratio";
-    if ((rx.void_closed || rx.reorganised) && nv == 0)
+    if ((rx.void_closed || rx.reorganised) && nv == 0 && !removed.empty())
       defect_error(s, key, fmt::format("the column cannot hold its cavity of {} grains: {}; make it smaller or stiffen the "
                                        "grains (physics.a)",
                                        removed.size(), rx.summary()));
@@ -252,9 +252,9 @@ DefectiveColumn build_defective_column(const Scene& s, const RelaxationSchedule&
                    nv > 0 ? fmt::format("the column cannot hold {} voids (ε = {:.4g}): {}; lower the void fraction or "
                                         "stiffen the grains (physics.a)",
                                         nv, double(nv) / (kind.grains_per_layer(s.column) * (s.column.grains - 1)), rx.summary())
-                          : fmt::format("the column cannot carry its mass defects at rest: {}; stiffen the grains (physics.a) "
+                          : fmt::format("the column cannot carry its {} at rest: {}; stiffen the grains (physics.a) "
                                         "or lower the mass ratio",
-                                        rx.summary()));
+                                        s.defects.mass_fraction > 0 ? "mass defects" : "inclusions", rx.summary()));
     if (!rx.converged)
       defect_error(s, key, fmt::format("the damped column did not settle into a rest state: {}", rx.summary()));
   }

@@ -39,7 +39,7 @@ Outcome run(const std::vector<std::string>& keys, bool stepped_singly, Simulatio
   }
   o.status = sim.status();
   o.summary = make_summary(sim, o.status == RunStatus::Failed ? "failed" : "completed", 0.0);
-  for (const char* timed : {"wall_s", "wall_build_s", "wall_step_s", "grain_steps_per_s", "grain_steps_per_s_effective"})
+  for (const char* timed : {"written_utc", "wall_s", "wall_build_s", "wall_step_s", "grain_steps_per_s", "grain_steps_per_s_effective"})
     o.summary.erase(timed);
   o.stats = sim.stats();
   return o;
