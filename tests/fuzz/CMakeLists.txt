@@ -41,6 +41,7 @@ gp_fuzz_target(scene
   SOURCES ${PROJECT_SOURCE_DIR}/src/scene/scene.cpp ${PROJECT_SOURCE_DIR}/src/scene/utf8.cpp ${PROJECT_SOURCE_DIR}/src/scene/text.cpp
           ${PROJECT_SOURCE_DIR}/src/kinds/registry.cpp ${PROJECT_SOURCE_DIR}/src/kinds/chain_1d.cpp
           ${PROJECT_SOURCE_DIR}/src/kinds/lattice_2d.cpp ${PROJECT_SOURCE_DIR}/src/kinds/lattice_3d.cpp
+          ${PROJECT_SOURCE_DIR}/src/kinds/lattice_geometry.cpp
           ${PROJECT_SOURCE_DIR}/src/builder/lattice_3d.cpp ${CMAKE_CURRENT_SOURCE_DIR}/builders_not_linked.cpp
   INCLUDES ${PROJECT_SOURCE_DIR}/src
   LIBS fmt::fmt
