@@ -23,9 +23,10 @@ using namespace gp;
 
 namespace {
 
-std::string output_of(const std::string& args, int* rc = nullptr) {
+// What `program args` prints (stdout and stderr), and its exit code.
+std::string output_of_program(const std::string& program, const std::string& args, int* rc = nullptr) {
   std::string out;
-  FILE* p = ::popen((std::string(GP_BINARY) + " " + args + " 2>&1").c_str(), "r");
+  FILE* p = ::popen((program + " " + args + " 2>&1").c_str(), "r");
   REQUIRE(p != nullptr);
   std::array<char, 4096> buf{};
   while (std::size_t n = std::fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
@@ -33,6 +34,7 @@ std::string output_of(const std::string& args, int* rc = nullptr) {
   if (rc) *rc = WEXITSTATUS(status);
   return out;
 }
+std::string output_of(const std::string& args, int* rc = nullptr) { return output_of_program(GP_BINARY, args, rc); }
 
 std::string read_text(const fs::path& p) {
   std::ifstream in(p);
@@ -83,15 +85,9 @@ TEST_CASE("grainpulse --version names the release and the commit it was built fr
   CHECK(m[1] == GP_PROJECT_VERSION);
   // The drawing commands' program answers the same (the front hands nothing over for --version).
   const fs::path pictures = fs::path(GP_BINARY).parent_path() / "grainpulse-pictures";
-  if (fs::exists(pictures)) {
-    FILE* p = ::popen((pictures.string() + " --version").c_str(), "r");
-    REQUIRE(p != nullptr);
-    std::array<char, 512> buf{};
-    std::string full;
-    while (std::size_t n = std::fread(buf.data(), 1, buf.size(), p)) full.append(buf.data(), n);
-    ::pclose(p);
-    CHECK(full == front);
-  }
+  REQUIRE(fs::exists(pictures));  // built beside the front, always
+  CHECK(output_of_program(pictures.string(), "--version", &rc) == front);
+  CHECK(rc == 0);
 }
 
 TEST_CASE("summary.json names the program, the scene's hash, the time it was written and the units of its numbers") {
